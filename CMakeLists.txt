@@ -1,0 +1,33 @@
+cmake_minimum_required(VERSION 3.25)
+project(Phosphor VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(PHOSPHOR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(PHOSPHOR_BUILD_TESTS "Build the GoogleTest suite" ON)
+
+include(cmake/warnings.cmake)
+include(cmake/dependencies.cmake)
+
+# Where the binary looks for data/ when neither $PHOSPHOR_DATA nor an installed
+# share/phosphor is found (see spectral/data_directory.h).
+set(PHOSPHOR_SOURCE_DATA_DIR ${CMAKE_SOURCE_DIR}/data)
+
+add_subdirectory(spectral)
+add_subdirectory(core)
+add_subdirectory(integrators)
+add_subdirectory(tools)
+
+if(PHOSPHOR_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+install(DIRECTORY data/ DESTINATION share/phosphor)

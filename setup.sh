@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# Set up Phosphor on Debian 12: install the Debian packages it needs (when
+# missing), configure with CMake + Ninja in Release, and build. Idempotent:
+# re-running it rebuilds only what changed.
+#
+#   ./setup.sh              build into build/
+#   ./setup.sh --sanitize   build with AddressSanitizer + UBSan into build-asan/
+#   BUILD_DIR=... ./setup.sh  choose the build folder
+set -euo pipefail
+cd "$(dirname "$0")"
+
+build_dir=${BUILD_DIR:-build}
+cmake_args=(-DCMAKE_BUILD_TYPE=Release)
+for arg in "$@"; do
+  case "$arg" in
+    --sanitize) build_dir=${BUILD_DIR:-build-asan}
+                cmake_args=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DPHOSPHOR_SANITIZE=ON) ;;
+    -h|--help) sed -n '2,9p' "$0"; exit 0 ;;
+    *) echo "setup.sh: unknown option '$arg' (see --help)" >&2; exit 2 ;;
+  esac
+done
+
+packages=(
+  cmake ninja-build g++ pkg-config
+  libembree-dev libopenexr-dev libimath-dev libopencolorio-dev libopenimageio-dev
+  libglm-dev libtbb-dev libfmt-dev nlohmann-json3-dev libcli11-dev libtinyobjloader-dev
+  libgtest-dev libgmock-dev opencolorio-tools openimageio-tools
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  if [[ $(id -u) -ne 0 ]]; then
+    echo "setup.sh: missing Debian packages: ${missing[*]}" >&2
+    echo "setup.sh: install them as root:  sudo apt-get install ${missing[*]}" >&2
+    exit 1
+  fi
+  echo "setup.sh: installing ${missing[*]}" >&2
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+jobs=$(nproc 2>/dev/null || echo 2)
+if [[ ! -f "$build_dir/build.ninja" ]]; then
+  cmake -S . -B "$build_dir" -G Ninja "${cmake_args[@]}" >/dev/null
+fi
+cmake --build "$build_dir" --parallel "$jobs"
