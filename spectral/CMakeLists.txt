@@ -1,0 +1,18 @@
+# phosphor_spectral: the bottom library. Spectrum tables and their exact
+# integrals, the CSV reader, wavelength distributions, sensors, colorimetry
+# and the built-in data catalogue. Depends on nothing but the standard library.
+add_library(phosphor_spectral STATIC
+  colorimetry.cpp
+  data_directory.cpp
+  piecewise_quadratic_distribution.cpp
+  sensor.cpp
+  spectrum_catalog.cpp
+  spectrum_csv.cpp
+  spectrum_integral.cpp
+  spectrum_table.cpp
+  wavelength_distribution.cpp
+)
+target_include_directories(phosphor_spectral PUBLIC ${CMAKE_SOURCE_DIR})
+target_compile_definitions(phosphor_spectral PRIVATE
+  PHOSPHOR_SOURCE_DATA_DIR="${PHOSPHOR_SOURCE_DATA_DIR}")
+target_link_libraries(phosphor_spectral PUBLIC phosphor_warnings)

@@ -1,0 +1,14 @@
+#pragma once
+// Where Phosphor finds data/ (spectra, OCIO config, scenes). In order:
+//   1. $PHOSPHOR_DATA, if set (an error if it does not hold spectra/index.csv);
+//   2. <directory of the executable>/../share/phosphor (an installed tree);
+//   3. the source tree's data/ folder this binary was built from.
+// Throws std::runtime_error naming every place tried when none has the data.
+
+#include <filesystem>
+
+namespace phosphor {
+
+std::filesystem::path dataDirectory();
+
+}  // namespace phosphor

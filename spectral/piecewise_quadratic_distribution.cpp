@@ -1,0 +1,112 @@
+#include "piecewise_quadratic_distribution.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "spectrum_integral.h"
+
+namespace phosphor {
+
+PiecewiseQuadraticDistribution::PiecewiseQuadraticDistribution(
+    std::vector<double> breakpoints, const std::function<double(double)>& f)
+    : x_(std::move(breakpoints)) {
+  if (x_.size() < 2) throw std::invalid_argument("distribution needs at least two breakpoints");
+  segment_.reserve(x_.size() - 1);
+  cdf_.reserve(x_.size());
+  cdf_.push_back(0.0);
+  for (std::size_t i = 0; i + 1 < x_.size(); ++i) {
+    double h = x_[i + 1] - x_[i];
+    if (!(h > 0.0)) throw std::invalid_argument("distribution breakpoints must increase");
+    // Interpolate through t = 1/4, 1/2, 3/4 (interior), Lagrange form solved
+    // for the monomial coefficients.
+    double fa = std::max(0.0, f(x_[i] + 0.25 * h));
+    double fb = std::max(0.0, f(x_[i] + 0.5 * h));
+    double fc = std::max(0.0, f(x_[i] + 0.75 * h));
+    Segment s;
+    s.c2 = 8.0 * (fa - 2.0 * fb + fc);
+    s.c1 = 2.0 * (fc - fa) - s.c2;
+    s.c0 = fb - 0.5 * s.c1 - 0.25 * s.c2;
+    // Rounding can leave a tiny negative end value on a segment that touches
+    // zero (a line's foot); clamp the ends so the density stays non-negative.
+    if (s.c0 < 0.0) { s.c1 += s.c0; s.c0 = 0.0; }
+    double end = s.c0 + s.c1 + s.c2;
+    if (end < 0.0) s.c1 -= end;
+    segment_.push_back(s);
+    cdf_.push_back(cdf_.back() + segmentCdf(i, 1.0));
+  }
+  integral_ = cdf_.back();
+  if (!(integral_ > 0.0) || !std::isfinite(integral_))
+    throw std::invalid_argument("distribution has no positive finite mass");
+}
+
+PiecewiseQuadraticDistribution PiecewiseQuadraticDistribution::fromTable(const SpectrumTable& a) {
+  std::vector<double> x(a.wavelengths().begin(), a.wavelengths().end());
+  return PiecewiseQuadraticDistribution(std::move(x), [&](double l) { return a.eval(l); });
+}
+
+PiecewiseQuadraticDistribution PiecewiseQuadraticDistribution::fromProduct(const SpectrumTable& a,
+                                                                           const SpectrumTable& b) {
+  const SpectrumTable* tables[] = {&a, &b};
+  double lo = std::max(a.minLambda(), b.minLambda()), hi = std::min(a.maxLambda(), b.maxLambda());
+  return PiecewiseQuadraticDistribution(unionBreakpoints(tables, lo, hi),
+                                        [&](double l) { return a.eval(l) * b.eval(l); });
+}
+
+double PiecewiseQuadraticDistribution::segmentCdf(std::size_t i, double t) const {
+  const Segment& s = segment_[i];
+  double h = x_[i + 1] - x_[i];
+  return h * t * (s.c0 + t * (0.5 * s.c1 + t * (s.c2 / 3.0)));
+}
+
+std::size_t PiecewiseQuadraticDistribution::segmentIndex(double x) const {
+  auto it = std::upper_bound(x_.begin(), x_.end(), x);
+  std::size_t i = static_cast<std::size_t>(it - x_.begin());
+  return std::clamp<std::size_t>(i, 1, segment_.size()) - 1;
+}
+
+double PiecewiseQuadraticDistribution::pdf(double x) const {
+  if (!(x >= x_.front() && x <= x_.back())) return 0.0;
+  std::size_t i = segmentIndex(x);
+  const Segment& s = segment_[i];
+  double t = (x - x_[i]) / (x_[i + 1] - x_[i]);
+  return std::max(0.0, s.c0 + t * (s.c1 + t * s.c2)) / integral_;
+}
+
+double PiecewiseQuadraticDistribution::cdf(double x) const {
+  if (!(x > x_.front())) return 0.0;
+  if (x >= x_.back()) return 1.0;
+  std::size_t i = segmentIndex(x);
+  double t = (x - x_[i]) / (x_[i + 1] - x_[i]);
+  return (cdf_[i] + segmentCdf(i, t)) / integral_;
+}
+
+double PiecewiseQuadraticDistribution::sample(double u) const {
+  double target = std::clamp(u, 0.0, 1.0) * integral_;
+  // The first breakpoint whose cumulative mass exceeds the target ends the
+  // chosen segment, which therefore has positive mass.
+  auto it = std::upper_bound(cdf_.begin(), cdf_.end(), target);
+  std::size_t i = std::clamp<std::size_t>(static_cast<std::size_t>(it - cdf_.begin()), 1,
+                                          segment_.size()) - 1;
+  while (i > 0 && cdf_[i + 1] <= cdf_[i]) --i;  // only reachable for u == 1
+  double need = target - cdf_[i];
+  double mass = cdf_[i + 1] - cdf_[i];
+  // Solve segmentCdf(i, t) = need for t in [0, 1]: monotone cubic, so Newton
+  // steps safeguarded by bisection converge to machine precision.
+  double lo = 0.0, hi = 1.0;
+  double t = std::clamp(need / mass, 0.0, 1.0);
+  const Segment& s = segment_[i];
+  double h = x_[i + 1] - x_[i];
+  for (int iter = 0; iter < 60; ++iter) {
+    double g = segmentCdf(i, t) - need;
+    if (g > 0.0) hi = t; else lo = t;
+    double dg = h * (s.c0 + t * (s.c1 + t * s.c2));
+    double next = dg > 0.0 ? t - g / dg : 0.5 * (lo + hi);
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    if (std::abs(next - t) <= 1e-15 * std::max(1.0, t) || hi - lo <= 1e-15) { t = next; break; }
+    t = next;
+  }
+  return x_[i] + std::clamp(t, 0.0, 1.0) * h;
+}
+
+}  // namespace phosphor

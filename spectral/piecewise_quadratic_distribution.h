@@ -1,0 +1,57 @@
+#pragma once
+// A 1D distribution whose density is quadratic on each interval between
+// breakpoints, sampled by exact inversion of its (piecewise-cubic) CDF.
+//
+// Quadratic covers what wavelength sampling needs exactly: one table is
+// piecewise linear, the product of two tables (a lamp times a sensor
+// response) is piecewise quadratic on the union of their breakpoints, and so
+// is any sum of such products. Nothing is resampled: a line 0.05 nm wide is
+// represented by its own breakpoints, wherever it sits.
+
+#include <functional>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "spectrum_table.h"
+
+namespace phosphor {
+
+class PiecewiseQuadraticDistribution {
+ public:
+  // f must be a non-negative function that is exactly quadratic (or linear)
+  // on each open interval between consecutive breakpoints. It is evaluated at
+  // three interior points per interval only, so values exactly at a
+  // breakpoint (where a table's support may end) never matter.
+  // Throws std::invalid_argument if fewer than two breakpoints, if they do
+  // not increase, or if f has no positive mass.
+  PiecewiseQuadraticDistribution(std::vector<double> breakpoints,
+                                 const std::function<double(double)>& f);
+
+  // Normalised density of one table, or of the product of two.
+  static PiecewiseQuadraticDistribution fromTable(const SpectrumTable& a);
+  static PiecewiseQuadraticDistribution fromProduct(const SpectrumTable& a, const SpectrumTable& b);
+
+  // Inverse CDF; u in [0, 1). Always returns a point of positive density.
+  double sample(double u) const;
+  double pdf(double x) const;
+  double cdf(double x) const;
+  double minValue() const { return x_.front(); }
+  double maxValue() const { return x_.back(); }
+  // ∫ f over the domain before normalisation.
+  double integral() const { return integral_; }
+
+ private:
+  // Density on interval i, local coordinate t = (x - x_i)/h_i in [0, 1]:
+  // f = c0 + c1 t + c2 t², normalised by integral_.
+  struct Segment { double c0, c1, c2; };
+  std::size_t segmentIndex(double x) const;
+  double segmentCdf(std::size_t i, double t) const;  // unnormalised, from x_i
+
+  std::vector<double> x_;
+  std::vector<Segment> segment_;
+  std::vector<double> cdf_;  // unnormalised cumulative integral at each breakpoint
+  double integral_ = 0.0;
+};
+
+}  // namespace phosphor

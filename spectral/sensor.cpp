@@ -1,0 +1,69 @@
+#include "sensor.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "spectrum_integral.h"
+
+namespace phosphor {
+
+Sensor::Sensor(std::string name, std::vector<SensorChannel> channels)
+    : name_(std::move(name)), channels_(std::move(channels)) {
+  if (channels_.empty()) throw std::invalid_argument("sensor '" + name_ + "' has no channels");
+  for (std::size_t i = 0; i < channels_.size(); ++i) {
+    if (!(channels_[i].integral > 0.0))
+      throw std::invalid_argument("sensor '" + name_ + "': channel '" + channels_[i].name +
+                                  "' has no positive response");
+    for (std::size_t j = 0; j < i; ++j)
+      if (channels_[j].name == channels_[i].name)
+        throw std::invalid_argument("sensor '" + name_ + "': channel '" + channels_[i].name +
+                                    "' appears twice");
+  }
+}
+
+int Sensor::find(const std::string& channel) const {
+  for (std::size_t i = 0; i < channels_.size(); ++i)
+    if (channels_[i].name == channel) return static_cast<int>(i);
+  return -1;
+}
+
+double Sensor::envelope(double lambda) const {
+  double s = 0.0;
+  for (const SensorChannel& c : channels_) s += c.response.eval(lambda) / c.integral;
+  return s;
+}
+
+std::vector<double> Sensor::breakpoints() const {
+  std::vector<double> x;
+  for (const SensorChannel& c : channels_)
+    x.insert(x.end(), c.response.wavelengths().begin(), c.response.wavelengths().end());
+  std::sort(x.begin(), x.end());
+  x.erase(std::unique(x.begin(), x.end()), x.end());
+  return x;
+}
+
+double Sensor::minLambda() const {
+  double lo = channels_.front().response.minLambda();
+  for (const SensorChannel& c : channels_) lo = std::min(lo, c.response.minLambda());
+  return lo;
+}
+
+double Sensor::maxLambda() const {
+  double hi = channels_.front().response.maxLambda();
+  for (const SensorChannel& c : channels_) hi = std::max(hi, c.response.maxLambda());
+  return hi;
+}
+
+Sensor makeSensor(std::string name, const std::vector<std::string>& channelNames,
+                  std::vector<SpectrumTable> responses) {
+  if (channelNames.size() != responses.size())
+    throw std::invalid_argument("sensor '" + name + "': channel names and tables differ in count");
+  std::vector<SensorChannel> channels;
+  for (std::size_t i = 0; i < responses.size(); ++i) {
+    double integral = integrate(responses[i]);
+    channels.push_back({channelNames[i], std::move(responses[i]), integral});
+  }
+  return Sensor(std::move(name), std::move(channels));
+}
+
+}  // namespace phosphor

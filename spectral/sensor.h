@@ -1,0 +1,50 @@
+#pragma once
+// A sensor: a set of named response channels s_c(λ) (DESIGN.md §1). The CIE
+// observers are sensors with channels X, Y, Z; V(λ), the α-opic action
+// spectra and camera sensitivities are sensors too, so every output channel
+// is measured by the same machinery.
+
+#include <string>
+#include <vector>
+
+#include "spectrum_table.h"
+
+namespace phosphor {
+
+struct SensorChannel {
+  std::string name;
+  SpectrumTable response;
+  double integral = 0.0;  // ∫ s_c dλ, exact
+};
+
+class Sensor {
+ public:
+  // Throws std::invalid_argument for no channels, duplicate names or a
+  // channel with no positive response.
+  Sensor(std::string name, std::vector<SensorChannel> channels);
+
+  const std::string& name() const { return name_; }
+  const std::vector<SensorChannel>& channels() const { return channels_; }
+  std::size_t size() const { return channels_.size(); }
+  // Index of the named channel, or -1.
+  int find(const std::string& channel) const;
+
+  // S(λ) = Σ_c s_c(λ) / ∫ s_c: the envelope the wavelength pdf follows
+  // (DESIGN.md §2). Piecewise linear on breakpoints().
+  double envelope(double lambda) const;
+  // Sorted union of every channel's wavelengths.
+  std::vector<double> breakpoints() const;
+  double minLambda() const;
+  double maxLambda() const;
+
+ private:
+  std::string name_;
+  std::vector<SensorChannel> channels_;
+};
+
+// Builds channels from tables, computing each integral; channel names are
+// given in the same order as the tables.
+Sensor makeSensor(std::string name, const std::vector<std::string>& channelNames,
+                  std::vector<SpectrumTable> responses);
+
+}  // namespace phosphor

@@ -1,0 +1,48 @@
+#pragma once
+// A measured spectrum: values at strictly increasing wavelengths in nm.
+//
+// Evaluation contract (DESIGN.md §1): linear interpolation between the table's
+// own samples, and exactly zero outside [minLambda(), maxLambda()]. A table is
+// never resampled; products and integrals are computed exactly over the union
+// of breakpoints (spectrum_integral.h).
+
+#include <span>
+#include <string>
+#include <vector>
+
+namespace phosphor {
+
+class SpectrumTable {
+ public:
+  SpectrumTable() = default;
+
+  // Throws std::invalid_argument unless: same length, at least two samples,
+  // wavelengths finite, positive and strictly increasing, values finite.
+  // Parsers check first and report file and line (spectrum_csv.h); this is
+  // the last line of defence for tables built in code.
+  SpectrumTable(std::vector<double> lambda, std::vector<double> value, std::string name);
+
+  // A flat table with the given value on [lo, hi].
+  static SpectrumTable constant(double value, double lo, double hi, std::string name);
+
+  double eval(double lambda) const;
+
+  double minLambda() const { return lambda_.front(); }
+  double maxLambda() const { return lambda_.back(); }
+  std::size_t size() const { return lambda_.size(); }
+  bool empty() const { return lambda_.empty(); }
+  std::span<const double> wavelengths() const { return lambda_; }
+  std::span<const double> values() const { return value_; }
+  double maxValue() const;
+  double minValue() const;
+  const std::string& name() const { return name_; }
+
+  SpectrumTable scaled(double factor) const;
+
+ private:
+  std::vector<double> lambda_;
+  std::vector<double> value_;
+  std::string name_;
+};
+
+}  // namespace phosphor

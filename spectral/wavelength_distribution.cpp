@@ -1,0 +1,58 @@
+#include "wavelength_distribution.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace phosphor {
+
+UniformWavelengths::UniformWavelengths(double lo, double hi) : lo_(lo), hi_(hi) {
+  if (!(lo < hi) || !std::isfinite(lo) || !std::isfinite(hi))
+    throw std::invalid_argument("uniform wavelengths need a finite range lo < hi");
+}
+
+double UniformWavelengths::cdf(double lambda) const {
+  return std::clamp((lambda - lo_) / (hi_ - lo_), 0.0, 1.0);
+}
+
+VisibleWavelengths::VisibleWavelengths(double lo, double hi)
+    : lo_(lo), hi_(hi),
+      tanhLo_(std::tanh(kScale * (lo - kCentre))),
+      tanhHi_(std::tanh(kScale * (hi - kCentre))) {
+  if (!(lo < hi)) throw std::invalid_argument("visible wavelengths need lo < hi");
+}
+
+double VisibleWavelengths::sample(double u) const {
+  double lambda = kCentre + std::atanh(tanhLo_ + u * (tanhHi_ - tanhLo_)) / kScale;
+  return std::clamp(lambda, lo_, hi_);
+}
+
+double VisibleWavelengths::pdf(double lambda) const {
+  if (!(lambda >= lo_ && lambda <= hi_)) return 0.0;
+  double c = std::cosh(kScale * (lambda - kCentre));
+  return kScale / (c * c * (tanhHi_ - tanhLo_));
+}
+
+double VisibleWavelengths::cdf(double lambda) const {
+  if (!(lambda > lo_)) return 0.0;
+  if (lambda >= hi_) return 1.0;
+  return (std::tanh(kScale * (lambda - kCentre)) - tanhLo_) / (tanhHi_ - tanhLo_);
+}
+
+WavelengthSample WavelengthDistribution::sampleTuple(double u) const {
+  // One dispatch per path, not per lane.
+  return std::visit(
+      [u](const auto& d) {
+        WavelengthSample s;
+        for (int j = 0; j < kLanes; ++j) {
+          double uj = u + static_cast<double>(j) / kLanes;
+          if (uj >= 1.0) uj -= 1.0;
+          s.lambda[j] = d.sample(uj);
+          s.pdf[j] = d.pdf(s.lambda[j]);
+        }
+        return s;
+      },
+      v_);
+}
+
+}  // namespace phosphor
