@@ -1,0 +1,40 @@
+// phosphor: the command-line program. Every error is one line on stderr and a
+// non-zero exit code.
+
+#include <CLI/CLI.hpp>
+#include <fmt/core.h>
+
+#include <exception>
+
+#include "core/version.h"
+#include "spectrum_commands.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"Phosphor: a spectral renderer for peaky light"};
+  app.set_version_flag("--version", [] {
+    return std::string("phosphor ") + phosphor::version() + "\n" + phosphor::dependencyVersions();
+  });
+  app.require_subcommand(0, 1);
+
+  std::string kind;
+  CLI::App* spectra = app.add_subcommand("spectra", "List the built-in spectra and sensors");
+  spectra->add_option("--kind", kind, "Only this kind (illuminant, observer, camera, ...)");
+
+  std::string spectrum, observer = "CIE1931-2";
+  CLI::App* info = app.add_subcommand("info", "Describe a spectrum: range, rows, XYZ, chromaticity");
+  info->add_option("spectrum", spectrum, "A built-in name (see 'spectra') or a CSV file")->required();
+  info->add_option("--observer", observer, "Observer for the colorimetry")->capture_default_str();
+
+  try {
+    app.parse(argc, argv);
+    if (*spectra) return phosphor::listSpectra(kind);
+    if (*info) return phosphor::describeSpectrum(spectrum, observer);
+    fmt::print("{}", app.help());
+    return 0;
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "phosphor: error: {}\n", e.what());
+    return 1;
+  }
+}

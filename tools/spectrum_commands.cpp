@@ -1,0 +1,59 @@
+#include "spectrum_commands.h"
+
+#include <fmt/core.h>
+
+#include <filesystem>
+
+#include "spectral/colorimetry.h"
+#include "spectral/data_directory.h"
+#include "spectral/spectrum_catalog.h"
+#include "spectral/spectrum_csv.h"
+
+namespace phosphor {
+
+int listSpectra(const std::string& kind) {
+  SpectrumCatalog catalog = SpectrumCatalog::load(dataDirectory());
+  fmt::print("{:<28} {:<16} {:>9} {:>9} {:>7}  {}\n", "name", "kind", "from nm", "to nm",
+             "rows", "columns");
+  int shown = 0;
+  for (const CatalogEntry& e : catalog.entries()) {
+    if (!kind.empty() && e.kind != kind) continue;
+    SpectrumFile file = catalog.loadFile(e);
+    const SpectrumTable& t = file.tables.front();
+    std::string columns;
+    for (const std::string& c : e.columns) columns += (columns.empty() ? "" : ",") + c;
+    fmt::print("{:<28} {:<16} {:>9.2f} {:>9.2f} {:>7}  {}\n", e.name, e.kind, t.minLambda(),
+               t.maxLambda(), t.size(), columns);
+    ++shown;
+  }
+  if (shown == 0) throw std::runtime_error("no built-in spectra of kind '" + kind + "'");
+  return 0;
+}
+
+int describeSpectrum(const std::string& nameOrFile, const std::string& observerName) {
+  SpectrumCatalog catalog = SpectrumCatalog::load(dataDirectory());
+  SpectrumFile file = std::filesystem::exists(nameOrFile)
+                          ? readSpectrumCsv(nameOrFile)
+                          : catalog.loadFile(catalog.require(nameOrFile));
+  Sensor observer = catalog.loadSensor(observerName);
+  fmt::print("file: {}\n", file.path);
+  for (const auto& [key, value] : file.metadata) fmt::print("{}: {}\n", key, value);
+  for (std::size_t c = 0; c < file.tables.size(); ++c) {
+    const SpectrumTable& t = file.tables[c];
+    fmt::print("\ncolumn {}: {} rows, {:.3f} to {:.3f} nm, values {:.6g} to {:.6g}\n",
+               file.columns[c], t.size(), t.minLambda(), t.maxLambda(), t.minValue(), t.maxValue());
+    double yAbs = absoluteXyz(t, observer).Y;
+    if (!(yAbs > 0.0)) {
+      fmt::print("  no response under {}\n", observer.name());
+      continue;
+    }
+    Tristimulus xyz = relativeXyz(t, observer);
+    Chromaticity xy = chromaticity(xyz);
+    fmt::print("  {} XYZ (Y = 100): {:.4f} {:.4f} {:.4f}   x y: {:.5f} {:.5f}\n", observer.name(),
+               xyz.X, xyz.Y, xyz.Z, xy.x, xy.y);
+    fmt::print("  K_m ∫ S ȳ dλ = {:.6g} (lumens if the table is in W/nm)\n", yAbs);
+  }
+  return 0;
+}
+
+}  // namespace phosphor
