@@ -1,0 +1,78 @@
+// Deterministic properties of the tabulated distribution: normalisation, the
+// pdf equals the normalised function, the CDF inverts exactly, and samples
+// never land where the density is zero. Its sampling law is chi-square
+// tested in tests/stat/.
+
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+
+#include "spectral/piecewise_quadratic_distribution.h"
+#include "support/chi_square.h"
+
+namespace phosphor {
+namespace {
+
+SpectrumTable bumpy() {
+  return SpectrumTable({380, 400, 401, 450, 451, 600, 700}, {0, 2, 0, 0, 5, 1, 0}, "bumpy");
+}
+
+TEST(PiecewiseQuadraticDistribution, PdfIsTheNormalisedTable) {
+  SpectrumTable t = bumpy();
+  auto d = PiecewiseQuadraticDistribution::fromTable(t);
+  // ∫ t by trapezoids: 20*2/2 + 1*2/2 + 0 + 1*5/2 + 149*6/2 + 100*1/2
+  double integral = 20.0 + 1.0 + 2.5 + 447.0 + 50.0;
+  EXPECT_NEAR(d.integral(), integral, 1e-12 * integral);
+  for (double l = 370; l < 710; l += 0.37) EXPECT_NEAR(d.pdf(l), t.eval(l) / integral, 1e-14) << l;
+}
+
+TEST(PiecewiseQuadraticDistribution, ProductPdfIsTheNormalisedProduct) {
+  SpectrumTable a = bumpy();
+  SpectrumTable b({390, 500, 650}, {1, 0.2, 3}, "b");
+  auto d = PiecewiseQuadraticDistribution::fromProduct(a, b);
+  EXPECT_EQ(d.minValue(), 390);
+  EXPECT_EQ(d.maxValue(), 650);
+  for (double l = 391; l < 649; l += 0.29)
+    EXPECT_NEAR(d.pdf(l) * d.integral(), a.eval(l) * b.eval(l), 1e-12) << l;
+}
+
+TEST(PiecewiseQuadraticDistribution, SamplingInvertsTheCdf) {
+  SpectrumTable a = bumpy();
+  SpectrumTable b({390, 500, 650}, {1, 0.2, 3}, "b");
+  auto d = PiecewiseQuadraticDistribution::fromProduct(a, b);
+  test::TestRng rng(7);
+  for (int i = 0; i < 20000; ++i) {
+    double u = rng.uniform();
+    double l = d.sample(u);
+    EXPECT_NEAR(d.cdf(l), u, 1e-12);
+    EXPECT_GT(d.pdf(l), 0.0) << "u = " << u;  // never where the density is zero
+  }
+  EXPECT_EQ(d.sample(0.0), d.sample(0.0));
+  EXPECT_LE(d.sample(1.0), d.maxValue());
+  EXPECT_EQ(d.cdf(300), 0.0);
+  EXPECT_EQ(d.cdf(800), 1.0);
+}
+
+TEST(PiecewiseQuadraticDistribution, SkipsIntervalsWithoutMass) {
+  // Mass only on [450, 451]: every sample lands there, including u = 0 and 1.
+  SpectrumTable t({400, 450, 451, 500}, {0, 0, 1, 0}, "step");
+  SpectrumTable window({449, 452}, {1, 1}, "window");
+  auto d = PiecewiseQuadraticDistribution::fromProduct(t, window);
+  for (double u : {0.0, 1e-12, 0.5, 1.0 - 1e-12, 1.0}) {
+    double l = d.sample(u);
+    EXPECT_GE(l, 450.0);
+    EXPECT_LE(l, 452.0);
+  }
+}
+
+TEST(PiecewiseQuadraticDistribution, RejectsDegenerateInput) {
+  SpectrumTable zero({400, 500}, {0, 0}, "zero");
+  EXPECT_THROW(PiecewiseQuadraticDistribution::fromTable(zero), std::invalid_argument);
+  EXPECT_THROW(PiecewiseQuadraticDistribution({400}, [](double) { return 1.0; }),
+               std::invalid_argument);
+  EXPECT_THROW(PiecewiseQuadraticDistribution({400, 400}, [](double) { return 1.0; }),
+               std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace phosphor
