@@ -19,6 +19,7 @@ struct SensorChannel {
 
 class Sensor {
  public:
+  Sensor() = default;  // empty; only as a placeholder before assignment
   // Throws std::invalid_argument for no channels, duplicate names or a
   // channel with no positive response.
   Sensor(std::string name, std::vector<SensorChannel> channels);

@@ -1,0 +1,58 @@
+#pragma once
+// The contract every material type implements (DESIGN.md §3). Materials are
+// alternatives of one std::variant (material.h), dispatched once per
+// vertex, never per lane. All directions are in the local shading frame
+// (z = shading normal), unit length, pointing away from the surface:
+// wo toward the previous vertex (the camera side), wi toward the next one.
+//
+// Each material type M provides:
+//
+//   LaneSpectrum eval(const ShadingPoint& sp, Vec3 wo, Vec3 wi,
+//                     const WavelengthSample& lambda) const;
+//       f(wo, wi, λ_j) · |cos θ_i| for every lane j; zero for delta lobes.
+//
+//   LaneSpectrum pdf(const ShadingPoint& sp, Vec3 wo, Vec3 wi,
+//                    const WavelengthSample& lambda) const;
+//       For every lane j, the solid-angle density with which sample() would
+//       have produced wi had λ_j been the hero. Zero for delta lobes.
+//
+//   std::optional<BsdfSample> sample(const ShadingPoint& sp, Vec3 wo, Vec2 u,
+//                                    double uLobe,
+//                                    const WavelengthSample& lambda) const;
+//       Samples wi at the hero wavelength lambda.lambda[0] and evaluates
+//       every lane on that same wi. std::nullopt means sampling failed
+//       (the path ends; this is not an error).
+//
+//   bool hasNonDeltaLobe() const;
+//       False for purely specular materials: next-event estimation is
+//       skipped at such vertices.
+
+#include <optional>
+
+#include "core/lane_spectrum.h"
+#include "core/math.h"
+
+namespace phosphor {
+
+// What a material may look at besides directions and wavelengths.
+struct ShadingPoint {
+  Vec2 uv{0.0f};  // surface parameterisation, for textures
+};
+
+struct BsdfSample {
+  Vec3 wi;
+  // f(wo, wi, λ_j) · |cos θ_i| per lane. For a delta lobe, the delta's
+  // coefficient: the value that divided by pdf gives the sample weight.
+  LaneSpectrum f;
+  // Per lane j: the density (non-delta) or discrete lobe probability (delta)
+  // with which sampling at hero λ_j would have produced this wi. A lane
+  // whose delta direction differs from the hero's (dispersion) has pdf 0
+  // and f 0: the hero carries on alone (DESIGN.md §3).
+  LaneSpectrum pdf;
+  bool delta = false;
+  // The hero's direction depends on λ (a dispersive delta): the caller can
+  // terminate the secondary lanes instead of MIS (the mainstream option).
+  bool dispersive = false;
+};
+
+}  // namespace phosphor

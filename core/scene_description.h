@@ -1,0 +1,145 @@
+#pragma once
+// The typed scene description: what the scene parser (scene_parser.h)
+// produces from a JSON scene file and what the renderer's constructors take.
+// Every spectrum is already resolved to a table (built-in, file, inline,
+// blackbody or RGB upsampled); every path is absolute. Nothing here is
+// looked up by string on the hot path.
+
+#include <array>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "core/math.h"
+#include "spectral/sensor.h"
+#include "spectral/spectrum_table.h"
+
+namespace phosphor {
+
+// Where a description came from, for error messages after parsing
+// ("scene.json:42: light has zero area").
+struct SourceLocation {
+  std::string file;
+  int line = 0;
+};
+
+// ---- Index of refraction -------------------------------------------------
+
+// n(λ) = A + B/λ² + C/λ⁴, λ in µm (Cauchy).
+struct CauchyIor { double a = 1.5, b = 0.0, c = 0.0; };
+// n²(λ) = 1 + Σ_i B_i λ² / (λ² − C_i), λ in µm, C_i in µm² (Sellmeier).
+struct SellmeierIor { std::array<double, 3> b{}, c{}; };
+// Constant, Cauchy, Sellmeier, or a measured table n(λ) (nm).
+using IorDesc = std::variant<double, CauchyIor, SellmeierIor, SpectrumTable>;
+
+// ---- Materials -----------------------------------------------------------
+
+struct DiffuseDesc {
+  SpectrumTable reflectance;                  // values in [0, 1]
+  std::optional<std::filesystem::path> texture;  // RGB image (OIIO); overrides reflectance
+};
+struct ConductorDesc {
+  SpectrumTable eta, k;  // complex IOR n = η + i k of the metal
+  float roughness = 0.0f;  // GGX α; 0 = smooth (delta)
+};
+struct DielectricDesc {
+  IorDesc ior = 1.5;       // inside relative to outside
+  float roughness = 0.0f;  // GGX α; 0 = smooth (delta)
+};
+
+struct MaterialDesc {
+  std::string name;
+  SourceLocation where;
+  std::variant<DiffuseDesc, ConductorDesc, DielectricDesc> model;
+  bool twoSided = false;  // diffuse and conductor: the back side mirrors the front
+};
+
+// ---- Emission and lights -------------------------------------------------
+
+// How the user gave a light's strength; the renderer scales the SPD so that
+// the photometric quantity is met (K_m = 683.002 lm/W against V(λ)).
+enum class EmissionUnit {
+  kRadiometric,      // the table is radiance (area) or intensity (point/spot), W·sr⁻¹·(m⁻²)·nm⁻¹, times `amount`
+  kLuminousFlux,     // lm, the total flux the light emits
+  kLuminance,        // cd/m², area lights only
+  kLuminousIntensity // cd, point and spot lights (on the axis for spots)
+};
+
+struct EmissionDesc {
+  SpectrumTable spectrum;  // the SPD's shape
+  EmissionUnit unit = EmissionUnit::kRadiometric;
+  double amount = 1.0;     // the scale (radiometric) or the photometric value
+  bool twoSided = false;   // area lights: emit from both faces
+};
+
+struct PointLightDesc {
+  SourceLocation where;
+  Vec3 position{0.0f};
+  EmissionDesc emission;
+};
+
+struct SpotLightDesc {
+  SourceLocation where;
+  Vec3 position{0.0f};
+  Vec3 direction{0.0f, 0.0f, -1.0f};  // unit
+  float coneAngleDeg = 30.0f;     // half-angle where the intensity reaches 0
+  float falloffStartDeg = 25.0f;  // half-angle where the smooth falloff begins
+  EmissionDesc emission;
+};
+
+// ---- Geometry ------------------------------------------------------------
+
+struct MeshFileShape { std::filesystem::path file; };          // OBJ (tinyobjloader)
+struct RectangleShape { float width = 1.0f, height = 1.0f; };  // in the xy plane, centred, normal +z
+struct BoxShape { Vec3 size{1.0f}; };                          // centred at the origin
+struct DiskShape { float radius = 1.0f; };                     // xy plane, normal +z
+struct SphereShape { float radius = 1.0f; };                   // centred at the origin
+
+struct ShapeDesc {
+  SourceLocation where;
+  std::variant<MeshFileShape, RectangleShape, BoxShape, DiskShape, SphereShape> geometry;
+  Mat4 toWorld{1.0f};  // object to world
+  int material = -1;   // index into SceneDescription::materials
+  std::optional<EmissionDesc> emission;  // an area light on this shape
+  bool flipNormals = false;
+};
+
+// ---- Camera and settings -------------------------------------------------
+
+struct CameraDesc {
+  SourceLocation where;
+  enum class Type { kPinhole, kThinLens } type = Type::kPinhole;
+  Vec3 position{0.0f, 0.0f, 0.0f};
+  Vec3 lookAt{0.0f, 0.0f, -1.0f};
+  Vec3 up{0.0f, 1.0f, 0.0f};
+  float fovDeg = 40.0f;  // vertical field of view
+  int width = 512, height = 512;
+  std::array<int, 4> crop{0, 0, 0, 0};  // x0, y0, x1, y1 in pixels; x1 == 0 means the full image
+  float apertureRadius = 0.0f;  // thin lens, scene units
+  float focusDistance = 1.0f;   // thin lens, scene units
+  double exposure = 1.0;        // multiplies every channel
+};
+
+struct RenderSettingsDesc {
+  int spp = 64;
+  int maxDepth = 16;
+  unsigned seed = 0;
+  std::string integrator = "path";
+  std::string wavelengths = "hero";
+  std::string dispersion = "mis";  // or "terminate"
+};
+
+struct SceneDescription {
+  std::filesystem::path file;
+  CameraDesc camera;
+  Sensor sensor;  // default CIE 1931 2°, channels X, Y, Z
+  RenderSettingsDesc render;
+  std::vector<MaterialDesc> materials;
+  std::vector<ShapeDesc> shapes;
+  std::vector<PointLightDesc> pointLights;
+  std::vector<SpotLightDesc> spotLights;
+};
+
+}  // namespace phosphor
