@@ -4,11 +4,19 @@
 configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/core/phosphor_version.h @ONLY)
 
 add_library(phosphor_core STATIC
-  embree_device.cpp
+  camera.cpp
+  embree_scene.cpp
+  exr_output.cpp
+  film.cpp
+  lights.cpp
+  render_progress.cpp
+  sampler.cpp
+  scene.cpp
+  shape_builder.cpp
   version.cpp
 )
 target_include_directories(phosphor_core PUBLIC
   ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(phosphor_core
   PUBLIC phosphor_spectral phosphor_warnings glm::glm TBB::tbb
-  PRIVATE embree PkgConfig::OIIO PkgConfig::OCIO OpenEXR::OpenEXR Imath::Imath)
+  PRIVATE embree tinyobjloader::tinyobjloader PkgConfig::OIIO PkgConfig::OCIO OpenEXR::OpenEXR Imath::Imath)

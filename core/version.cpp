@@ -5,7 +5,7 @@
 #include <OpenImageIO/imageio.h>
 #include <oneapi/tbb/version.h>
 
-#include "core/embree_device.h"
+#include "core/embree_scene.h"
 #include "core/phosphor_version.h"
 
 namespace phosphor {

@@ -1,6 +1,9 @@
-# phosphor_integrators: the spectral path tracer and the path-reuse integrator
-# (DESIGN.md §§3-4), one folder each under integrators/<name>/. They arrive
-# with the renderer core; until then this target only carries the dependency
-# on phosphor_core so that tools/ links the final layering already.
-add_library(phosphor_integrators INTERFACE)
-target_link_libraries(phosphor_integrators INTERFACE phosphor_core)
+# phosphor_integrators: the spectral path tracer (integrators/path/) and,
+# later, the path-reuse integrator (DESIGN.md §§3-4). The wavelength sampler
+# is a parameter of the tracer, so hero and continuous MIS share one path.
+add_library(phosphor_integrators STATIC
+  path/path_integrator.cpp
+  path/path_tracer.cpp
+)
+target_include_directories(phosphor_integrators PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(phosphor_integrators PUBLIC phosphor_core TBB::tbb)

@@ -38,9 +38,22 @@ class Sensor {
   double minLambda() const;
   double maxLambda() const;
 
+  // What a channel value means: output = scale() · ∫ s_c(λ) L(λ) dλ. The
+  // photometric observers carry K_m (683.002 lm/W; 1700.06 lm/W for the
+  // scotopic V′) so that Y is luminance in cd/m²; other sensors carry 1 and
+  // give response-weighted radiance in W·m⁻²·sr⁻¹.
+  double scale() const { return scale_; }
+  const std::string& units() const { return units_; }
+  void setUnits(double scale, std::string units) {
+    scale_ = scale;
+    units_ = std::move(units);
+  }
+
  private:
   std::string name_;
   std::vector<SensorChannel> channels_;
+  double scale_ = 1.0;
+  std::string units_ = "W.m^-2.sr^-1 (response-weighted radiance)";
 };
 
 // Builds channels from tables, computing each integral; channel names are

@@ -109,7 +109,13 @@ Sensor SpectrumCatalog::loadSensor(std::string_view name) const {
   SpectrumFile file = loadFile(e);
   std::vector<std::string> names = file.columns;
   if (names == std::vector<std::string>{"x_bar", "y_bar", "z_bar"}) names = {"X", "Y", "Z"};
-  return makeSensor(e.name, names, std::move(file.tables));
+  Sensor sensor = makeSensor(e.name, names, std::move(file.tables));
+  // Photometric scaling (CIE 015:2018 §6): K_m for the photopic observers,
+  // K'_m for the scotopic V'. Other sensors stay radiometric.
+  if (e.name == "V'") sensor.setUnits(1700.06, "cd/m^2 (scotopic luminance, K'm = 1700.06 lm/W)");
+  else if (e.kind == "observer")
+    sensor.setUnits(683.002, "cd/m^2 (Y is luminance; X, Z on the same scale; Km = 683.002 lm/W)");
+  return sensor;
 }
 
 }  // namespace phosphor

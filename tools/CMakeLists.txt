@@ -1,6 +1,7 @@
 # The command-line program.
 add_executable(phosphor
   phosphor_main.cpp
+  render_command.cpp
   spectrum_commands.cpp
 )
 target_link_libraries(phosphor PRIVATE phosphor_integrators phosphor_core CLI11::CLI11 fmt::fmt)

@@ -7,6 +7,7 @@
 #include <exception>
 
 #include "core/version.h"
+#include "render_command.h"
 #include "spectrum_commands.h"
 
 int main(int argc, char** argv) {
@@ -25,8 +26,23 @@ int main(int argc, char** argv) {
   info->add_option("spectrum", spectrum, "A built-in name (see 'spectra') or a CSV file")->required();
   info->add_option("--observer", observer, "Observer for the colorimetry")->capture_default_str();
 
+  phosphor::RenderCommandOptions render;
+  CLI::App* renderCmd = app.add_subcommand("render", "Render a scene file to an EXR");
+  renderCmd->add_option("scene", render.scene, "Scene file (JSON, see docs/scene-format.md)")->required();
+  renderCmd->add_option("-o,--output", render.output, "Output EXR")->required();
+  renderCmd->add_option("--spp", render.spp, "Samples per pixel (default: the scene's)");
+  renderCmd->add_option("--time", render.seconds, "Time budget in seconds (with --spp: whichever ends first)");
+  renderCmd->add_option("--threads", render.threads, "Worker threads (default: all cores)");
+  renderCmd->add_option("--seed", render.seed, "Seed of the sampler");
+  renderCmd->add_option("--integrator", render.integrator, "Integrator: path");
+  renderCmd->add_option("--wavelengths", render.wavelengths, "Wavelength sampler: hero");
+  renderCmd->add_option("--max-depth", render.maxDepth, "Maximum number of bounces");
+  renderCmd->add_option("--dispersion", render.dispersion, "mis (default) or terminate");
+  renderCmd->add_flag("-q,--quiet", render.quiet, "No progress line");
+
   try {
     app.parse(argc, argv);
+    if (*renderCmd) return phosphor::runRender(render);
     if (*spectra) return phosphor::listSpectra(kind);
     if (*info) return phosphor::describeSpectrum(spectrum, observer);
     fmt::print("{}", app.help());

@@ -12,7 +12,7 @@
 #include <limits>
 #include <vector>
 
-#include "core/embree_device.h"
+#include "core/embree_scene.h"
 #include "core/version.h"
 
 namespace OCIO = OCIO_NAMESPACE;

@@ -1,0 +1,74 @@
+#pragma once
+// Ray queries through Embree 3. embree_scene.cpp is the only translation
+// unit that includes <embree3/rtcore.h>: the device, the scene (one triangle
+// geometry per mesh, geometry ID = mesh index, RTC_SCENE_FLAG_ROBUST), and
+// per-thread rtcIntersect1 / rtcOccluded1.
+//
+// Self-intersection: callers offset ray origins along the geometric normal
+// (spawnOffset below); tnear stays 0.
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/math.h"
+#include "core/triangle_mesh.h"
+
+namespace phosphor {
+
+class EmbreeDevice {
+ public:
+  // Throws std::runtime_error with Embree's message if the device fails.
+  EmbreeDevice();
+  ~EmbreeDevice();
+  EmbreeDevice(const EmbreeDevice&) = delete;
+  EmbreeDevice& operator=(const EmbreeDevice&) = delete;
+
+  void* handle() const { return device_; }  // an RTCDevice
+
+ private:
+  void* device_ = nullptr;
+};
+
+struct RayHit {
+  float t = 0.0f;
+  std::uint32_t mesh = 0, triangle = 0;
+  float u = 0.0f, v = 0.0f;  // barycentrics of vertices 1 and 2
+};
+
+class EmbreeScene {
+ public:
+  // Copies the geometry into Embree-owned buffers and commits the scene.
+  explicit EmbreeScene(const std::vector<TriangleMesh>& meshes);
+  ~EmbreeScene();
+  EmbreeScene(const EmbreeScene&) = delete;
+  EmbreeScene& operator=(const EmbreeScene&) = delete;
+
+  // Closest hit with t in (0, tMax).
+  std::optional<RayHit> intersect(const Vec3& origin, const Vec3& direction, float tMax) const;
+  // Any hit with t in (0, tMax).
+  bool occluded(const Vec3& origin, const Vec3& direction, float tMax) const;
+
+ private:
+  EmbreeDevice device_;
+  void* scene_ = nullptr;  // an RTCScene
+};
+
+// How far to push a ray origin off a surface at p: a few float ulps of the
+// coordinates' magnitude, so that the next ray does not hit the surface it
+// leaves (PITFALLS.md).
+inline float spawnOffset(const Vec3& p) {
+  float m = std::max(std::max(std::abs(p.x), std::abs(p.y)), std::abs(p.z));
+  return 5e-6f * std::max(1.0f, m);
+}
+
+// Embree's version, queried from the library at run time.
+std::string embreeVersion();
+
+// Embree wants flush-to-zero and denormals-are-zero in every thread that
+// traces rays; call once per worker thread.
+void enableFlushToZero();
+
+}  // namespace phosphor

@@ -1,0 +1,168 @@
+#include "lights.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace phosphor {
+
+float SpotLight::falloff(float cosTheta) const {
+  if (cosTheta >= cosFalloffStart) return 1.0f;
+  if (cosTheta <= cosCone) return 0.0f;
+  float t = (cosTheta - cosCone) / (cosFalloffStart - cosCone);
+  return t * t * (3.0f - 2.0f * t);
+}
+
+double powerFactor(const Light& light) {
+  constexpr double pi = 3.14159265358979323846;
+  return std::visit(
+      [&](const auto& l) -> double {
+        using L = std::decay_t<decltype(l)>;
+        if constexpr (std::is_same_v<L, AreaLight>) {
+          // A Lambertian emitter of radiance L over area A emits π A L per face.
+          return (l.twoSided ? 2.0 : 1.0) * pi * l.area;
+        } else if constexpr (std::is_same_v<L, PointLight>) {
+          return 4.0 * pi;
+        } else {
+          // ∫ falloff dω = 2π ∫ f(cos θ) d cos θ; the smoothstep over
+          // [cosCone, cosStart] integrates to half that interval.
+          double inner = 1.0 - l.cosFalloffStart, ramp = l.cosFalloffStart - l.cosCone;
+          return 2.0 * pi * (inner + 0.5 * ramp);
+        }
+      },
+      light);
+}
+
+LightSet::LightSet(std::vector<Light> lights, const std::vector<TriangleMesh>& meshes)
+    : lights_(std::move(lights)), meshLight_(meshes.size(), -1), meshes_(&meshes) {
+  for (std::size_t i = 0; i < lights_.size(); ++i) {
+    if (auto* a = std::get_if<AreaLight>(&lights_[i])) {
+      const TriangleMesh& m = meshes[a->mesh];
+      a->triangleCdf.resize(m.triangleCount());
+      double sum = 0.0;
+      for (std::size_t t = 0; t < m.triangleCount(); ++t) {
+        sum += m.triangleArea(t);
+        a->triangleCdf[t] = static_cast<float>(sum);
+      }
+      for (float& c : a->triangleCdf) c = static_cast<float>(c / sum);
+      a->triangleCdf.back() = 1.0f;
+      a->area = static_cast<float>(sum);
+      meshLight_[a->mesh] = static_cast<int>(i);
+    }
+    factor_.push_back(powerFactor(lights_[i]));
+  }
+}
+
+namespace {
+const SpectrumTable& tableOf(const Light& light) {
+  return std::visit(
+      [](const auto& l) -> const SpectrumTable& {
+        using L = std::decay_t<decltype(l)>;
+        if constexpr (std::is_same_v<L, AreaLight>) return l.radiance;
+        else return l.intensity;
+      },
+      light);
+}
+}  // namespace
+
+double LightSet::power(std::size_t l, double lambda) const {
+  return factor_[l] * tableOf(lights_[l]).eval(lambda);
+}
+
+LanePowers LightSet::makeScratch() const {
+  LanePowers p;
+  p.perLight.resize(lights_.size());
+  p.heroCdf.resize(lights_.size());
+  return p;
+}
+
+void LightSet::evaluate(const WavelengthSample& lambda, LanePowers& out) const {
+  out.total = LaneSpectrum(0.0);
+  double cdf = 0.0;
+  for (std::size_t l = 0; l < lights_.size(); ++l) {
+    const SpectrumTable& t = tableOf(lights_[l]);
+    for (int k = 0; k < kLanes; ++k) out.perLight[l][k] = factor_[l] * t.eval(lambda.lambda[k]);
+    out.total += out.perLight[l];
+    cdf += out.perLight[l][0];
+    out.heroCdf[l] = cdf;
+  }
+}
+
+std::optional<LightSample> LightSet::sample(const Vec3& p, double uLight, const Vec2& uPoint,
+                                            const WavelengthSample& lambda,
+                                            const LanePowers& powers) const {
+  if (lights_.empty() || !(powers.total[0] > 0.0)) return std::nullopt;
+  double target = uLight * powers.heroCdf.back();
+  auto it = std::upper_bound(powers.heroCdf.begin(), powers.heroCdf.end(), target);
+  std::size_t l = std::min<std::size_t>(it - powers.heroCdf.begin(), lights_.size() - 1);
+  while (l > 0 && powers.perLight[l][0] <= 0.0) --l;  // u at the very top
+
+  LightSample s;
+  s.selection = safeDivide(powers.perLight[l], powers.total);
+  const Light& light = lights_[l];
+  if (const auto* a = std::get_if<AreaLight>(&light)) {
+    const TriangleMesh& m = (*meshes_)[a->mesh];
+    // Triangle by area, then a uniform point on it; the area pdf is 1/A.
+    float u0 = uPoint.x;
+    auto t = static_cast<std::size_t>(
+        std::lower_bound(a->triangleCdf.begin(), a->triangleCdf.end(), u0) - a->triangleCdf.begin());
+    t = std::min(t, a->triangleCdf.size() - 1);
+    float lo = t == 0 ? 0.0f : a->triangleCdf[t - 1];
+    float remapped = std::clamp((u0 - lo) / std::max(a->triangleCdf[t] - lo, 1e-30f), 0.0f, 0.99999994f);
+    float su = std::sqrt(remapped), b1 = 1.0f - su, b2 = uPoint.y * su;
+    const Vec3 &v0 = m.positions[m.indices[3 * t]], &v1 = m.positions[m.indices[3 * t + 1]],
+               &v2 = m.positions[m.indices[3 * t + 2]];
+    Vec3 q = b1 * v0 + b2 * v1 + (1.0f - b1 - b2) * v2;
+    Vec3 n = glm::normalize(glm::cross(v1 - v0, v2 - v0));
+    Vec3 d = q - p;
+    float dist2 = glm::dot(d, d);
+    if (!(dist2 > 0.0f)) return std::nullopt;
+    s.distance = std::sqrt(dist2);
+    s.wi = d / s.distance;
+    float cosLight = -glm::dot(n, s.wi);
+    if (cosLight <= 0.0f && !a->twoSided) return std::nullopt;
+    float c = std::abs(cosLight);
+    if (c < 1e-7f) return std::nullopt;
+    s.pdfSolidAngle = dist2 / (a->area * c);
+    for (int k = 0; k < kLanes; ++k) s.emitted[k] = a->radiance.eval(lambda.lambda[k]);
+    return s;
+  }
+  // Point and spot lights: a delta in position.
+  const auto* spot = std::get_if<SpotLight>(&light);
+  const Vec3 position = spot ? spot->position : std::get<PointLight>(light).position;
+  Vec3 d = position - p;
+  float dist2 = glm::dot(d, d);
+  if (!(dist2 > 0.0f)) return std::nullopt;
+  s.distance = std::sqrt(dist2);
+  s.wi = d / s.distance;
+  s.delta = true;
+  s.pdfSolidAngle = 1.0f;
+  float scale = 1.0f / dist2;
+  const SpectrumTable* intensity = nullptr;
+  if (spot) {
+    scale *= spot->falloff(-glm::dot(spot->frame.n, s.wi));
+    intensity = &spot->intensity;
+  } else {
+    intensity = &std::get<PointLight>(light).intensity;
+  }
+  if (!(scale > 0.0f)) return std::nullopt;
+  for (int k = 0; k < kLanes; ++k) s.emitted[k] = scale * intensity->eval(lambda.lambda[k]);
+  return s;
+}
+
+LaneSpectrum LightSet::pdfOfHit(int l, float distance, float cosAtLight, const LanePowers& powers) const {
+  const auto& a = std::get<AreaLight>(lights_[l]);
+  float c = std::abs(cosAtLight);
+  if (c < 1e-7f || (cosAtLight <= 0.0f && !a.twoSided)) return LaneSpectrum(0.0);
+  double pdf = double(distance) * distance / (double(a.area) * c);
+  return safeDivide(powers.perLight[l], powers.total) * pdf;
+}
+
+LaneSpectrum LightSet::emittedRadiance(int l, float cosAtLight, const WavelengthSample& lambda) const {
+  const auto& a = std::get<AreaLight>(lights_[l]);
+  LaneSpectrum le(0.0);
+  if (cosAtLight <= 0.0f && !a.twoSided) return le;
+  for (int k = 0; k < kLanes; ++k) le[k] = a.radiance.eval(lambda.lambda[k]);
+  return le;
+}
+
+}  // namespace phosphor

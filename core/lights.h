@@ -1,0 +1,102 @@
+#pragma once
+// The scene's emitters: area lights (an emitting mesh), point lights and
+// spot lights, each with its exact spectral power Φ_l(λ) in W/nm.
+//
+// Light selection follows DESIGN.md §3: a light is chosen with probability
+// Φ_l(λ_0) / Σ_m Φ_m(λ_0) at the hero wavelength, and the selection
+// probability of the same light at every other lane enters the MIS
+// denominator. Powers at the lane wavelengths are evaluated once per camera
+// path (LanePowers), not per vertex.
+
+#include <cstdint>
+#include <optional>
+#include <variant>
+#include <vector>
+
+#include "core/frame.h"
+#include "core/lane_spectrum.h"
+#include "core/triangle_mesh.h"
+#include "spectral/spectrum_table.h"
+
+namespace phosphor {
+
+struct AreaLight {
+  std::uint32_t mesh = 0;
+  SpectrumTable radiance;  // W·m⁻²·sr⁻¹·nm⁻¹, already scaled
+  bool twoSided = false;
+  float area = 0.0f;
+  std::vector<float> triangleCdf;  // cumulative area fraction per triangle, last = 1
+};
+
+struct PointLight {
+  Vec3 position{0.0f};
+  SpectrumTable intensity;  // W·sr⁻¹·nm⁻¹
+};
+
+struct SpotLight {
+  Vec3 position{0.0f};
+  Frame frame;  // n = beam axis
+  float cosCone = 0.0f, cosFalloffStart = 0.0f;
+  SpectrumTable intensity;  // on the axis, W·sr⁻¹·nm⁻¹
+  // I(θ)/I(0): 1 inside the falloff start, smoothstep in cos θ to 0 at the cone.
+  float falloff(float cosTheta) const;
+};
+
+using Light = std::variant<AreaLight, PointLight, SpotLight>;
+
+// Φ_l(λ) / table(λ): the constant that turns a light's table into its power.
+double powerFactor(const Light& light);
+
+// Per-path scratch, sized once per thread: Φ_l at the lane wavelengths.
+struct LanePowers {
+  std::vector<LaneSpectrum> perLight;
+  LaneSpectrum total;
+  std::vector<double> heroCdf;  // cumulative Φ_l(λ_0), unnormalised
+};
+
+struct LightSample {
+  Vec3 wi{0.0f};          // unit, from the shading point toward the light
+  float distance = 0.0f;  // to the sampled point
+  LaneSpectrum emitted;   // radiance (area) or intensity / d² (point, spot) per lane
+  float pdfSolidAngle = 0.0f;  // of the position sample given the light; 1 for delta lights
+  bool delta = false;          // point and spot lights: not reachable by BSDF sampling
+  LaneSpectrum selection;      // P(light | λ_k) for every lane k
+};
+
+class LightSet {
+ public:
+  LightSet() = default;
+  LightSet(std::vector<Light> lights, const std::vector<TriangleMesh>& meshes);
+
+  std::size_t size() const { return lights_.size(); }
+  const Light& light(std::size_t i) const { return lights_[i]; }
+  // The area light on a mesh, or -1.
+  int lightOfMesh(std::uint32_t mesh) const {
+    return mesh < meshLight_.size() ? meshLight_[mesh] : -1;
+  }
+  // Φ_l(λ), W/nm.
+  double power(std::size_t l, double lambda) const;
+
+  LanePowers makeScratch() const;
+  void evaluate(const WavelengthSample& lambda, LanePowers& out) const;
+
+  // Chooses a light at the hero and samples a point on it as seen from p.
+  // std::nullopt when the scene has no light with power at λ_0.
+  std::optional<LightSample> sample(const Vec3& p, double uLight, const Vec2& uPoint,
+                                    const WavelengthSample& lambda, const LanePowers& powers) const;
+
+  // For a BSDF-sampled ray that hit area light `l` at distance d with
+  // cos θ_l at the light: P(l | λ_k) · pdf_solid_angle, per lane.
+  LaneSpectrum pdfOfHit(int l, float distance, float cosAtLight, const LanePowers& powers) const;
+  // Emitted radiance of area light l toward a ray arriving with cos θ_l
+  // (positive on the front face).
+  LaneSpectrum emittedRadiance(int l, float cosAtLight, const WavelengthSample& lambda) const;
+
+ private:
+  std::vector<Light> lights_;
+  std::vector<double> factor_;  // powerFactor per light
+  std::vector<int> meshLight_;
+  const std::vector<TriangleMesh>* meshes_ = nullptr;
+};
+
+}  // namespace phosphor

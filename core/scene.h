@@ -1,0 +1,73 @@
+#pragma once
+// The traceable scene, built once from a SceneDescription: world-space
+// meshes in Embree, materials, lights with their exact power spectra and
+// photometric scaling, the camera and the sensor. Separate from the editable
+// description, as in Tungsten: nothing here is looked up by name.
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/camera.h"
+#include "core/embree_scene.h"
+#include "core/lights.h"
+#include "core/materials/material.h"
+#include "core/scene_description.h"
+#include "core/triangle_mesh.h"
+
+namespace phosphor {
+
+// Everything the integrator needs at a ray hit.
+struct SurfaceHit {
+  Vec3 position{0.0f};
+  Vec3 geometricNormal{0.0f};  // unit, front side as wound
+  Vec3 shadingNormal{0.0f};    // unit, interpolated where the mesh has normals
+  Vec2 uv{0.0f};
+  float distance = 0.0f;
+  int material = -1;  // index into materials(); -1 absorbs everything
+  int light = -1;     // area light on this mesh, or -1
+};
+
+class Scene {
+ public:
+  // Throws InputError (scene file and line) for anything unusable: an
+  // emitter with no power, photometric units a light cannot have, ...
+  explicit Scene(const SceneDescription& desc);
+
+  std::optional<SurfaceHit> intersect(const Vec3& origin, const Vec3& direction,
+                                      float tMax = 3.0e38f) const;
+  bool occluded(const Vec3& origin, const Vec3& direction, float tMax) const {
+    return embree_->occluded(origin, direction, tMax);
+  }
+
+  const Camera& camera() const { return camera_; }
+  const Sensor& sensor() const { return sensor_; }
+  const LightSet& lights() const { return lights_; }
+  const std::vector<Material>& materials() const { return materials_; }
+  const std::vector<TriangleMesh>& meshes() const { return meshes_; }
+  const CameraDesc& cameraDesc() const { return cameraDesc_; }
+  std::size_t droppedTriangles() const { return droppedTriangles_; }
+  std::size_t triangleCount() const;
+
+ private:
+  std::vector<TriangleMesh> meshes_;
+  std::vector<int> meshMaterial_;
+  std::vector<Material> materials_;
+  LightSet lights_;
+  CameraDesc cameraDesc_;
+  Camera camera_;
+  Sensor sensor_;
+  std::unique_ptr<EmbreeScene> embree_;
+  std::size_t droppedTriangles_ = 0;
+};
+
+// The factor that turns an emission table into radiance (area lights) or
+// intensity (point and spot lights) as the user asked: `amount` itself for
+// radiometric units, or the value that makes the photometric quantity come
+// out (K_m = 683.002 lm/W against V(λ)). `geometry` is the light's
+// powerFactor (π A for a one-sided area, 4π for a point), needed for flux.
+double emissionScale(const EmissionDesc& e, double geometry, const SpectrumTable& photopic,
+                     bool isAreaLight, const SourceLocation& where);
+
+}  // namespace phosphor

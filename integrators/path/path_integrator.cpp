@@ -1,0 +1,87 @@
+#include "path_integrator.h"
+
+#include <oneapi/tbb/blocked_range.h>
+#include <oneapi/tbb/enumerable_thread_specific.h>
+#include <oneapi/tbb/parallel_for.h>
+
+#include <algorithm>
+
+#include "core/embree_scene.h"
+#include "integrators/path/path_tracer.h"
+#include "integrators/spectral_estimate.h"
+
+namespace phosphor {
+namespace {
+
+constexpr int kTileSize = 16;
+
+struct ThreadState {
+  PathScratch scratch;
+  PathStats stats;
+};
+
+}  // namespace
+
+RenderOutcome renderPathTraced(const Scene& scene, const WavelengthDistribution& wavelengths,
+                               const PathRenderOptions& options) {
+  const CameraDesc& cam = scene.cameraDesc();
+  int x0 = 0, y0 = 0, x1 = cam.width, y1 = cam.height;
+  if (cam.crop[2] > 0) x0 = cam.crop[0], y0 = cam.crop[1], x1 = cam.crop[2], y1 = cam.crop[3];
+  std::vector<std::string> channels;
+  for (const SensorChannel& c : scene.sensor().channels()) channels.push_back(c.name);
+  RenderOutcome outcome{Film(cam.width, cam.height, channels)};
+  if (scene.sensor().size() > kMaxSensorChannels)
+    throw std::runtime_error("the sensor has more than " + std::to_string(kMaxSensorChannels) + " channels");
+
+  PathTracer tracer(scene, options.path);
+  tbb::enumerable_thread_specific<ThreadState> threads([&] { return ThreadState{tracer.makeScratch(), {}}; });
+  int tilesX = (x1 - x0 + kTileSize - 1) / kTileSize, tilesY = (y1 - y0 + kTileSize - 1) / kTileSize;
+  int tiles = tilesX * tilesY;
+  RenderProgress progress(options.showProgress);
+  const std::uint64_t pixelsPerPass = std::uint64_t(x1 - x0) * (y1 - y0);
+  std::atomic<bool>& interrupt = interruptRequested();
+  Film& film = outcome.film;
+
+  for (int pass = 0; pass < options.budget.samplesPerPixel; ++pass) {
+    if (interrupt.load()) break;
+    if (options.budget.seconds > 0.0 && pass > 0 && progress.elapsedSeconds() >= options.budget.seconds) break;
+    tbb::parallel_for(tbb::blocked_range<int>(0, tiles, 1), [&](const tbb::blocked_range<int>& range) {
+      enableFlushToZero();
+      ThreadState& ts = threads.local();
+      PixelSampler sampler(options.seed);
+      double values[kMaxSensorChannels];
+      for (int tile = range.begin(); tile != range.end(); ++tile) {
+        if (interrupt.load(std::memory_order_relaxed)) return;
+        int tx = x0 + (tile % tilesX) * kTileSize, ty = y0 + (tile / tilesX) * kTileSize;
+        for (int y = ty; y < std::min(ty + kTileSize, y1); ++y)
+          for (int x = tx; x < std::min(tx + kTileSize, x1); ++x) {
+            sampler.start(x, y, static_cast<std::uint32_t>(pass));
+            Vec2 pixel = sampler.next2D();
+            Vec2 lens = sampler.next2D();
+            WavelengthSample lambda = wavelengths.sampleTuple(sampler.next1D());
+            CameraRay ray = scene.camera().generateRay(x + pixel.x, y + pixel.y, lens);
+            LaneSpectrum r = tracer.trace(ray, lambda, sampler, ts.scratch, ts.stats);
+            SensorLaneWeights(scene.sensor(), lambda, options.exposure).apply(r, values);
+            film.add(x, y, values);
+          }
+      }
+    });
+    if (interrupt.load()) break;  // this pass did not reach every tile
+    outcome.passes = pass + 1;
+    double fraction = double(pass + 1) / options.budget.samplesPerPixel;
+    if (options.budget.seconds > 0.0)
+      fraction = std::max(fraction, std::min(1.0, progress.elapsedSeconds() / options.budget.seconds));
+    progress.update(fraction, (pass + 1) * pixelsPerPass);
+  }
+  progress.finish();
+  for (const ThreadState& ts : threads) {
+    outcome.paths += ts.stats.paths;
+    outcome.rays += ts.stats.rays;
+    outcome.nonFinite += ts.stats.nonFinite;
+  }
+  outcome.seconds = progress.elapsedSeconds();
+  outcome.interrupted = interrupt.load();
+  return outcome;
+}
+
+}  // namespace phosphor

@@ -1,0 +1,48 @@
+#pragma once
+// The spectral path tracing integrator: owns the passes, the tiles, the
+// threads and the film; each camera path is traced by PathTracer.
+//
+// A render is a sequence of passes of one sample per pixel over 16×16
+// tiles (TBB). Sample s of pixel (x, y) draws every random number from
+// PixelSampler(seed) at (x, y, s), and a tile's pixels are written by one
+// thread at a time in sample order, so the film is bit-identical for any
+// thread count. The budget is a sample count, a time, or both (whichever
+// ends first); an interrupt stops between tiles, leaving every pixel with
+// either n or n + 1 finished samples (Film keeps per-pixel counts).
+
+#include <cstdint>
+#include <string>
+
+#include "core/film.h"
+#include "core/render_progress.h"
+#include "core/scene.h"
+#include "integrators/path/path_settings.h"
+#include "spectral/wavelength_distribution.h"
+
+namespace phosphor {
+
+struct RenderBudget {
+  int samplesPerPixel = 64;
+  double seconds = 0.0;  // 0: no time limit
+};
+
+struct RenderOutcome {
+  Film film;
+  std::uint64_t paths = 0, rays = 0, nonFinite = 0;
+  int passes = 0;  // passes finished over every pixel
+  double seconds = 0.0;
+  bool interrupted = false;
+};
+
+struct PathRenderOptions {
+  PathSettings path;
+  RenderBudget budget;
+  std::uint32_t seed = 0;
+  double exposure = 1.0;
+  bool showProgress = false;
+};
+
+RenderOutcome renderPathTraced(const Scene& scene, const WavelengthDistribution& wavelengths,
+                               const PathRenderOptions& options);
+
+}  // namespace phosphor

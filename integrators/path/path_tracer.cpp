@@ -1,0 +1,149 @@
+#include "path_tracer.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/frame.h"
+
+namespace phosphor {
+
+// The MIS bookkeeping (DESIGN.md §3, "Practicalities").
+//
+// Along the path we carry, per lane, two running products with a common
+// scale M:
+//
+//   beta[j] = F_j / M     F_j = f(x̄_prefix, λ_j): BSDF values and cosines so far
+//   pi[k]   = P_k / M     P_k = p(x̄_prefix | λ_k): the pdf with which hero λ_k
+//                          would have sampled the same prefix
+//
+// Equation (3.1) only ever needs F_j / Σ P_k, in which M cancels, so after
+// every bounce we rescale by M = max_k P_k: pi stays in [0, 1] and cannot
+// overflow however long the path, and a lane whose pdf underflows to zero
+// simply drops out of the denominator. The hero's own pi[0] is positive
+// because the hero sampled the path.
+//
+// At a vertex, a contribution closes the path with technique t ∈ {light
+// sample, BSDF sample}; its denominator is Σ_k pi[k] · (p_L(λ_k) + p_B(λ_k)),
+// with p_L the light selection probability at λ_k times the solid-angle pdf
+// of the point, and p_B the BSDF's pdf at λ_k. When a BSDF-sampled ray hits
+// an emitter, pi already contains p_B; the light-sampling term uses the pi
+// from before that bounce (piBefore, kept in the same scale). Delta events
+// (specular bounces, point lights) have no competing technique.
+//
+// Dispersion through a smooth dielectric gives p_B(λ_k) = 0 for k ≠ 0, and
+// the formula then weights the hero alone, as it should. DispersionMode::
+// kTerminateSecondary additionally kills the secondary lanes at any
+// dispersive event, the mainstream alternative, so the two can be compared.
+
+LaneSpectrum PathTracer::trace(const CameraRay& cameraRay, const WavelengthSample& lambda,
+                               PixelSampler& sampler, PathScratch& scratch, PathStats& stats) const {
+  const LightSet& lights = scene_.lights();
+  lights.evaluate(lambda, scratch.powers);
+  const LanePowers& powers = scratch.powers;
+
+  LaneSpectrum beta(1.0), pi(1.0), piBefore(0.0), radiance(0.0);
+  bool lastDelta = true;  // the camera vertex: no light-sampling technique competes
+  Vec3 origin = cameraRay.origin, direction = cameraRay.direction;
+  ++stats.paths;
+
+  for (int depth = 0;; ++depth) {
+    // Draw this bounce's random numbers up front, so that every path uses
+    // the same dimensions for the same purpose (stratification).
+    double uLight = sampler.next1D();
+    Vec2 uLightPoint = sampler.next2D();
+    Vec2 uBsdf = sampler.next2D();
+    double uLobe = sampler.next1D();
+    double uRoulette = sampler.next1D();
+
+    ++stats.rays;
+    std::optional<SurfaceHit> hit = scene_.intersect(origin, direction);
+    if (!hit) break;
+
+    // Emission reached by the camera ray or a BSDF sample.
+    if (hit->light >= 0) {
+      float cosLight = -glm::dot(hit->geometricNormal, direction);
+      LaneSpectrum le = lights.emittedRadiance(hit->light, cosLight, lambda);
+      if (!le.isZero()) {
+        LaneSpectrum denominator = pi;
+        if (!lastDelta) denominator += piBefore * lights.pdfOfHit(hit->light, hit->distance, cosLight, powers);
+        double sum = denominator.sum();
+        if (sum > 0.0) radiance += beta * le * (1.0 / sum);
+      }
+    }
+    if (depth >= settings_.maxDepth || hit->material < 0) break;
+
+    const Material& material = scene_.materials()[hit->material];
+    Frame frame = Frame::fromNormal(hit->shadingNormal);
+    Vec3 wo = frame.toLocal(-direction);
+    ShadingPoint sp{hit->uv};
+    const Vec3& ng = hit->geometricNormal;
+    float offset = spawnOffset(hit->position);
+    // A direction is usable only where the geometric and shading normals
+    // agree on the side; otherwise light would leak through the surface.
+    auto sameSide = [&](const Vec3& wiWorld, float wiLocalZ) {
+      return (glm::dot(wiWorld, ng) > 0.0f) == (wiLocalZ > 0.0f);
+    };
+    auto spawnOrigin = [&](const Vec3& wiWorld) {
+      return hit->position + (glm::dot(wiWorld, ng) > 0.0f ? offset : -offset) * ng;
+    };
+
+    // Next-event estimation.
+    if (material.hasNonDeltaLobe()) {
+      std::optional<LightSample> ls = lights.sample(hit->position, uLight, uLightPoint, lambda, powers);
+      if (ls) {
+        Vec3 wi = frame.toLocal(ls->wi);
+        if (sameSide(ls->wi, wi.z)) {
+          LaneSpectrum f = material.eval(sp, wo, wi, lambda);
+          if (!f.isZero()) {
+            ++stats.rays;
+            Vec3 o = spawnOrigin(ls->wi);
+            float tMax = ls->distance * (1.0f - 1e-4f) - offset;
+            if (tMax > 0.0f && !scene_.occluded(o, ls->wi, tMax)) {
+              LaneSpectrum pTechniques = ls->selection * double(ls->pdfSolidAngle);
+              if (!ls->delta) pTechniques += material.pdf(sp, wo, wi, lambda);
+              double sum = (pi * pTechniques).sum();
+              if (sum > 0.0) radiance += beta * f * ls->emitted * (1.0 / sum);
+            }
+          }
+        }
+      }
+    }
+
+    // Continue by BSDF sampling at the hero.
+    std::optional<BsdfSample> bs = material.sample(sp, wo, uBsdf, uLobe, lambda);
+    if (!bs) break;
+    Vec3 wiWorld = frame.toWorld(bs->wi);
+    if (!sameSide(wiWorld, bs->wi.z)) break;
+    piBefore = pi;
+    beta *= bs->f;
+    pi *= bs->pdf;
+    if (bs->dispersive && settings_.dispersion == DispersionMode::kTerminateSecondary) {
+      for (int k = 1; k < kLanes; ++k) beta[k] = pi[k] = piBefore[k] = 0.0;
+    }
+    double scale = pi.max();
+    if (!(scale > 0.0) || !std::isfinite(scale)) break;
+    beta *= 1.0 / scale;
+    pi *= 1.0 / scale;
+    piBefore *= 1.0 / scale;
+    lastDelta = bs->delta;
+
+    // Russian roulette on the largest per-lane estimator weight,
+    // n·beta_j / Σ pi: the throughput a single-wavelength tracer would carry.
+    if (depth + 1 >= settings_.russianRouletteDepth) {
+      double weight = kLanes * beta.max() / pi.sum();
+      double survive = std::min(0.95, weight);
+      if (!(uRoulette < survive)) break;
+      beta *= 1.0 / survive;
+    }
+    origin = spawnOrigin(wiWorld);
+    direction = glm::normalize(wiWorld);
+  }
+
+  if (!radiance.isFinite()) {
+    ++stats.nonFinite;
+    return LaneSpectrum(0.0);
+  }
+  return radiance;
+}
+
+}  // namespace phosphor

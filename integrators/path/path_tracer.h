@@ -1,0 +1,57 @@
+#pragma once
+// The spectral path tracer: one camera path, n = kLanes wavelengths, next-
+// event estimation and BSDF sampling combined by the stochastic balance
+// heuristic over every (technique, lane) pair.
+//
+//   West, Georgiev, Gruson, Hachisuka. Continuous Multiple Importance
+//   Sampling. ACM TOG 39(4), 2020 (the SMIS estimator across wavelengths).
+//   Wilkie, Nawaz, Droske, Weidlich, Hanika. Hero Wavelength Spectral
+//   Sampling. EGSR 2014 (uniform wavelength pdf: the baseline).
+//
+// It implements DESIGN.md §3:
+//
+//   ⟨I_c⟩ = Σ_j s_c(λ_j) f(x̄, λ_j) / ( p(λ_j) · Σ_t Σ_k p_t(x̄ | λ_k) )      (3.1)
+//
+// The wavelength pdf and the sensor enter only through SensorLaneWeights
+// (integrators/spectral_estimate.h); trace() returns the per-lane factor
+// f(x̄, λ_j) / Σ_{t,k} p_t(x̄ | λ_k) summed over the path's vertices.
+// The wavelength sampler is a parameter of the caller, not of this code, so
+// hero and continuous MIS run the same tracer.
+
+#include <cstdint>
+
+#include "core/camera.h"
+#include "core/lane_spectrum.h"
+#include "core/lights.h"
+#include "core/sampler.h"
+#include "core/scene.h"
+#include "integrators/path/path_settings.h"
+
+namespace phosphor {
+
+// Per-thread scratch, allocated once.
+struct PathScratch {
+  LanePowers powers;
+};
+
+struct PathStats {
+  std::uint64_t paths = 0, rays = 0, nonFinite = 0;
+};
+
+class PathTracer {
+ public:
+  PathTracer(const Scene& scene, const PathSettings& settings) : scene_(scene), settings_(settings) {}
+
+  PathScratch makeScratch() const { return {scene_.lights().makeScratch()}; }
+
+  // Returns R_j per lane for one camera ray (never NaN or Inf: a
+  // non-finite estimate is counted in stats and returned as zero).
+  LaneSpectrum trace(const CameraRay& ray, const WavelengthSample& lambda, PixelSampler& sampler,
+                     PathScratch& scratch, PathStats& stats) const;
+
+ private:
+  const Scene& scene_;
+  PathSettings settings_;
+};
+
+}  // namespace phosphor

@@ -1,0 +1,48 @@
+#pragma once
+// The one place that divides by the wavelength pdf (DESIGN.md §1-§3).
+//
+// An integrator traces one path for the lane tuple λ_0..λ_{n-1} and returns
+// per lane j the MIS-weighted radiance R_j = Σ_events f(x̄, λ_j) / Σ_{t,k}
+// p_t(x̄ | λ_k) (DESIGN.md §3, without the sensor and wavelength factors).
+// The pixel's estimate of channel c is then
+//
+//     I_c = exposure · scale · Σ_j s_c(λ_j) R_j / p(λ_j)
+//
+// where scale is the sensor's unit factor (K_m for the CIE observers, so
+// that Y is in cd/m²; see Sensor::scale).
+//
+// with lanes where p(λ_j) = 0 or s_c(λ_j) = 0 contributing exactly 0.
+
+#include <array>
+
+#include "core/lane_spectrum.h"
+#include "spectral/sensor.h"
+#include "spectral/wavelength_distribution.h"
+
+namespace phosphor {
+
+inline constexpr std::size_t kMaxSensorChannels = 16;
+
+// s_c(λ_j) / p(λ_j) for every channel and lane of one path, evaluated once
+// per path.
+struct SensorLaneWeights {
+  std::array<LaneSpectrum, kMaxSensorChannels> weight;
+  std::size_t channels = 0;
+
+  SensorLaneWeights(const Sensor& sensor, const WavelengthSample& lambda, double exposure) {
+    channels = sensor.size();
+    double k = exposure * sensor.scale();
+    for (std::size_t c = 0; c < channels; ++c)
+      for (int j = 0; j < kLanes; ++j) {
+        double p = lambda.pdf[j];
+        weight[c][j] = p > 0.0 ? k * sensor.channels()[c].response.eval(lambda.lambda[j]) / p : 0.0;
+      }
+  }
+
+  // Writes I_c for every channel into out[0 .. channels).
+  void apply(const LaneSpectrum& radiance, double* out) const {
+    for (std::size_t c = 0; c < channels; ++c) out[c] = (weight[c] * radiance).sum();
+  }
+};
+
+}  // namespace phosphor

@@ -1,0 +1,109 @@
+#include "render_command.h"
+
+#include <fmt/core.h>
+#include <oneapi/tbb/global_control.h>
+
+#include <chrono>
+#include <ctime>
+#include <memory>
+#include <stdexcept>
+
+#include "core/exr_output.h"
+#include "core/render_progress.h"
+#include "core/scene.h"
+#include "core/scene_parser.h"
+#include "core/version.h"
+#include "integrators/path/path_integrator.h"
+
+namespace phosphor {
+namespace {
+
+WavelengthDistribution makeWavelengths(const std::string& name, const Sensor& sensor) {
+  if (name == "hero") return WavelengthDistribution{UniformWavelengths(sensor.minLambda(), sensor.maxLambda())};
+  throw std::runtime_error("unknown wavelength sampler '" + name + "' (available: hero)");
+}
+
+DispersionMode dispersionMode(const std::string& name) {
+  if (name == "mis") return DispersionMode::kMis;
+  if (name == "terminate") return DispersionMode::kTerminateSecondary;
+  throw std::runtime_error("unknown dispersion mode '" + name + "' (available: mis, terminate)");
+}
+
+std::string nowUtc() {
+  std::time_t t = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return buf;
+}
+
+}  // namespace
+
+int runRender(const RenderCommandOptions& o) {
+  if (o.spp && *o.spp < 1) throw std::runtime_error("--spp must be at least 1, got " + std::to_string(*o.spp));
+  if (o.seconds && !(*o.seconds > 0.0)) throw std::runtime_error("--time must be positive (seconds)");
+  if (o.threads && *o.threads < 1) throw std::runtime_error("--threads must be at least 1");
+  if (o.maxDepth && *o.maxDepth < 0) throw std::runtime_error("--max-depth must be 0 or more");
+  if (o.output.empty()) throw std::runtime_error("no output file (-o OUT.exr)");
+
+  SceneDescription desc = parseSceneFile(o.scene);
+  RenderSettingsDesc& r = desc.render;
+  if (o.integrator) r.integrator = *o.integrator;
+  if (o.wavelengths) r.wavelengths = *o.wavelengths;
+  if (o.dispersion) r.dispersion = *o.dispersion;
+  if (o.seed) r.seed = *o.seed;
+  if (o.maxDepth) r.maxDepth = *o.maxDepth;
+  if (r.integrator != "path")
+    throw std::runtime_error("unknown integrator '" + r.integrator + "' (available: path)");
+
+  PathRenderOptions options;
+  options.path.maxDepth = r.maxDepth;
+  options.path.dispersion = dispersionMode(r.dispersion);
+  // --time alone renders until the time is up; with --spp too, whichever ends first.
+  options.budget.samplesPerPixel = o.spp ? *o.spp : (o.seconds ? 1 << 30 : r.spp);
+  options.budget.seconds = o.seconds.value_or(0.0);
+  options.seed = r.seed;
+  options.exposure = desc.camera.exposure;
+  options.showProgress = !o.quiet && stderrIsTerminal();
+
+  Scene scene(desc);
+  if (scene.droppedTriangles() > 0)
+    fmt::print(stderr, "phosphor: warning: dropped {} degenerate triangles\n", scene.droppedTriangles());
+  if (scene.lights().size() == 0) fmt::print(stderr, "phosphor: warning: the scene has no lights\n");
+  WavelengthDistribution wavelengths = makeWavelengths(r.wavelengths, scene.sensor());
+
+  std::unique_ptr<tbb::global_control> threadLimit;
+  if (o.threads)
+    threadLimit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, *o.threads);
+  installInterruptHandlers();
+  RenderOutcome out = renderPathTraced(scene, wavelengths, options);
+
+  ImageMetadata meta = {
+      {"phosphor:version", version()},
+      {"phosphor:scene", std::filesystem::absolute(o.scene).string()},
+      {"phosphor:integrator", r.integrator},
+      {"phosphor:wavelengths", r.wavelengths},
+      {"phosphor:dispersion", r.dispersion},
+      {"phosphor:seed", std::to_string(r.seed)},
+      {"phosphor:spp", std::to_string(out.passes)},
+      {"phosphor:sppMin", std::to_string(out.film.minCount())},
+      {"phosphor:sppMax", std::to_string(out.film.maxCount())},
+      {"phosphor:maxDepth", std::to_string(r.maxDepth)},
+      {"phosphor:seconds", fmt::format("{:.3f}", out.seconds)},
+      {"phosphor:nonFiniteSamples", std::to_string(out.nonFinite)},
+      {"phosphor:interrupted", out.interrupted ? "yes" : "no"},
+      {"phosphor:sensor", scene.sensor().name()},
+      {"phosphor:units", scene.sensor().units()},
+      {"phosphor:date", nowUtc()},
+  };
+  writeExr(o.output, out.film, meta);
+
+  double rate = out.seconds > 0 ? out.paths / out.seconds : 0.0;
+  fmt::print(stderr, "phosphor: {}x{}, {} spp in {:.2f} s, {:.3f} Msamples/s, {:.3f} Mrays/s{}{} -> {}\n",
+             scene.camera().width(), scene.camera().height(), out.passes, out.seconds, rate * 1e-6,
+             out.seconds > 0 ? out.rays / out.seconds * 1e-6 : 0.0,
+             out.nonFinite ? fmt::format(", {} non-finite samples discarded", out.nonFinite) : "",
+             out.interrupted ? ", interrupted" : "", o.output);
+  return out.interrupted ? 130 : 0;
+}
+
+}  // namespace phosphor

@@ -1,0 +1,28 @@
+#pragma once
+// `phosphor render SCENE -o OUT.exr [...]`: scene file to EXR.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+namespace phosphor {
+
+struct RenderCommandOptions {
+  std::string scene;
+  std::string output;
+  std::optional<int> spp;
+  std::optional<double> seconds;
+  std::optional<int> threads;
+  std::optional<std::uint32_t> seed;
+  std::optional<std::string> integrator;
+  std::optional<std::string> wavelengths;
+  std::optional<int> maxDepth;
+  std::optional<std::string> dispersion;
+  bool quiet = false;
+};
+
+// Returns the process exit code: 0, or 130 after an interrupted render whose
+// finished passes were written.
+int runRender(const RenderCommandOptions& options);
+
+}  // namespace phosphor
