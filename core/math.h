@@ -3,6 +3,7 @@
 // ray tracing (Embree's precision) and double where accumulation needs it.
 
 #include <glm/glm.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 
 namespace phosphor {
 

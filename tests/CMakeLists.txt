@@ -10,6 +10,8 @@ add_executable(phosphor_unit_tests
   unit/colorimetry_test.cpp
   unit/dependencies_smoke_test.cpp
   unit/piecewise_quadratic_distribution_test.cpp
+  unit/sampler_test.cpp
+  unit/shape_builder_test.cpp
   unit/spectrum_csv_test.cpp
   unit/spectrum_integral_test.cpp
   unit/spectrum_table_test.cpp
@@ -23,8 +25,18 @@ gtest_discover_tests(phosphor_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOU
 # Statistical tests: chi-square and z-tests with fixed seeds (support/).
 add_executable(phosphor_stat_tests
   stat/chi_square_test.cpp
+  stat/light_sampling_test.cpp
   stat/wavelength_distribution_test.cpp
 )
-target_link_libraries(phosphor_stat_tests PRIVATE phosphor_spectral phosphor_test_support
+target_link_libraries(phosphor_stat_tests PRIVATE phosphor_core phosphor_test_support
   GTest::gtest_main)
 gtest_discover_tests(phosphor_stat_tests PROPERTIES LABELS stat DISCOVERY_TIMEOUT 60)
+
+# Render tests: whole images against closed forms and each other (z-tests).
+add_executable(phosphor_render_tests
+  render/closed_form_render_test.cpp
+)
+target_include_directories(phosphor_render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(phosphor_render_tests PRIVATE phosphor_integrators phosphor_test_support
+  GTest::gtest_main)
+gtest_discover_tests(phosphor_render_tests PROPERTIES LABELS render DISCOVERY_TIMEOUT 60)

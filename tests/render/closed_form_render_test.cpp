@@ -1,0 +1,96 @@
+// The spectral path tracer against closed forms (z-tests at
+// test::kZThreshold standard errors of the mean over pixels, fixed seeds).
+
+#include <gtest/gtest.h>
+
+#include <oneapi/tbb/global_control.h>
+
+#include "render/render_test_scenes.h"
+#include "spectral/colorimetry.h"
+#include "spectral/spectrum_integral.h"
+#include "support/z_test.h"
+
+namespace phosphor::test {
+namespace {
+
+// Inside a closed sphere whose surface emits L_e and reflects diffusely
+// with albedo a, the radiance is L_e / (1 − a) in every direction at every
+// wavelength (the furnace); the sensor then reads K_m ∫ s_c L_e / (1 − a).
+TEST(ClosedFormRender, FurnaceSphere) {
+  const double albedo = 0.6, scale = 0.01;
+  SceneDescription d = emptyScene(16, Vec3(0.1f, -0.2f, 0.05f), Vec3(0.3f, 0.1f, 1.0f), 90.0f);
+  d.materials.push_back(diffuse("grey", SpectrumTable::constant(albedo, 300, 900, "albedo")));
+  ShapeDesc sphere;
+  sphere.geometry = SphereShape{1.0f};
+  sphere.material = 0;
+  sphere.flipNormals = true;  // the inside is the front
+  SpectrumTable d65 = catalog().loadSpectrum("D65");
+  sphere.emission = emission(d65, EmissionUnit::kRadiometric, scale);
+  d.shapes.push_back(sphere);
+  Film film = render(d, 32, 200);
+  for (std::size_t c = 0; c < 3; ++c) {
+    double expected = kKm * scale * integrateProduct(d65, d.sensor.channels()[c].response) / (1.0 - albedo);
+    MeanEstimate e = MeanEstimate::of(pixels(film, c));
+    EXPECT_LT(std::abs(e.z(expected)), kZThreshold) << d.sensor.channels()[c].name << ": " << e.describe(expected);
+  }
+}
+
+// An emitter seen directly has the luminance the user asked for.
+TEST(ClosedFormRender, EmitterSeenDirectlyHasItsLuminance) {
+  SceneDescription d = emptyScene(16, Vec3(0, 0, 3), Vec3(0, 0, 0), 20.0f);
+  ShapeDesc panel;
+  panel.geometry = RectangleShape{4, 4};
+  panel.emission = emission(catalog().loadSpectrum("FL11"), EmissionUnit::kLuminance, 1000.0);
+  d.shapes.push_back(panel);
+  Film film = render(d, 16, 4);
+  MeanEstimate y = MeanEstimate::of(pixels(film, 1));
+  EXPECT_LT(std::abs(y.z(1000.0)), kZThreshold) << y.describe(1000.0);
+}
+
+// A point light of I_v cd at height h above a diffuse plane of reflectance
+// ρ: straight below it the illuminance is I_v / h² lux and the luminance
+// ρ I_v / (π h²) cd/m².
+TEST(ClosedFormRender, PointLightOverADiffusePlane) {
+  const double intensity = 500.0, h = 2.0, rho = 0.7;
+  SceneDescription d = emptyScene(64, Vec3(0, 0, 1), Vec3(0, 0, 0), 2.0f);
+  d.materials.push_back(diffuse("grey", SpectrumTable::constant(rho, 300, 900, "rho")));
+  ShapeDesc plane;
+  plane.geometry = RectangleShape{100, 100};
+  plane.material = 0;
+  d.shapes.push_back(plane);
+  PointLightDesc light;
+  light.position = Vec3(0, 0, float(h));
+  light.emission = emission(catalog().loadSpectrum("LED-B3"), EmissionUnit::kLuminousIntensity, intensity);
+  d.pointLights.push_back(light);
+  Film film = render(d, 8, 1);
+  // The central pixels see points whose illuminance is within 6e-5 of the
+  // value at the foot of the light: far below the noise.
+  const double expected = rho * intensity / (3.14159265358979323846 * h * h);
+  MeanEstimate y = MeanEstimate::of(pixels(film, 1, 16, 16, 48, 48));
+  EXPECT_LT(std::abs(y.z(expected)), kZThreshold) << y.describe(expected);
+}
+
+TEST(RenderDeterminism, SameSeedSameFilmForAnyThreadCount) {
+  SceneDescription d = emptyScene(24, Vec3(0.1f, -0.2f, 0.05f), Vec3(0.3f, 0.1f, 1.0f), 70.0f);
+  d.materials.push_back(diffuse("grey", SpectrumTable({400, 700}, {0.2, 0.9}, "ramp")));
+  ShapeDesc sphere;
+  sphere.geometry = SphereShape{1.0f};
+  sphere.material = 0;
+  sphere.flipNormals = true;
+  sphere.emission = emission(catalog().loadSpectrum("FL2"), EmissionUnit::kRadiometric, 0.01);
+  d.shapes.push_back(sphere);
+  Film one = [&] {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
+    return render(d, 4, 8, 42);
+  }();
+  Film two = [&] {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 2);
+    return render(d, 4, 8, 42);
+  }();
+  EXPECT_EQ(one.sums(), two.sums());
+  Film other = render(d, 4, 8, 43);
+  EXPECT_NE(one.sums(), other.sums());
+}
+
+}  // namespace
+}  // namespace phosphor::test

@@ -1,0 +1,67 @@
+#pragma once
+// Small scenes built in code for the render tests, each with a closed-form
+// answer, and a helper that renders one and collects per-pixel estimates.
+
+#include <vector>
+
+#include "core/scene.h"
+#include "core/scene_description.h"
+#include "integrators/path/path_integrator.h"
+#include "spectral/data_directory.h"
+#include "spectral/spectrum_catalog.h"
+
+namespace phosphor::test {
+
+inline const SpectrumCatalog& catalog() {
+  static const SpectrumCatalog c = SpectrumCatalog::load(dataDirectory());
+  return c;
+}
+
+inline SceneDescription emptyScene(int size, Vec3 position, Vec3 lookAt, float fov) {
+  SceneDescription d;
+  d.file = "test-scene";
+  d.camera.position = position;
+  d.camera.lookAt = lookAt;
+  d.camera.up = std::abs(glm::normalize(lookAt - position).y) > 0.9f ? Vec3(0, 0, 1) : Vec3(0, 1, 0);
+  d.camera.fovDeg = fov;
+  d.camera.width = d.camera.height = size;
+  d.sensor = catalog().loadSensor("CIE1931-2");
+  return d;
+}
+
+inline MaterialDesc diffuse(const std::string& name, SpectrumTable reflectance) {
+  MaterialDesc m;
+  m.name = name;
+  m.model = DiffuseDesc{std::move(reflectance), std::nullopt};
+  return m;
+}
+
+inline EmissionDesc emission(SpectrumTable s, EmissionUnit unit, double amount) {
+  EmissionDesc e;
+  e.spectrum = std::move(s);
+  e.unit = unit;
+  e.amount = amount;
+  return e;
+}
+
+// Renders with the hero sampler and returns the film.
+inline Film render(const SceneDescription& d, int spp, int maxDepth = 64, std::uint32_t seed = 1) {
+  Scene scene(d);
+  WavelengthDistribution hero{UniformWavelengths(scene.sensor().minLambda(), scene.sensor().maxLambda())};
+  PathRenderOptions o;
+  o.budget.samplesPerPixel = spp;
+  o.path.maxDepth = maxDepth;
+  o.seed = seed;
+  return renderPathTraced(scene, hero, o).film;
+}
+
+// Channel c of every pixel in [x0, x1) × [y0, y1).
+inline std::vector<double> pixels(const Film& f, std::size_t c, int x0, int y0, int x1, int y1) {
+  std::vector<double> v;
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) v.push_back(f.mean(x, y, c));
+  return v;
+}
+inline std::vector<double> pixels(const Film& f, std::size_t c) { return pixels(f, c, 0, 0, f.width(), f.height()); }
+
+}  // namespace phosphor::test

@@ -1,0 +1,136 @@
+// Light sampling: points are uniform in area over an emitting mesh, lights
+// are selected in proportion to their power at the hero wavelength, and the
+// pdf reported for a BSDF-sampled hit equals the sampling density
+// (chi-square at test::kChiSquareAlpha, fixed seeds).
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "core/lights.h"
+#include "core/shape_builder.h"
+#include "support/chi_square.h"
+
+namespace phosphor {
+namespace {
+
+WavelengthSample lanes(double l0, double l1, double l2, double l3) {
+  WavelengthSample s;
+  s.lambda = {l0, l1, l2, l3};
+  s.pdf = {1, 1, 1, 1};
+  return s;
+}
+
+// Two rectangles side by side, areas 1 and 3, as one emitting mesh: their
+// triangles have three different sizes.
+TriangleMesh twoRectangles() {
+  ShapeDesc a, b;
+  a.geometry = RectangleShape{1, 1};
+  b.geometry = RectangleShape{3, 1};
+  a.toWorld = glm::translate(Mat4(1.0f), Vec3(-0.5f, 0, 0));
+  b.toWorld = glm::translate(Mat4(1.0f), Vec3(1.5f, 0, 0));
+  TriangleMesh m = buildShape(a).mesh, mb = buildShape(b).mesh;
+  auto base = static_cast<std::uint32_t>(m.positions.size());
+  m.positions.insert(m.positions.end(), mb.positions.begin(), mb.positions.end());
+  for (std::uint32_t i : mb.indices) m.indices.push_back(base + i);
+  return m;
+}
+
+TEST(LightSampling, AreaLightPointsAreUniformInArea) {
+  std::vector<TriangleMesh> meshes = {twoRectangles()};
+  AreaLight a;
+  a.mesh = 0;
+  a.radiance = SpectrumTable::constant(1.0, 360, 830, "flat");
+  LightSet lights({a}, meshes);
+  LanePowers powers = lights.makeScratch();
+  WavelengthSample lambda = lanes(500, 550, 600, 650);
+  lights.evaluate(lambda, powers);
+
+  // Bin the hit points on the 4 × 1 light into 40 × 10 cells of equal area.
+  const int nx = 40, ny = 10, n = 400000;
+  std::vector<double> observed(nx * ny, 0.0), expected(nx * ny, double(n) / (nx * ny));
+  const Vec3 p(0.3f, 0.2f, 2.0f);  // above the light, which faces +z
+  test::TestRng rng(11);
+  for (int i = 0; i < n; ++i) {
+    auto s = lights.sample(p, rng.uniform(), Vec2(float(rng.uniform()), float(rng.uniform())), lambda, powers);
+    ASSERT_TRUE(s);
+    Vec3 q = p + s->wi * s->distance;
+    int cx = std::clamp(int((q.x + 1.0f) / 4.0f * nx), 0, nx - 1);
+    int cy = std::clamp(int((q.y + 0.5f) * ny), 0, ny - 1);
+    observed[cy * nx + cx] += 1;
+    // The solid-angle pdf is d² / (A cos θ_l).
+    float cosL = std::abs(s->wi.z);
+    ASSERT_NEAR(s->pdfSolidAngle, s->distance * s->distance / (4.0f * cosL), 1e-3f * s->pdfSolidAngle);
+  }
+  auto r = test::chiSquareTest(observed, expected);
+  EXPECT_GT(r.pValue, test::kChiSquareAlpha) << r.describe();
+}
+
+TEST(LightSampling, SelectionFollowsPowerAtTheHero) {
+  // Three point lights whose spectra differ, so the selection depends on λ.
+  std::vector<TriangleMesh> meshes;
+  std::vector<Light> ls;
+  ls.push_back(PointLight{{0, 0, 1}, SpectrumTable({400, 700}, {1, 0}, "falling")});
+  ls.push_back(PointLight{{0, 1, 1}, SpectrumTable({400, 700}, {0, 1}, "rising")});
+  ls.push_back(PointLight{{1, 0, 1}, SpectrumTable::constant(0.25, 400, 700, "flat")});
+  LightSet lights(ls, meshes);
+  LanePowers powers = lights.makeScratch();
+  WavelengthSample lambda = lanes(450, 500, 600, 650);
+  lights.evaluate(lambda, powers);
+  // Powers at 450 nm (×4π): 5/6, 1/6, 1/4.
+  std::vector<double> p = {5.0 / 6, 1.0 / 6, 0.25};
+  double total = p[0] + p[1] + p[2];
+  const int n = 300000;
+  std::vector<double> observed(3, 0.0), expected(3);
+  for (int i = 0; i < 3; ++i) expected[i] = n * p[i] / total;
+  test::TestRng rng(12);
+  for (int i = 0; i < n; ++i) {
+    auto s = lights.sample(Vec3(0), rng.uniform(), Vec2(0.5f), lambda, powers);
+    ASSERT_TRUE(s);
+    int which = s->wi.y > 0.5f ? 1 : (s->wi.x > 0.5f ? 2 : 0);
+    observed[which] += 1;
+    // The selection probability at every lane is Φ_l(λ_k) / Σ_m Φ_m(λ_k).
+    for (int k = 0; k < kLanes; ++k)
+      ASSERT_NEAR(s->selection[k], powers.perLight[which][k] / powers.total[k], 1e-12);
+  }
+  auto r = test::chiSquareTest(observed, expected);
+  EXPECT_GT(r.pValue, test::kChiSquareAlpha) << r.describe();
+}
+
+TEST(LightSampling, HitPdfMatchesTheSamplingPdf) {
+  std::vector<TriangleMesh> meshes = {twoRectangles()};
+  AreaLight a;
+  a.mesh = 0;
+  a.radiance = SpectrumTable({400, 700}, {1, 2}, "ramp");
+  PointLight other{{0, 0, 5}, SpectrumTable::constant(3.0, 400, 700, "flat")};
+  LightSet lights({a, other}, meshes);
+  LanePowers powers = lights.makeScratch();
+  WavelengthSample lambda = lanes(410, 480, 560, 690);
+  lights.evaluate(lambda, powers);
+  test::TestRng rng(13);
+  const Vec3 p(0.1f, -0.1f, 1.5f);
+  for (int i = 0; i < 1000; ++i) {
+    auto s = lights.sample(p, rng.uniform(), Vec2(float(rng.uniform()), float(rng.uniform())), lambda, powers);
+    if (!s || s->delta) continue;
+    LaneSpectrum hit = lights.pdfOfHit(0, s->distance, -s->wi.z, powers);  // the light faces +z
+    for (int k = 0; k < kLanes; ++k)
+      EXPECT_NEAR(hit[k], s->selection[k] * s->pdfSolidAngle, 1e-4 * hit[k]);
+  }
+}
+
+TEST(LightSampling, PowerFactorsAreClosedForms) {
+  constexpr double pi = 3.14159265358979323846;
+  AreaLight a;
+  a.area = 2.0f;
+  EXPECT_NEAR(powerFactor(a), 2 * pi, 1e-12);
+  a.twoSided = true;
+  EXPECT_NEAR(powerFactor(a), 4 * pi, 1e-12);
+  EXPECT_NEAR(powerFactor(PointLight{}), 4 * pi, 1e-12);
+  // A spot with a hard edge at 60° (cos = 0.5) covers 2π (1 − 0.5) sr.
+  SpotLight s;
+  s.cosCone = s.cosFalloffStart = 0.5f;
+  EXPECT_NEAR(powerFactor(s), pi, 1e-6);
+}
+
+}  // namespace
+}  // namespace phosphor
