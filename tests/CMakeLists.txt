@@ -6,9 +6,12 @@ target_link_libraries(phosphor_test_support PUBLIC phosphor_warnings GTest::gtes
 
 # Unit tests: deterministic checks against closed forms and fixtures.
 add_executable(phosphor_unit_tests
+  unit/camera_test.cpp
   unit/catalog_test.cpp
   unit/colorimetry_test.cpp
   unit/dependencies_smoke_test.cpp
+  unit/emission_scale_test.cpp
+  unit/exr_output_test.cpp
   unit/piecewise_quadratic_distribution_test.cpp
   unit/sampler_test.cpp
   unit/shape_builder_test.cpp
