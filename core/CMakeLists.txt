@@ -5,10 +5,12 @@ configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/core/phosphor_
 
 add_library(phosphor_core STATIC
   embree_device.cpp
+  param_json.cpp
+  param_set.cpp
   version.cpp
 )
 target_include_directories(phosphor_core PUBLIC
   ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(phosphor_core
   PUBLIC phosphor_spectral phosphor_warnings glm::glm TBB::tbb
-  PRIVATE embree PkgConfig::OIIO PkgConfig::OCIO OpenEXR::OpenEXR Imath::Imath)
+  PRIVATE nlohmann_json::nlohmann_json embree PkgConfig::OIIO PkgConfig::OCIO OpenEXR::OpenEXR Imath::Imath)
