@@ -1,10 +1,14 @@
 # phosphor_spectral: the bottom library. Spectrum tables and their exact
 # integrals, the CSV reader, wavelength distributions, sensors, colorimetry
-# and the built-in data catalogue. Depends on nothing but the standard library.
+# the built-in data catalogue, blackbodies and RGB upsampling for input colours.
+# Depends on nothing but the standard library.
 add_library(phosphor_spectral STATIC
+  blackbody.cpp
   colorimetry.cpp
   data_directory.cpp
   piecewise_quadratic_distribution.cpp
+  rgb_color_space.cpp
+  rgb_upsampling.cpp
   sensor.cpp
   spectrum_catalog.cpp
   spectrum_csv.cpp

@@ -6,11 +6,13 @@ target_link_libraries(phosphor_test_support PUBLIC phosphor_warnings GTest::gtes
 
 # Unit tests: deterministic checks against closed forms and fixtures.
 add_executable(phosphor_unit_tests
+  unit/blackbody_test.cpp
   unit/catalog_test.cpp
   unit/colorimetry_test.cpp
   unit/dependencies_smoke_test.cpp
   unit/param_set_test.cpp
   unit/piecewise_quadratic_distribution_test.cpp
+  unit/rgb_upsampling_test.cpp
   unit/spectrum_csv_test.cpp
   unit/spectrum_integral_test.cpp
   unit/spectrum_table_test.cpp
