@@ -1,5 +1,5 @@
 # phosphor_spectral: the bottom library. Spectrum tables and their exact
-# integrals, the CSV reader, wavelength distributions, sensors, colorimetry
+# integrals, the CSV reader, wavelength distributions, sensors, colorimetry,
 # the built-in data catalogue, blackbodies and RGB upsampling for input colours.
 # Depends on nothing but the standard library.
 add_library(phosphor_spectral STATIC
