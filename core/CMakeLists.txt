@@ -5,8 +5,14 @@ configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/core/phosphor_
 
 add_library(phosphor_core STATIC
   embree_device.cpp
+  emission_value.cpp
+  ior_value.cpp
+  name_suggestions.cpp
   param_json.cpp
+  param_range.cpp
   param_set.cpp
+  spectrum_value.cpp
+  transform_value.cpp
   version.cpp
 )
 target_include_directories(phosphor_core PUBLIC

@@ -32,6 +32,16 @@ std::string elementPath(const std::string& array, std::size_t i) {
   return array + "[" + std::to_string(i) + "]";
 }
 
+[[noreturn]] void failUnknown(const ParamTree& tree, const ParamNode& object,
+                              const ParamMember& m, const std::string& path) {
+  std::string expected = object.askedKeys.empty() ? "no keys are expected here"
+                                                  : "expected one of: " + join(object.askedKeys);
+  throw InputError(tree.file, m.keyLine,
+                   "unknown key '" + m.key + "' in " +
+                       (path.empty() ? std::string("the top level") : path) + " (" + expected +
+                       ")");
+}
+
 // Every member nobody read is an error; recurse into the ones that were.
 void checkRead(const ParamTree& tree, const ParamNode& node, const std::string& path) {
   if (node.kind == ParamKind::kArray) {
@@ -40,17 +50,8 @@ void checkRead(const ParamTree& tree, const ParamNode& node, const std::string& 
     return;
   }
   if (node.kind != ParamKind::kObject) return;
-  for (const ParamMember& m : node.members) {
-    if (!m.used) {
-      std::string expected = node.askedKeys.empty()
-                                 ? "no keys are expected here"
-                                 : "expected one of: " + join(node.askedKeys);
-      throw InputError(tree.file, m.keyLine,
-                       "unknown key '" + m.key + "' in " +
-                           (path.empty() ? std::string("the top level") : path) + " (" +
-                           expected + ")");
-    }
-  }
+  for (const ParamMember& m : node.members)
+    if (!m.used) failUnknown(tree, node, m, path);
   for (const ParamMember& m : node.members) checkRead(tree, m.value, memberPath(path, m.key));
 }
 
@@ -277,6 +278,13 @@ std::string ParamSet::requireOneOf(std::initializer_list<std::string_view> keys)
   std::optional<std::string> found = findOneOf(keys);
   if (!found) fail(context() + " needs one of the keys: " + join(keys));
   return *found;
+}
+
+void ParamSet::checkKeys(std::initializer_list<std::string_view> keys) const {
+  for (std::string_view k : keys) ask(k);
+  for (const ParamMember& m : node_->members)
+    if (std::find(keys.begin(), keys.end(), m.key) == keys.end())
+      failUnknown(*tree_, *node_, m, path_);
 }
 
 void ParamSet::finish() const { checkRead(*tree_, *node_, path_); }

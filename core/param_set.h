@@ -127,6 +127,12 @@ class ParamSet {
   // As findOneOf, but none present is an error at this object's line.
   std::string requireOneOf(std::initializer_list<std::string_view> keys) const;
 
+  // For objects whose keys are known up front: throws the unknown-key error
+  // for the first key not in `keys` (recording them all as expected), so a
+  // misspelt key is reported before anything that depends on it. Marks
+  // nothing used.
+  void checkKeys(std::initializer_list<std::string_view> keys) const;
+
   // Throws for the first key, in file order, that nobody read, here or in
   // any object or array nested in a key that was read:
   // "FILE:LINE: unknown key 'fvo' in camera (expected one of: type, position, ...)".

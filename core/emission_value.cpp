@@ -1,0 +1,50 @@
+#include "core/emission_value.h"
+
+#include "core/param_range.h"
+#include "spectral/spectrum_integral.h"
+
+namespace phosphor {
+
+EmissionDesc parseEmission(const ParamValue& value, EmitterKind kind,
+                           const SpectrumResolver& spectra) {
+  if (!value.isObject())
+    value.failKind("an emission object {\"spectrum\": ..., \"flux_lm\" | \"luminance\" | "
+                   "\"intensity_cd\" | \"scale\": ...}");
+  ParamSet object = value.asObject();
+  const char* lightName = kind == EmitterKind::kArea ? "an area light" : "a point or spot light";
+  EmissionDesc e;
+
+  ParamValue spectrum = object.require("spectrum");
+  e.spectrum = spectra.resolve(spectrum, SpectrumRole::kEmission);
+  if (!(e.spectrum.maxValue() > 0.0))
+    spectrum.fail(spectrum.label() + ": '" + e.spectrum.name() + "' is zero everywhere; a light must emit");
+
+  std::string unit = object.requireOneOf({"flux_lm", "luminance", "intensity_cd", "scale"});
+  ParamValue amount = object.require(unit);
+  if (unit == "luminance" && kind != EmitterKind::kArea)
+    amount.fail("key 'luminance' (cd/m²) is for area lights; " + std::string(lightName) +
+                " takes flux_lm, intensity_cd or scale");
+  if (unit == "intensity_cd" && kind == EmitterKind::kArea)
+    amount.fail("key 'intensity_cd' is for point and spot lights; an area light takes flux_lm, "
+                "luminance or scale");
+  e.amount = numberIn(amount, kPositive);
+  e.unit = unit == "flux_lm"        ? EmissionUnit::kLuminousFlux
+           : unit == "luminance"    ? EmissionUnit::kLuminance
+           : unit == "intensity_cd" ? EmissionUnit::kLuminousIntensity
+                                    : EmissionUnit::kRadiometric;
+  if (e.unit != EmissionUnit::kRadiometric && !(integrateProduct(e.spectrum, spectra.photopic()) > 0.0))
+    spectrum.fail(spectrum.label() + ": '" + e.spectrum.name() +
+                  "' has no luminous content (its integral against V(lambda) is 0), so its "
+                  "strength cannot be given in photometric units ('" + unit +
+                  "'); use 'scale' (radiometric)");
+
+  if (kind == EmitterKind::kArea) {
+    e.twoSided = object.getBool("two_sided", false);
+  } else if (std::optional<ParamValue> twoSided = object.find("two_sided")) {
+    twoSided->fail("key 'two_sided' is for area lights; point and spot lights have no sides");
+  }
+  object.finish();
+  return e;
+}
+
+}  // namespace phosphor

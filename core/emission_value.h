@@ -1,0 +1,25 @@
+#pragma once
+// An EMISSION value of a scene file (docs/scene-format.md, "Emission"):
+//
+//   {"spectrum": SPECTRUM, "flux_lm": 1700}         total luminous flux
+//   {"spectrum": SPECTRUM, "luminance": 1000}       cd/m², area lights only
+//   {"spectrum": SPECTRUM, "intensity_cd": 100}     point and spot lights only
+//   {"spectrum": SPECTRUM, "scale": 1.0}            radiometric: the table times scale
+//   + "two_sided": false                            area lights only
+//
+// Exactly one of the four amounts. The renderer scales the SPD to meet it;
+// here it is only validated: the amount positive, the spectrum not zero, and
+// for photometric units a spectrum with luminous content (∫ S V dλ > 0).
+
+#include "core/param_set.h"
+#include "core/scene_description.h"
+#include "core/spectrum_value.h"
+
+namespace phosphor {
+
+enum class EmitterKind { kArea, kPoint, kSpot };
+
+EmissionDesc parseEmission(const ParamValue& value, EmitterKind kind,
+                           const SpectrumResolver& spectra);
+
+}  // namespace phosphor
