@@ -11,6 +11,8 @@ add_library(phosphor_core STATIC
   param_json.cpp
   param_range.cpp
   param_set.cpp
+  scene_objects.cpp
+  scene_parser.cpp
   spectrum_value.cpp
   transform_value.cpp
   version.cpp

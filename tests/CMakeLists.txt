@@ -13,6 +13,7 @@ add_executable(phosphor_unit_tests
   unit/param_set_test.cpp
   unit/piecewise_quadratic_distribution_test.cpp
   unit/rgb_upsampling_test.cpp
+  unit/scene_error_test.cpp
   unit/spectrum_csv_test.cpp
   unit/spectrum_integral_test.cpp
   unit/spectrum_table_test.cpp

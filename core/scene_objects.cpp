@@ -1,0 +1,151 @@
+#include "core/scene_objects.h"
+
+#include <algorithm>
+#include <cctype>
+#include <system_error>
+
+#include "core/emission_value.h"
+#include "core/ior_value.h"
+#include "core/name_suggestions.h"
+#include "core/param_range.h"
+#include "core/transform_value.h"
+
+namespace phosphor {
+namespace {
+
+SourceLocation where(const ParamSet& p) { return {p.file(), p.line()}; }
+
+float getRoughness(const ParamSet& m) {
+  return static_cast<float>(getFloatIn(m, "roughness", 0.0, closedInterval(0.0, 1.0)));
+}
+
+int findMaterial(const ParamValue& name, const std::vector<MaterialDesc>& materials) {
+  const std::string& wanted = name.asString();
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < materials.size(); ++i) {
+    if (materials[i].name == wanted) return static_cast<int>(i);
+    names.push_back(materials[i].name);
+  }
+  if (names.empty())
+    name.fail("unknown material '" + wanted + "': the scene defines no materials (add them under \"materials\")");
+  std::vector<std::string> similar = similarNames(wanted, names, 1);
+  name.fail("unknown material '" + wanted + "'" +
+            (similar.empty() ? "" : " (did you mean '" + similar.front() + "'?)") +
+            "; defined: " + joinNames(names));
+}
+
+std::filesystem::path meshFile(const ParamValue& file, const SpectrumResolver& spectra) {
+  std::filesystem::path path = spectra.resolvePath(file.asString());
+  std::string ext = path.extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext != ".obj")
+    file.fail(file.label() + ": '" + file.asString() + "' is not an OBJ file (.obj)");
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    file.fail(file.label() + ": mesh file '" + file.asString() + "' not found (looked for " +
+              path.string() + ")");
+  return path;
+}
+
+}  // namespace
+
+std::vector<MaterialDesc> parseMaterials(const ParamSet& materials,
+                                         const SpectrumResolver& spectra) {
+  std::vector<MaterialDesc> out;
+  for (const std::string& name : materials.keys()) {
+    ParamSet m = materials.requireObject(name);
+    if (name.empty()) m.fail("a material needs a non-empty name");
+    MaterialDesc d;
+    d.name = name;
+    d.where = where(m);
+    std::string type = m.requireChoice("type", {"diffuse", "conductor", "dielectric"});
+    if (type == "diffuse") {
+      d.model = DiffuseDesc{spectra.resolve(m.require("reflectance"), SpectrumRole::kReflectance), {}};
+      d.twoSided = m.getBool("two_sided", false);
+    } else if (type == "conductor") {
+      ConductorDesc c;
+      c.eta = spectra.resolve(m.require("eta"), SpectrumRole::kOpticalConstant);
+      c.k = spectra.resolve(m.require("k"), SpectrumRole::kOpticalConstant);
+      c.roughness = getRoughness(m);
+      d.model = std::move(c);
+      d.twoSided = m.getBool("two_sided", false);
+    } else {
+      DielectricDesc g;
+      if (std::optional<ParamValue> ior = m.find("ior")) g.ior = parseIor(*ior, spectra);
+      g.roughness = getRoughness(m);
+      d.model = std::move(g);
+    }
+    m.finish();
+    out.push_back(std::move(d));
+  }
+  return out;
+}
+
+ShapeDesc parseShape(const ParamSet& shape, const std::vector<MaterialDesc>& materials,
+                     const SpectrumResolver& spectra) {
+  ShapeDesc s;
+  s.where = where(shape);
+  std::string type = shape.requireChoice("type", {"mesh", "rectangle", "box", "disk", "sphere"});
+  if (type == "mesh") {
+    s.geometry = MeshFileShape{meshFile(shape.require("file"), spectra)};
+  } else if (type == "rectangle") {
+    RectangleShape r;
+    r.width = static_cast<float>(getFloatIn(shape, "width", 1.0, kPositive));
+    r.height = static_cast<float>(getFloatIn(shape, "height", 1.0, kPositive));
+    s.geometry = r;
+  } else if (type == "box") {
+    BoxShape b;
+    if (std::optional<ParamValue> size = shape.find("size")) {
+      b.size = size->asVec3();
+      for (int i = 0; i < 3; ++i) numberIn(size->at(i), kPositive);
+    }
+    s.geometry = b;
+  } else if (type == "disk") {
+    s.geometry = DiskShape{static_cast<float>(getFloatIn(shape, "radius", 1.0, kPositive))};
+  } else {
+    s.geometry = SphereShape{static_cast<float>(getFloatIn(shape, "radius", 1.0, kPositive))};
+  }
+
+  if (std::optional<ParamValue> name = shape.find("material")) s.material = findMaterial(*name, materials);
+  if (std::optional<ParamValue> t = shape.find("transform")) s.toWorld = parseTransform(*t);
+  if (std::optional<ParamValue> e = shape.find("emission"))
+    s.emission = parseEmission(*e, EmitterKind::kArea, spectra);
+  if (s.material < 0 && !s.emission)
+    shape.fail(shape.context() + " has no \"material\" (a shape without one must have an "
+               "\"emission\": a light that reflects nothing)");
+  s.flipNormals = shape.getBool("flip_normals", false);
+  shape.finish();
+  return s;
+}
+
+void parseLight(const ParamSet& light, const SpectrumResolver& spectra, SceneDescription& scene) {
+  std::string type = light.requireChoice("type", {"point", "spot"});
+  if (type == "point") {
+    PointLightDesc p;
+    p.where = where(light);
+    p.position = light.requireVec3("position");
+    p.emission = parseEmission(light.require("emission"), EmitterKind::kPoint, spectra);
+    light.finish();
+    scene.pointLights.push_back(std::move(p));
+    return;
+  }
+  SpotLightDesc s;
+  s.where = where(light);
+  s.position = light.requireVec3("position");
+  std::string aim = light.requireOneOf({"look_at", "direction"});
+  ParamValue aimValue = light.require(aim);
+  Vec3 direction = aim == "look_at" ? aimValue.asVec3() - s.position : aimValue.asVec3();
+  if (glm::length(direction) == 0.0f)
+    aimValue.fail(aim == "look_at" ? "the spot light looks at its own position"
+                                   : "key 'direction' must not be zero");
+  s.direction = glm::normalize(direction);
+  double cone = getFloatIn(light, "cone_angle", 30.0, {0.0, 180.0, true, true});
+  s.coneAngleDeg = static_cast<float>(cone);
+  s.falloffStartDeg = static_cast<float>(
+      getFloatIn(light, "falloff_start", std::min(25.0, cone), closedInterval(0.0, cone)));
+  s.emission = parseEmission(light.require("emission"), EmitterKind::kSpot, spectra);
+  light.finish();
+  scene.spotLights.push_back(std::move(s));
+}
+
+}  // namespace phosphor

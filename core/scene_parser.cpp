@@ -1,0 +1,165 @@
+#include "core/scene_parser.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "core/name_suggestions.h"
+#include "core/param_range.h"
+#include "core/param_set.h"
+#include "core/scene_objects.h"
+#include "core/spectrum_value.h"
+#include "spectral/data_directory.h"
+#include "spectral/input_error.h"
+
+namespace phosphor {
+namespace {
+
+bool isSensorKind(const std::string& kind) {
+  return kind == "observer" || kind == "action_spectrum" || kind == "camera";
+}
+
+Sensor parseSensor(const ParamSet& camera, const SpectrumCatalog& catalog) {
+  std::optional<ParamValue> value = camera.find("sensor");
+  if (!value) return catalog.loadSensor("CIE1931-2");
+  const std::string& name = value->asString();
+  std::vector<std::string> sensors;
+  for (const CatalogEntry& e : catalog.entries())
+    if (isSensorKind(e.kind)) sensors.push_back(e.name);
+  const CatalogEntry* entry = catalog.find(name);
+  if (!entry) {
+    std::vector<std::string> similar = similarNames(name, sensors, 1);
+    value->fail("unknown sensor '" + name + "'" +
+                (similar.empty() ? "" : " (did you mean '" + similar.front() + "'?)") +
+                "; built-in sensors: " + joinNames(sensors));
+  }
+  if (!isSensorKind(entry->kind))
+    value->fail("'" + entry->name + "' is a built-in " + entry->kind +
+                ", not a sensor; built-in sensors: " + joinNames(sensors));
+  try {
+    return catalog.loadSensor(name);
+  } catch (const InputError& e) {
+    value->fail(value->label() + ": " + e.what());
+  }
+}
+
+CameraDesc parseCamera(const ParamSet& c) {
+  CameraDesc cam;
+  cam.where = {c.file(), c.line()};
+  std::string type = c.getChoice("type", "pinhole", {"pinhole", "thin_lens"});
+  cam.type = type == "thin_lens" ? CameraDesc::Type::kThinLens : CameraDesc::Type::kPinhole;
+
+  cam.position = c.getVec3("position", cam.position);
+  cam.lookAt = c.getVec3("look_at", cam.lookAt);
+  cam.up = c.getVec3("up", cam.up);
+  Vec3 view = cam.lookAt - cam.position;
+  if (glm::length(view) == 0.0f) {
+    std::string message = "the camera looks at its own position";
+    if (std::optional<ParamValue> at = c.find("look_at")) at->fail(message);
+    c.fail(message);
+  }
+  Vec3 side = glm::cross(glm::normalize(view), cam.up);
+  if (!(glm::length(side) > 1e-6f * glm::length(cam.up))) {
+    std::string message = "the camera's 'up' is zero or parallel to its view direction";
+    if (std::optional<ParamValue> up = c.find("up")) up->fail(message);
+    c.fail(message);
+  }
+  cam.fovDeg = static_cast<float>(getFloatIn(c, "fov", cam.fovDeg, openInterval(0.0, 180.0)));
+
+  if (std::optional<ParamValue> res = c.find("resolution")) {
+    res->asInts(2);
+    cam.width = intIn(res->at(0), atLeast(1));
+    cam.height = intIn(res->at(1), atLeast(1));
+  }
+  if (std::optional<ParamValue> crop = c.find("crop")) {
+    std::vector<int> v = crop->asInts(4);
+    if (!(0 <= v[0] && v[0] < v[2] && v[2] <= cam.width && 0 <= v[1] && v[1] < v[3] &&
+          v[3] <= cam.height))
+      crop->fail("key 'crop' [x0, y0, x1, y1] must satisfy 0 <= x0 < x1 <= " +
+                 std::to_string(cam.width) + " and 0 <= y0 < y1 <= " + std::to_string(cam.height) +
+                 " (the resolution)");
+    cam.crop = {v[0], v[1], v[2], v[3]};
+  }
+
+  if (cam.type == CameraDesc::Type::kThinLens) {
+    cam.apertureRadius = static_cast<float>(numberIn(c.require("aperture_radius"), kPositive));
+    cam.focusDistance = static_cast<float>(numberIn(c.require("focus_distance"), kPositive));
+  } else {
+    for (const char* key : {"aperture_radius", "focus_distance"})
+      if (std::optional<ParamValue> v = c.find(key))
+        v->fail("key '" + std::string(key) +
+                "' is for thin_lens cameras; this camera is a pinhole (set \"type\": \"thin_lens\")");
+  }
+  cam.exposure = getFloatIn(c, "exposure", 1.0, kPositive);
+  return cam;
+}
+
+RenderSettingsDesc parseRender(const ParamSet& r) {
+  RenderSettingsDesc s;
+  s.spp = getIntIn(r, "spp", s.spp, atLeast(1));
+  s.maxDepth = getIntIn(r, "max_depth", s.maxDepth, atLeast(1));
+  if (std::optional<ParamValue> seed = r.find("seed")) {
+    double v = numberIn(*seed, closedInterval(0.0, 4294967295.0));
+    if (v != std::floor(v)) seed->failKind("an integer");
+    s.seed = static_cast<unsigned>(v);
+  }
+  s.integrator = r.getChoice("integrator", s.integrator, {"path", "path_reuse"});
+  s.wavelengths = r.getChoice("wavelengths", s.wavelengths, {"hero", "visible", "cmis"});
+  s.dispersion = r.getChoice("dispersion", s.dispersion, {"mis", "terminate"});
+  return s;
+}
+
+SceneDescription parseScene(const ParamDocument& doc, const std::filesystem::path& file,
+                            const std::filesystem::path& baseDir, const SpectrumCatalog& catalog) {
+  ParamSet root = doc.rootObject();
+  root.checkKeys({"camera", "render", "materials", "shapes", "lights"});
+  SpectrumResolver spectra(catalog, baseDir);
+  SceneDescription scene;
+  scene.file = file;
+
+  ParamSet camera = root.requireObject("camera");
+  scene.camera = parseCamera(camera);
+  scene.sensor = parseSensor(camera, catalog);
+  camera.finish();
+
+  if (std::optional<ParamSet> render = root.getObject("render")) {
+    scene.render = parseRender(*render);
+    render->finish();
+  }
+  if (std::optional<ParamSet> materials = root.getObject("materials"))
+    scene.materials = parseMaterials(*materials, spectra);
+
+  ParamValue shapes = root.require("shapes");
+  if (shapes.size() == 0) shapes.fail("key 'shapes' is empty; a scene needs at least one shape");
+  for (std::size_t i = 0; i < shapes.size(); ++i)
+    scene.shapes.push_back(parseShape(shapes.at(i).asObject(), scene.materials, spectra));
+
+  if (std::optional<ParamValue> lights = root.find("lights"))
+    for (std::size_t i = 0; i < lights->size(); ++i)
+      parseLight(lights->at(i).asObject(), spectra, scene);
+
+  root.finish();
+  return scene;
+}
+
+}  // namespace
+
+SceneDescription parseSceneText(std::string_view text, const std::string& origin,
+                                const std::filesystem::path& baseDir,
+                                const SpectrumCatalog& catalog) {
+  return parseScene(ParamDocument::parse(text, origin), origin, baseDir, catalog);
+}
+
+SceneDescription parseSceneText(std::string_view text, const std::string& origin,
+                                const std::filesystem::path& baseDir) {
+  SpectrumCatalog catalog = SpectrumCatalog::load(dataDirectory());
+  return parseSceneText(text, origin, baseDir, catalog);
+}
+
+SceneDescription parseSceneFile(const std::filesystem::path& path) {
+  ParamDocument doc = ParamDocument::read(path);  // messages name the path as given
+  std::filesystem::path absolute = std::filesystem::absolute(path).lexically_normal();
+  SpectrumCatalog catalog = SpectrumCatalog::load(dataDirectory());
+  return parseScene(doc, absolute, absolute.parent_path(), catalog);
+}
+
+}  // namespace phosphor
