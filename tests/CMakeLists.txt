@@ -14,9 +14,12 @@ add_executable(phosphor_unit_tests
   unit/piecewise_quadratic_distribution_test.cpp
   unit/rgb_upsampling_test.cpp
   unit/scene_error_test.cpp
+  unit/scene_parser_test.cpp
   unit/spectrum_csv_test.cpp
   unit/spectrum_integral_test.cpp
   unit/spectrum_table_test.cpp
+  unit/spectrum_value_test.cpp
+  unit/transform_value_test.cpp
 )
 target_link_libraries(phosphor_unit_tests PRIVATE phosphor_core phosphor_test_support
   GTest::gtest_main embree PkgConfig::OIIO PkgConfig::OCIO)
