@@ -14,6 +14,7 @@ add_executable(phosphor_unit_tests
   unit/piecewise_quadratic_distribution_test.cpp
   unit/rgb_upsampling_test.cpp
   unit/scene_error_test.cpp
+  unit/scene_format_doc_test.cpp
   unit/scene_parser_test.cpp
   unit/spectrum_csv_test.cpp
   unit/spectrum_integral_test.cpp
@@ -22,7 +23,7 @@ add_executable(phosphor_unit_tests
   unit/transform_value_test.cpp
 )
 target_link_libraries(phosphor_unit_tests PRIVATE phosphor_core phosphor_test_support
-  GTest::gtest_main embree PkgConfig::OIIO PkgConfig::OCIO)
+  GTest::gtest_main embree PkgConfig::OIIO PkgConfig::OCIO nlohmann_json::nlohmann_json)
 target_compile_definitions(phosphor_unit_tests PRIVATE
   PHOSPHOR_SOURCE_DATA_DIR="${PHOSPHOR_SOURCE_DATA_DIR}")
 gtest_discover_tests(phosphor_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
