@@ -1,10 +1,8 @@
-# phosphor_core: math, the Embree device (and, with the renderer core, the
-# scene, camera, materials, lights, film and threads). Embree, OpenImageIO,
-# OpenColorIO, OpenEXR and TBB are linked here, where they are used.
-configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/core/phosphor_version.h @ONLY)
-
-add_library(phosphor_core STATIC
-  embree_device.cpp
+# phosphor_scene: the scene file reader (JSON parameter sets, spectrum, IOR,
+# emission and transform values, the scene parser). It depends only on
+# phosphor_spectral, GLM and nlohmann-json, so programs and tests that read
+# scenes do not load Embree, OpenImageIO or OpenColorIO.
+add_library(phosphor_scene STATIC
   emission_value.cpp
   ior_value.cpp
   name_suggestions.cpp
@@ -15,10 +13,23 @@ add_library(phosphor_core STATIC
   scene_parser.cpp
   spectrum_value.cpp
   transform_value.cpp
+)
+target_include_directories(phosphor_scene PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(phosphor_scene
+  PUBLIC phosphor_spectral phosphor_warnings glm::glm
+  PRIVATE nlohmann_json::nlohmann_json)
+
+# phosphor_core: math, the Embree device (and, with the renderer core, the
+# scene, camera, materials, lights, film and threads). Embree, OpenImageIO,
+# OpenColorIO, OpenEXR and TBB are linked here, where they are used.
+configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/core/phosphor_version.h @ONLY)
+
+add_library(phosphor_core STATIC
+  embree_device.cpp
   version.cpp
 )
 target_include_directories(phosphor_core PUBLIC
   ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(phosphor_core
-  PUBLIC phosphor_spectral phosphor_warnings glm::glm TBB::tbb
-  PRIVATE nlohmann_json::nlohmann_json embree PkgConfig::OIIO PkgConfig::OCIO OpenEXR::OpenEXR Imath::Imath)
+  PUBLIC phosphor_scene phosphor_spectral phosphor_warnings glm::glm TBB::tbb
+  PRIVATE embree PkgConfig::OIIO PkgConfig::OCIO OpenEXR::OpenEXR Imath::Imath)

@@ -6,27 +6,38 @@ target_link_libraries(phosphor_test_support PUBLIC phosphor_warnings GTest::gtes
 
 # Unit tests: deterministic checks against closed forms and fixtures.
 add_executable(phosphor_unit_tests
-  unit/blackbody_test.cpp
   unit/catalog_test.cpp
   unit/colorimetry_test.cpp
   unit/dependencies_smoke_test.cpp
-  unit/param_set_test.cpp
   unit/piecewise_quadratic_distribution_test.cpp
+  unit/spectrum_csv_test.cpp
+  unit/spectrum_integral_test.cpp
+  unit/spectrum_table_test.cpp
+)
+target_link_libraries(phosphor_unit_tests PRIVATE phosphor_core phosphor_test_support
+  GTest::gtest_main embree PkgConfig::OIIO PkgConfig::OCIO)
+target_compile_definitions(phosphor_unit_tests PRIVATE
+  PHOSPHOR_SOURCE_DATA_DIR="${PHOSPHOR_SOURCE_DATA_DIR}")
+gtest_discover_tests(phosphor_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+# Unit tests of the scene reader and its spectral inputs (blackbody, RGB
+# upsampling). A separate binary because it does not load Embree, OIIO or
+# OCIO: each ctest entry starts in milliseconds instead of 0.15 s.
+add_executable(phosphor_scene_tests
+  unit/blackbody_test.cpp
+  unit/param_set_test.cpp
   unit/rgb_upsampling_test.cpp
   unit/scene_error_test.cpp
   unit/scene_format_doc_test.cpp
   unit/scene_parser_test.cpp
-  unit/spectrum_csv_test.cpp
-  unit/spectrum_integral_test.cpp
-  unit/spectrum_table_test.cpp
   unit/spectrum_value_test.cpp
   unit/transform_value_test.cpp
 )
-target_link_libraries(phosphor_unit_tests PRIVATE phosphor_core phosphor_test_support
-  GTest::gtest_main embree PkgConfig::OIIO PkgConfig::OCIO nlohmann_json::nlohmann_json)
-target_compile_definitions(phosphor_unit_tests PRIVATE
+target_link_libraries(phosphor_scene_tests PRIVATE phosphor_scene phosphor_test_support
+  GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(phosphor_scene_tests PRIVATE
   PHOSPHOR_SOURCE_DATA_DIR="${PHOSPHOR_SOURCE_DATA_DIR}")
-gtest_discover_tests(phosphor_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(phosphor_scene_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 # Statistical tests: chi-square and z-tests with fixed seeds (support/).
 add_executable(phosphor_stat_tests
