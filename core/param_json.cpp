@@ -62,6 +62,9 @@ class CountingIterator {
 bool startsWith(std::string_view s, std::string_view prefix) {
   return s.substr(0, prefix.size()) == prefix;
 }
+bool endsWith(std::string_view s, std::string_view suffix) {
+  return s.size() >= suffix.size() && s.substr(s.size() - suffix.size()) == suffix;
+}
 
 // "[json.exception.parse_error.101] parse error at line 3, column 5: syntax
 // error while parsing object - unexpected string literal; expected '}'"
@@ -92,12 +95,12 @@ std::string readableJsonError(std::string message) {
       hint = " (a missing comma?)";
     else if (context == "object key" && startsWith(detail, "invalid literal"))
       hint = " (keys need double quotes)";
-    message = "invalid JSON in " + std::string(context == "object" || context == "array" ||
-                                                       context == "object key" ||
-                                                       context == "object separator"
-                                                   ? "an "
-                                                   : "a ") +
-              context + ": " + detail;
+    if (endsWith(detail, "expected end of input")) context = "the text after the document's end";
+    bool vowel = context == "object" || context == "array" || context == "object key" ||
+                 context == "object separator";
+    bool article = context.rfind("the ", 0) != 0;
+    message = "invalid JSON in " + std::string(article ? (vowel ? "an " : "a ") : "") + context +
+              ": " + detail;
   }
   // "; last read: '"a": tru<U+000A>'" becomes " near 'tru'": only the last
   // line of what the lexer read, without the escaped line break.

@@ -93,7 +93,8 @@ int ParamValue::asInt() const {
   double v = node_->number;
   if (v != std::floor(v)) failKind("an integer");
   if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max())
-    fail(label_ + " is out of range: " + node_->text);
+    fail(label_ + " must be an integer from " + std::to_string(std::numeric_limits<int>::min()) +
+         " to " + std::to_string(std::numeric_limits<int>::max()) + ", found " + node_->text);
   return static_cast<int>(v);
 }
 

@@ -129,6 +129,8 @@ TEST(ParamSet, WrongTypeIsReportedAtTheValuesLine) {
   expectError([&] { root.getInt("spp", 1); }, 3, "key 'spp' must be an integer, found the number 6.5");
   expectError([&] { root.getBool("on", false); }, 3, "key 'on' must be true or false");
   expectError([&] { root.getObject("o"); }, 3, "key 'o' must be an object, found an array");
+  ParamSet big = parse("{\"n\": 3000000000}");
+  expectError([&] { big.getInt("n", 0); }, 1, "key 'n' must be an integer from -2147483648 to 2147483647, found 3000000000");
 }
 
 TEST(ParamSet, WrongArrayShapesAndElementTypes) {
@@ -172,6 +174,7 @@ TEST(ParamSet, SyntaxErrorsNameTheLineAndReadWell) {
   expectError([] { parse("{\n\"a\": [1,\n\n"); }, 2, "unexpected end of input");
   expectError([] { parse("{\"a\": \"unterminated\n}"); }, 1, "invalid JSON in a value");
   expectError([] { parse("{\n a: 1}"); }, 2, "(keys need double quotes)");
+  expectError([] { parse("{\"a\": 1}\n{"); }, 2, "invalid JSON in the text after the document's end");
   try {
     parse("{\"a\": 1,}");
   } catch (const InputError& e) {
