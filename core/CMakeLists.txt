@@ -1,3 +1,24 @@
+# phosphor_scene: the scene file reader (JSON parameter sets, spectrum, IOR,
+# emission and transform values, the scene parser). It depends only on
+# phosphor_spectral, GLM and nlohmann-json, so programs and tests that read
+# scenes do not load Embree, OpenImageIO or OpenColorIO.
+add_library(phosphor_scene STATIC
+  emission_value.cpp
+  ior_value.cpp
+  name_suggestions.cpp
+  param_json.cpp
+  param_range.cpp
+  param_set.cpp
+  scene_objects.cpp
+  scene_parser.cpp
+  spectrum_value.cpp
+  transform_value.cpp
+)
+target_include_directories(phosphor_scene PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(phosphor_scene
+  PUBLIC phosphor_spectral phosphor_warnings glm::glm
+  PRIVATE nlohmann_json::nlohmann_json)
+
 # phosphor_core: math, the Embree device (and, with the renderer core, the
 # scene, camera, materials, lights, film and threads). Embree, OpenImageIO,
 # OpenColorIO, OpenEXR and TBB are linked here, where they are used.
@@ -18,5 +39,5 @@ add_library(phosphor_core STATIC
 target_include_directories(phosphor_core PUBLIC
   ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(phosphor_core
-  PUBLIC phosphor_spectral phosphor_warnings glm::glm TBB::tbb
+  PUBLIC phosphor_scene phosphor_spectral phosphor_warnings glm::glm TBB::tbb
   PRIVATE embree tinyobjloader::tinyobjloader PkgConfig::OIIO PkgConfig::OCIO OpenEXR::OpenEXR Imath::Imath)

@@ -25,6 +25,25 @@ target_compile_definitions(phosphor_unit_tests PRIVATE
   PHOSPHOR_SOURCE_DATA_DIR="${PHOSPHOR_SOURCE_DATA_DIR}")
 gtest_discover_tests(phosphor_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
+# Unit tests of the scene reader and its spectral inputs (blackbody, RGB
+# upsampling). A separate binary because it does not load Embree, OIIO or
+# OCIO: each ctest entry starts in milliseconds instead of 0.15 s.
+add_executable(phosphor_scene_tests
+  unit/blackbody_test.cpp
+  unit/param_set_test.cpp
+  unit/rgb_upsampling_test.cpp
+  unit/scene_error_test.cpp
+  unit/scene_format_doc_test.cpp
+  unit/scene_parser_test.cpp
+  unit/spectrum_value_test.cpp
+  unit/transform_value_test.cpp
+)
+target_link_libraries(phosphor_scene_tests PRIVATE phosphor_scene phosphor_test_support
+  GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(phosphor_scene_tests PRIVATE
+  PHOSPHOR_SOURCE_DATA_DIR="${PHOSPHOR_SOURCE_DATA_DIR}")
+gtest_discover_tests(phosphor_scene_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
 # Statistical tests: chi-square and z-tests with fixed seeds (support/).
 add_executable(phosphor_stat_tests
   stat/chi_square_test.cpp
