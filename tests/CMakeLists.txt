@@ -1,14 +1,15 @@
 include(GoogleTest)
 
 add_library(phosphor_test_support STATIC support/chi_square.cpp)
-target_include_directories(phosphor_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(phosphor_test_support PUBLIC phosphor_warnings GTest::gtest)
+target_include_directories(phosphor_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR})
+target_link_libraries(phosphor_test_support PUBLIC phosphor_warnings GTest::gtest glm::glm)
 
 # Unit tests: deterministic checks against closed forms and fixtures.
 add_executable(phosphor_unit_tests
   unit/catalog_test.cpp
   unit/colorimetry_test.cpp
   unit/dependencies_smoke_test.cpp
+  unit/ior_test.cpp
   unit/piecewise_quadratic_distribution_test.cpp
   unit/spectrum_csv_test.cpp
   unit/spectrum_integral_test.cpp
@@ -25,6 +26,6 @@ add_executable(phosphor_stat_tests
   stat/chi_square_test.cpp
   stat/wavelength_distribution_test.cpp
 )
-target_link_libraries(phosphor_stat_tests PRIVATE phosphor_spectral phosphor_test_support
+target_link_libraries(phosphor_stat_tests PRIVATE phosphor_core phosphor_test_support
   GTest::gtest_main)
 gtest_discover_tests(phosphor_stat_tests PROPERTIES LABELS stat DISCOVERY_TIMEOUT 60)
