@@ -5,6 +5,7 @@ configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/core/phosphor_
 
 add_library(phosphor_core STATIC
   embree_device.cpp
+  materials/fresnel.cpp
   materials/ior.cpp
   materials/parameter_checks.cpp
   version.cpp

@@ -9,6 +9,7 @@ add_executable(phosphor_unit_tests
   unit/catalog_test.cpp
   unit/colorimetry_test.cpp
   unit/dependencies_smoke_test.cpp
+  unit/fresnel_test.cpp
   unit/ior_test.cpp
   unit/piecewise_quadratic_distribution_test.cpp
   unit/spectrum_csv_test.cpp
