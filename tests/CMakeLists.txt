@@ -1,6 +1,6 @@
 include(GoogleTest)
 
-add_library(phosphor_test_support STATIC support/chi_square.cpp)
+add_library(phosphor_test_support STATIC support/chi_square.cpp support/sphere_chi_square.cpp)
 target_include_directories(phosphor_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR})
 target_link_libraries(phosphor_test_support PUBLIC phosphor_warnings GTest::gtest glm::glm)
 
@@ -25,6 +25,7 @@ gtest_discover_tests(phosphor_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOU
 # Statistical tests: chi-square and z-tests with fixed seeds (support/).
 add_executable(phosphor_stat_tests
   stat/chi_square_test.cpp
+  stat/sphere_chi_square_test.cpp
   stat/wavelength_distribution_test.cpp
 )
 target_link_libraries(phosphor_stat_tests PRIVATE phosphor_core phosphor_test_support
