@@ -7,6 +7,7 @@ add_library(phosphor_core STATIC
   embree_device.cpp
   materials/fresnel.cpp
   materials/ior.cpp
+  materials/microfacet.cpp
   materials/parameter_checks.cpp
   version.cpp
 )

@@ -11,6 +11,7 @@ add_executable(phosphor_unit_tests
   unit/dependencies_smoke_test.cpp
   unit/fresnel_test.cpp
   unit/ior_test.cpp
+  unit/microfacet_test.cpp
   unit/piecewise_quadratic_distribution_test.cpp
   unit/spectrum_csv_test.cpp
   unit/spectrum_integral_test.cpp
@@ -25,6 +26,7 @@ gtest_discover_tests(phosphor_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOU
 # Statistical tests: chi-square and z-tests with fixed seeds (support/).
 add_executable(phosphor_stat_tests
   stat/chi_square_test.cpp
+  stat/ggx_visible_normal_test.cpp
   stat/sphere_chi_square_test.cpp
   stat/wavelength_distribution_test.cpp
 )
