@@ -5,8 +5,12 @@ configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/core/phosphor_
 
 add_library(phosphor_core STATIC
   embree_device.cpp
+  materials/conductor.cpp
+  materials/dielectric.cpp
+  materials/diffuse.cpp
   materials/fresnel.cpp
   materials/ior.cpp
+  materials/material.cpp
   materials/microfacet.cpp
   materials/parameter_checks.cpp
   version.cpp

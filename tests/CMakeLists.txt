@@ -6,13 +6,17 @@ target_link_libraries(phosphor_test_support PUBLIC phosphor_warnings GTest::gtes
 
 # Unit tests: deterministic checks against closed forms and fixtures.
 add_executable(phosphor_unit_tests
+  unit/bsdf_reciprocity_test.cpp
+  unit/bsdf_sample_consistency_test.cpp
   unit/catalog_test.cpp
   unit/colorimetry_test.cpp
   unit/dependencies_smoke_test.cpp
   unit/fresnel_test.cpp
   unit/ior_test.cpp
+  unit/material_test.cpp
   unit/microfacet_test.cpp
   unit/piecewise_quadratic_distribution_test.cpp
+  unit/smooth_bsdf_test.cpp
   unit/spectrum_csv_test.cpp
   unit/spectrum_integral_test.cpp
   unit/spectrum_table_test.cpp

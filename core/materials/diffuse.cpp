@@ -1,0 +1,46 @@
+#include "core/materials/diffuse.h"
+
+#include <stdexcept>
+
+#include "core/materials/local_directions.h"
+#include "core/materials/parameter_checks.h"
+#include "core/sampling.h"
+
+namespace phosphor {
+
+DiffuseMaterial::DiffuseMaterial(const DiffuseDesc& desc) : reflectance_(desc.reflectance) {
+  if (desc.texture) throw std::invalid_argument("textures are not supported yet");
+  requireValuesWithin(reflectance_, 0.0, 1.0, "diffuse reflectance");
+}
+
+LaneSpectrum DiffuseMaterial::reflectance(const ShadingPoint&, const WavelengthSample& lambda) const {
+  LaneSpectrum r;
+  for (int j = 0; j < kLanes; ++j) r[j] = reflectance_.eval(lambda.lambda[j]);
+  return r;
+}
+
+LaneSpectrum DiffuseMaterial::eval(const ShadingPoint& sp, Vec3 wo, Vec3 wi,
+                                   const WavelengthSample& lambda) const {
+  if (wo.z <= 0.0f || wi.z <= 0.0f) return LaneSpectrum(0.0);
+  return reflectance(sp, lambda) * (static_cast<double>(wi.z) * kInvPiD);
+}
+
+LaneSpectrum DiffuseMaterial::pdf(const ShadingPoint&, Vec3 wo, Vec3 wi,
+                                  const WavelengthSample&) const {
+  if (wo.z <= 0.0f) return LaneSpectrum(0.0);
+  return LaneSpectrum(cosineHemispherePdf(wi.z));
+}
+
+std::optional<BsdfSample> DiffuseMaterial::sample(const ShadingPoint& sp, Vec3 wo, Vec2 u, double,
+                                                  const WavelengthSample& lambda) const {
+  if (wo.z <= 0.0f) return std::nullopt;
+  Vec3 wi = toFloat(sampleCosineHemisphere(u.x, u.y));
+  if (wi.z <= 0.0f) return std::nullopt;
+  BsdfSample s;
+  s.wi = wi;
+  s.f = eval(sp, wo, wi, lambda);
+  s.pdf = pdf(sp, wo, wi, lambda);
+  return s;
+}
+
+}  // namespace phosphor

@@ -1,0 +1,46 @@
+#pragma once
+// Lambertian reflection with a measured spectral reflectance R(λ):
+//   f(wo, wi, λ) = R(λ) / π   for wo.z > 0 and wi.z > 0, else 0.
+// Implements the contract of bsdf.h for the front side (z > 0); the back
+// side is black here, and Material (material.h) mirrors directions for
+// two-sided surfaces.
+//
+//   eval   R(λ_j) cos θ_i / π per lane.
+//   pdf    cos θ_i / π on every lane (sampling does not depend on λ).
+//   sample cosine-weighted hemisphere (core/sampling.h); f and pdf are the
+//          values eval() and pdf() return at the returned wi, exactly.
+//          std::nullopt when wo.z ≤ 0 or the sample lands on the horizon.
+//
+// The constructor throws std::invalid_argument when the reflectance has
+// values outside [0, 1], or when DiffuseDesc::texture is set (textures are
+// not supported yet; reflectance() is the hook they will replace).
+
+#include <optional>
+
+#include "core/lane_spectrum.h"
+#include "core/materials/bsdf.h"
+#include "core/scene_description.h"
+
+namespace phosphor {
+
+class DiffuseMaterial {
+ public:
+  // This model describes the front side only.
+  static constexpr bool kHandlesBothSides = false;
+
+  explicit DiffuseMaterial(const DiffuseDesc& desc);
+
+  LaneSpectrum eval(const ShadingPoint& sp, Vec3 wo, Vec3 wi, const WavelengthSample& lambda) const;
+  LaneSpectrum pdf(const ShadingPoint& sp, Vec3 wo, Vec3 wi, const WavelengthSample& lambda) const;
+  std::optional<BsdfSample> sample(const ShadingPoint& sp, Vec3 wo, Vec2 u, double uLobe,
+                                   const WavelengthSample& lambda) const;
+  bool hasNonDeltaLobe() const { return true; }
+
+  // R(λ_j) at the shading point, per lane: the table now, a texture later.
+  LaneSpectrum reflectance(const ShadingPoint& sp, const WavelengthSample& lambda) const;
+
+ private:
+  SpectrumTable reflectance_;
+};
+
+}  // namespace phosphor

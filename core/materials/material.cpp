@@ -1,0 +1,74 @@
+#include "core/materials/material.h"
+
+#include <stdexcept>
+#include <type_traits>
+
+#include "core/materials/local_directions.h"
+#include "spectral/input_error.h"
+
+namespace phosphor {
+namespace {
+
+// Mirrors wo (and wi) to the front when a front-only model is two-sided.
+template <class Model>
+bool mirrorToFront(const Model&, bool twoSided, Vec3 wo) {
+  return !Model::kHandlesBothSides && twoSided && wo.z < 0.0f;
+}
+
+}  // namespace
+
+LaneSpectrum Material::eval(const ShadingPoint& sp, Vec3 wo, Vec3 wi,
+                            const WavelengthSample& lambda) const {
+  return std::visit(
+      [&](const auto& m) {
+        if (mirrorToFront(m, twoSided_, wo)) return m.eval(sp, otherSide(wo), otherSide(wi), lambda);
+        return m.eval(sp, wo, wi, lambda);
+      },
+      model_);
+}
+
+LaneSpectrum Material::pdf(const ShadingPoint& sp, Vec3 wo, Vec3 wi,
+                           const WavelengthSample& lambda) const {
+  return std::visit(
+      [&](const auto& m) {
+        if (mirrorToFront(m, twoSided_, wo)) return m.pdf(sp, otherSide(wo), otherSide(wi), lambda);
+        return m.pdf(sp, wo, wi, lambda);
+      },
+      model_);
+}
+
+std::optional<BsdfSample> Material::sample(const ShadingPoint& sp, Vec3 wo, Vec2 u, double uLobe,
+                                           const WavelengthSample& lambda) const {
+  return std::visit(
+      [&](const auto& m) {
+        if (!mirrorToFront(m, twoSided_, wo)) return m.sample(sp, wo, u, uLobe, lambda);
+        std::optional<BsdfSample> s = m.sample(sp, otherSide(wo), u, uLobe, lambda);
+        if (s) s->wi = otherSide(s->wi);
+        return s;
+      },
+      model_);
+}
+
+bool Material::hasNonDeltaLobe() const {
+  return std::visit([](const auto& m) { return m.hasNonDeltaLobe(); }, model_);
+}
+
+Material makeMaterial(const MaterialDesc& desc) {
+  auto build = [&]() -> MaterialModel {
+    return std::visit([](const auto& d) -> MaterialModel {
+      using D = std::decay_t<decltype(d)>;
+      if constexpr (std::is_same_v<D, DiffuseDesc>) return DiffuseMaterial(d);
+      else if constexpr (std::is_same_v<D, ConductorDesc>) return ConductorMaterial(d);
+      else return DielectricMaterial(d);
+    }, desc.model);
+  };
+  try {
+    return Material(build(), desc.twoSided);
+  } catch (const std::invalid_argument& e) {
+    if (desc.where.file.empty()) throw;
+    throw InputError(desc.where.file, desc.where.line,
+                     "material '" + desc.name + "': " + e.what());
+  }
+}
+
+}  // namespace phosphor

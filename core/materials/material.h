@@ -1,0 +1,54 @@
+#pragma once
+// A surface's material: one of the material models (each implementing the
+// contract of bsdf.h) plus the two-sided flag. eval, pdf, sample and
+// hasNonDeltaLobe dispatch once per call with std::visit; the models loop
+// over the lanes themselves. Directions are in the local shading frame.
+//
+// Sides:
+//   - Diffuse and conductor models describe the front (z > 0). One-sided:
+//     wo.z ≤ 0 is black (eval and pdf 0, sample std::nullopt). Two-sided:
+//     when wo.z < 0 both wo and wi are mirrored to the front (z → −z), the
+//     model is called, and a sampled wi is mirrored back; the back is then
+//     the front's mirror image.
+//   - Dielectrics are two-sided by nature (the inside is the −z side) and
+//     ignore the flag.
+
+#include <optional>
+#include <utility>
+#include <variant>
+
+#include "core/materials/bsdf.h"
+#include "core/materials/conductor.h"
+#include "core/materials/dielectric.h"
+#include "core/materials/diffuse.h"
+#include "core/scene_description.h"
+
+namespace phosphor {
+
+using MaterialModel = std::variant<DiffuseMaterial, ConductorMaterial, DielectricMaterial>;
+
+class Material {
+ public:
+  Material(MaterialModel model, bool twoSided) : model_(std::move(model)), twoSided_(twoSided) {}
+
+  LaneSpectrum eval(const ShadingPoint& sp, Vec3 wo, Vec3 wi, const WavelengthSample& lambda) const;
+  LaneSpectrum pdf(const ShadingPoint& sp, Vec3 wo, Vec3 wi, const WavelengthSample& lambda) const;
+  std::optional<BsdfSample> sample(const ShadingPoint& sp, Vec3 wo, Vec2 u, double uLobe,
+                                   const WavelengthSample& lambda) const;
+  bool hasNonDeltaLobe() const;
+
+  const MaterialModel& model() const { return model_; }
+  bool twoSided() const { return twoSided_; }
+
+ private:
+  MaterialModel model_;
+  bool twoSided_;
+};
+
+// Builds the material a description asks for. Invalid parameters throw: an
+// InputError (spectral/input_error.h) "FILE:LINE: material 'NAME': ..." when
+// the description came from a file (desc.where.file is set), otherwise the
+// model's std::invalid_argument unchanged.
+Material makeMaterial(const MaterialDesc& desc);
+
+}  // namespace phosphor
