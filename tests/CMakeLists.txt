@@ -29,6 +29,8 @@ gtest_discover_tests(phosphor_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOU
 
 # Statistical tests: chi-square and z-tests with fixed seeds (support/).
 add_executable(phosphor_stat_tests
+  stat/bsdf_chi_square_test.cpp
+  stat/bsdf_furnace_test.cpp
   stat/chi_square_test.cpp
   stat/ggx_visible_normal_test.cpp
   stat/sphere_chi_square_test.cpp
