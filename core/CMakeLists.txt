@@ -30,6 +30,14 @@ add_library(phosphor_core STATIC
   exr_output.cpp
   film.cpp
   lights.cpp
+  materials/conductor.cpp
+  materials/dielectric.cpp
+  materials/diffuse.cpp
+  materials/fresnel.cpp
+  materials/ior.cpp
+  materials/material.cpp
+  materials/microfacet.cpp
+  materials/parameter_checks.cpp
   render_progress.cpp
   sampler.cpp
   scene.cpp

@@ -1,20 +1,27 @@
 include(GoogleTest)
 
-add_library(phosphor_test_support STATIC support/chi_square.cpp)
-target_include_directories(phosphor_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(phosphor_test_support PUBLIC phosphor_warnings GTest::gtest)
+add_library(phosphor_test_support STATIC support/chi_square.cpp support/sphere_chi_square.cpp)
+target_include_directories(phosphor_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR})
+target_link_libraries(phosphor_test_support PUBLIC phosphor_warnings GTest::gtest glm::glm)
 
 # Unit tests: deterministic checks against closed forms and fixtures.
 add_executable(phosphor_unit_tests
+  unit/bsdf_reciprocity_test.cpp
+  unit/bsdf_sample_consistency_test.cpp
   unit/camera_test.cpp
   unit/catalog_test.cpp
   unit/colorimetry_test.cpp
   unit/dependencies_smoke_test.cpp
   unit/emission_scale_test.cpp
   unit/exr_output_test.cpp
+  unit/fresnel_test.cpp
+  unit/ior_test.cpp
+  unit/material_test.cpp
+  unit/microfacet_test.cpp
   unit/piecewise_quadratic_distribution_test.cpp
   unit/sampler_test.cpp
   unit/shape_builder_test.cpp
+  unit/smooth_bsdf_test.cpp
   unit/spectrum_csv_test.cpp
   unit/spectrum_integral_test.cpp
   unit/spectrum_table_test.cpp
@@ -46,8 +53,12 @@ gtest_discover_tests(phosphor_scene_tests PROPERTIES LABELS unit DISCOVERY_TIMEO
 
 # Statistical tests: chi-square and z-tests with fixed seeds (support/).
 add_executable(phosphor_stat_tests
+  stat/bsdf_chi_square_test.cpp
+  stat/bsdf_furnace_test.cpp
   stat/chi_square_test.cpp
+  stat/ggx_visible_normal_test.cpp
   stat/light_sampling_test.cpp
+  stat/sphere_chi_square_test.cpp
   stat/wavelength_distribution_test.cpp
 )
 target_link_libraries(phosphor_stat_tests PRIVATE phosphor_core phosphor_test_support

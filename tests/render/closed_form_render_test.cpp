@@ -1,5 +1,5 @@
 // The spectral path tracer against closed forms (z-tests at
-// test::kZThreshold standard errors of the mean over pixels, fixed seeds).
+// test::kZTestSigmas standard errors of the mean over pixels, fixed seeds).
 
 #include <gtest/gtest.h>
 
@@ -30,8 +30,8 @@ TEST(ClosedFormRender, FurnaceSphere) {
   Film film = render(d, 32, 200);
   for (std::size_t c = 0; c < 3; ++c) {
     double expected = kKm * scale * integrateProduct(d65, d.sensor.channels()[c].response) / (1.0 - albedo);
-    MeanEstimate e = MeanEstimate::of(pixels(film, c));
-    EXPECT_LT(std::abs(e.z(expected)), kZThreshold) << d.sensor.channels()[c].name << ": " << e.describe(expected);
+    MeanEstimate e = meanOf(pixels(film, c));
+    EXPECT_LT(std::abs(zScore(e, expected)), kZTestSigmas) << d.sensor.channels()[c].name << ": " << describe(e, expected);
   }
 }
 
@@ -43,8 +43,8 @@ TEST(ClosedFormRender, EmitterSeenDirectlyHasItsLuminance) {
   panel.emission = emission(catalog().loadSpectrum("FL11"), EmissionUnit::kLuminance, 1000.0);
   d.shapes.push_back(panel);
   Film film = render(d, 16, 4);
-  MeanEstimate y = MeanEstimate::of(pixels(film, 1));
-  EXPECT_LT(std::abs(y.z(1000.0)), kZThreshold) << y.describe(1000.0);
+  MeanEstimate y = meanOf(pixels(film, 1));
+  EXPECT_LT(std::abs(zScore(y, 1000.0)), kZTestSigmas) << describe(y, 1000.0);
 }
 
 // A point light of I_v cd at height h above a diffuse plane of reflectance
@@ -66,8 +66,8 @@ TEST(ClosedFormRender, PointLightOverADiffusePlane) {
   // The central pixels see points whose illuminance is within 6e-5 of the
   // value at the foot of the light: far below the noise.
   const double expected = rho * intensity / (3.14159265358979323846 * h * h);
-  MeanEstimate y = MeanEstimate::of(pixels(film, 1, 16, 16, 48, 48));
-  EXPECT_LT(std::abs(y.z(expected)), kZThreshold) << y.describe(expected);
+  MeanEstimate y = meanOf(pixels(film, 1, 16, 16, 48, 48));
+  EXPECT_LT(std::abs(zScore(y, expected)), kZTestSigmas) << describe(y, expected);
 }
 
 TEST(RenderDeterminism, SameSeedSameFilmForAnyThreadCount) {
