@@ -2,7 +2,10 @@
 
 #include <tiny_obj_loader.h>
 
+#include <charconv>
 #include <cmath>
+#include <fstream>
+#include <sstream>
 
 #include "spectral/input_error.h"
 
@@ -56,9 +59,13 @@ TriangleMesh sphere(float r) {
   TriangleMesh m;
   for (int i = 0; i <= kSphereRings; ++i) {
     float theta = kPi * i / kSphereRings;
+    // Exact poles, so that their zero-area triangles are exactly degenerate
+    // (sin π is not 0 in float).
+    bool pole = i == 0 || i == kSphereRings;
+    float sinTheta = pole ? 0.0f : std::sin(theta), cosTheta = pole ? (i == 0 ? 1.0f : -1.0f) : std::cos(theta);
     for (int j = 0; j <= kSphereSegments; ++j) {
       float phi = 2.0f * kPi * j / kSphereSegments;
-      Vec3 n(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta));
+      Vec3 n(sinTheta * std::cos(phi), sinTheta * std::sin(phi), cosTheta);
       m.positions.push_back(r * n);
       m.normals.push_back(n);
       m.uvs.push_back({float(j) / kSphereSegments, float(i) / kSphereRings});
@@ -75,6 +82,31 @@ TriangleMesh sphere(float r) {
   return m;
 }
 
+// tinyobjloader reads a malformed number ("nan", "1e999", "1,5") as some
+// finite value without a word; a vertex silently moved is worse than an
+// error, so the numeric records are checked first, with the OBJ line.
+void checkObjNumbers(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::string line;
+  for (int lineNo = 1; std::getline(in, line); ++lineNo) {
+    std::istringstream words(line);
+    std::string tag;
+    words >> tag;
+    if (tag != "v" && tag != "vn" && tag != "vt") continue;
+    std::string word;
+    int count = 0;
+    while (words >> word) {
+      double v = 0.0;
+      auto r = std::from_chars(word.data(), word.data() + word.size(), v);
+      if (r.ec != std::errc() || r.ptr != word.data() + word.size() || !std::isfinite(v))
+        throw InputError(file.string(), lineNo, "'" + tag + "' record: '" + word + "' is not a finite number");
+      ++count;
+    }
+    if (count < (tag == "vt" ? 2 : 3))
+      throw InputError(file.string(), lineNo, "'" + tag + "' record has " + std::to_string(count) + " numbers");
+  }
+}
+
 TriangleMesh objFile(const ShapeDesc& shape, const std::filesystem::path& file) {
   tinyobj::ObjReaderConfig config;
   config.triangulate = true;
@@ -82,6 +114,7 @@ TriangleMesh objFile(const ShapeDesc& shape, const std::filesystem::path& file) 
   tinyobj::ObjReader reader;
   if (!std::filesystem::exists(file))
     throw InputError(shape.where.file, shape.where.line, "mesh file '" + file.string() + "' does not exist");
+  checkObjNumbers(file);
   if (!reader.ParseFromFile(file.string(), config)) {
     std::string why = reader.Error();
     while (!why.empty() && (why.back() == '\n' || why.back() == '\r')) why.pop_back();

@@ -97,10 +97,19 @@ TEST_F(ObjFile, LoadsTrianglesAndDropsDegenerateOnes) {
   EXPECT_EQ(b.droppedTriangles, 1u);
 }
 
-TEST_F(ObjFile, NaNVerticesAreDropped) {
-  BuiltShape b = buildShape(shape(MeshFileShape{write("v 0 0 0\nv 1 0 0\nv nan 1 0\nv 0 1 0\nf 1 2 3\nf 1 2 4\n")}));
-  EXPECT_EQ(b.mesh.triangleCount(), 1u);
-  EXPECT_EQ(b.droppedTriangles, 1u);
+TEST_F(ObjFile, MalformedNumbersAreErrorsWithTheObjLine) {
+  // tinyobjloader would read these as some finite number without a word.
+  for (const char* bad : {"nan", "inf", "1e999", "1,5", "x"}) {
+    std::filesystem::path p = write(std::string("v 0 0 0\nv 1 0 0\nv ") + bad + " 1 0\nf 1 2 3\n");
+    try {
+      buildShape(shape(MeshFileShape{p}));
+      FAIL() << bad;
+    } catch (const InputError& e) {
+      std::string what = e.what();
+      EXPECT_EQ(what.rfind(p.string() + ":3: ", 0), 0u) << what;
+      EXPECT_NE(what.find(bad), std::string::npos) << what;
+    }
+  }
 }
 
 TEST_F(ObjFile, ErrorsNameTheSceneLine) {
