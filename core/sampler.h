@@ -35,6 +35,7 @@ class PixelSampler {
   static std::uint32_t hash(std::uint32_t x);
 
  private:
+  std::uint32_t pairKey();  // the next pair's scrambling key
   std::uint32_t seed_;
   std::uint32_t pixelKey_ = 0, index_ = 0, pair_ = 0;
 };

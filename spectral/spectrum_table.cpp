@@ -19,6 +19,11 @@ SpectrumTable::SpectrumTable(std::vector<double> lambda, std::vector<double> val
     if (!std::isfinite(value_[i])) fail("value not finite");
     if (i > 0 && !(lambda_[i] > lambda_[i - 1])) fail("wavelengths not strictly increasing");
   }
+  double step = (lambda_.back() - lambda_.front()) / double(lambda_.size() - 1);
+  uniform_ = true;
+  for (std::size_t i = 0; i < lambda_.size() && uniform_; ++i)
+    uniform_ = std::abs(lambda_[i] - (lambda_.front() + double(i) * step)) <= 1e-9 * lambda_[i];
+  inverseStep_ = 1.0 / step;
 }
 
 SpectrumTable SpectrumTable::constant(double value, double lo, double hi, std::string name) {
@@ -28,9 +33,17 @@ SpectrumTable SpectrumTable::constant(double value, double lo, double hi, std::s
 double SpectrumTable::eval(double lambda) const {
   if (lambda_.empty()) return 0.0;
   if (!(lambda >= lambda_.front() && lambda <= lambda_.back())) return 0.0;  // also NaN
-  // First sample strictly greater than lambda; clamp so the last sample is inside.
-  auto it = std::upper_bound(lambda_.begin(), lambda_.end(), lambda);
-  std::size_t i = std::min<std::size_t>(it - lambda_.begin(), lambda_.size() - 1);
+  std::size_t last = lambda_.size() - 1, i;  // interval [i - 1, i]
+  if (uniform_) {
+    i = std::min<std::size_t>(static_cast<std::size_t>((lambda - lambda_.front()) * inverseStep_) + 1, last);
+    // Rounding can land one interval off; step back or forward to the one
+    // binary search would find (the first sample strictly greater).
+    if (i > 1 && lambda < lambda_[i - 1]) --i;
+    else if (i < last && lambda >= lambda_[i]) ++i;
+  } else {
+    auto it = std::upper_bound(lambda_.begin(), lambda_.end(), lambda);
+    i = std::min<std::size_t>(it - lambda_.begin(), last);
+  }
   double x0 = lambda_[i - 1], x1 = lambda_[i];
   double t = (lambda - x0) / (x1 - x0);
   return value_[i - 1] + t * (value_[i] - value_[i - 1]);

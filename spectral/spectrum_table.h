@@ -43,6 +43,11 @@ class SpectrumTable {
   std::vector<double> lambda_;
   std::vector<double> value_;
   std::string name_;
+  // Most measured tables are uniformly sampled (1 nm, 5 nm): eval then finds
+  // its interval in O(1) instead of by binary search. The interval and the
+  // interpolation are the same either way, so the value is too.
+  bool uniform_ = false;
+  double inverseStep_ = 0.0;
 };
 
 }  // namespace phosphor

@@ -49,10 +49,10 @@ LaneSpectrum PathTracer::trace(const CameraRay& cameraRay, const WavelengthSampl
   for (int depth = 0;; ++depth) {
     // Draw this bounce's random numbers up front, so that every path uses
     // the same dimensions for the same purpose (stratification).
-    double uLight = sampler.next1D();
     Vec2 uLightPoint = sampler.next2D();
     Vec2 uBsdf = sampler.next2D();
-    double uLobe = sampler.next1D();
+    Vec2 uChoices = sampler.next2D();  // x: which light, y: which BSDF lobe
+    double uLight = uChoices.x, uLobe = uChoices.y;
     double uRoulette = sampler.next1D();
 
     ++stats.rays;

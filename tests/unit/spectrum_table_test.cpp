@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <vector>
 
 #include "spectral/spectrum_table.h"
 
@@ -44,6 +45,33 @@ TEST(SpectrumTable, ReportsRangeAndScales) {
   EXPECT_EQ(t.maxValue(), 6.0);
   EXPECT_EQ(t.minValue(), 0.0);
   EXPECT_DOUBLE_EQ(t.eval(450), 4.0);
+}
+
+}  // namespace
+}  // namespace phosphor
+
+namespace phosphor {
+namespace {
+
+TEST(SpectrumTable, UniformAndIrregularTablesEvaluateAlike) {
+  // The same 1 nm samples, once as they are (uniform: O(1) lookup) and once
+  // with one extra breakpoint on a line between two rows (binary search):
+  // every evaluation must agree to the last bit where the functions agree.
+  std::vector<double> l, v;
+  for (int i = 0; i <= 470; ++i) {
+    l.push_back(360.0 + i);
+    v.push_back(std::sin(0.1 * i) + 1.5);
+  }
+  SpectrumTable uniform(l, v, "uniform");
+  std::vector<double> l2 = l, v2 = v;
+  l2.insert(l2.begin() + 1, 360.5);
+  v2.insert(v2.begin() + 1, 0.5 * (v[0] + v[1]));
+  SpectrumTable irregular(l2, v2, "irregular");
+  for (double x = 361.0; x <= 830.0; x += 0.0137)
+    ASSERT_EQ(uniform.eval(x), irregular.eval(x)) << x;
+  for (double x : l) ASSERT_EQ(uniform.eval(x), irregular.eval(x)) << x;  // exactly at the rows
+  EXPECT_EQ(uniform.eval(830.0), v.back());
+  EXPECT_EQ(uniform.eval(std::nextafter(830.0, 900.0)), 0.0);
 }
 
 }  // namespace
