@@ -73,3 +73,18 @@ target_include_directories(phosphor_render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_
 target_link_libraries(phosphor_render_tests PRIVATE phosphor_integrators phosphor_test_support
   GTest::gtest_main)
 gtest_discover_tests(phosphor_render_tests PROPERTIES LABELS render DISCOVERY_TIMEOUT 60)
+
+# The command line, end to end: the README's first command at 1 spp, and a
+# bad flag that must fail with a one-line error.
+add_test(NAME cli.render_default_scene
+  COMMAND phosphor render ${CMAKE_SOURCE_DIR}/data/scenes/cornell-fl11.json
+          -o ${CMAKE_CURRENT_BINARY_DIR}/cli_default_scene.exr --spp 1 -q)
+add_test(NAME cli.render_line_lamps
+  COMMAND phosphor render ${CMAKE_SOURCE_DIR}/data/scenes/line-lamps.json
+          -o ${CMAKE_CURRENT_BINARY_DIR}/cli_line_lamps.exr --spp 1 -q)
+add_test(NAME cli.rejects_zero_spp
+  COMMAND phosphor render ${CMAKE_SOURCE_DIR}/data/scenes/cornell-fl11.json -o unused.exr --spp 0)
+set_tests_properties(cli.rejects_zero_spp PROPERTIES
+  PASS_REGULAR_EXPRESSION "phosphor: error: --spp must be at least 1")
+set_tests_properties(cli.render_default_scene cli.render_line_lamps cli.rejects_zero_spp
+  PROPERTIES LABELS render)
