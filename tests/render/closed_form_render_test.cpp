@@ -35,6 +35,59 @@ TEST(ClosedFormRender, FurnaceSphere) {
   }
 }
 
+// A smooth, lossless, dispersive glass ball inside the furnace changes
+// nothing: radiance stays L_e / (1 − a) everywhere outside the glass (it is
+// η² times that inside). This exercises dispersion both ways: MIS across
+// lanes, and terminating the secondary lanes.
+class FurnaceWithGlass : public ::testing::TestWithParam<DispersionMode> {};
+
+TEST_P(FurnaceWithGlass, KeepsTheFurnaceRadiance) {
+  const double albedo = 0.5, scale = 0.01;
+  SceneDescription d = emptyScene(16, Vec3(0.0f, 0.0f, -0.8f), Vec3(0.0f, 0.0f, 1.0f), 60.0f);
+  d.materials.push_back(diffuse("grey", SpectrumTable::constant(albedo, 300, 900, "albedo")));
+  MaterialDesc glass;
+  glass.name = "bk7";
+  SellmeierIor bk7;
+  bk7.b = {1.03961212, 0.231792344, 1.01046945};
+  bk7.c = {0.00600069867, 0.0200179144, 103.560653};
+  DielectricDesc dielectric;
+  dielectric.ior = bk7;
+  glass.model = dielectric;
+  d.materials.push_back(glass);
+  ShapeDesc sphere;
+  sphere.geometry = SphereShape{1.0f};
+  sphere.material = 0;
+  sphere.flipNormals = true;
+  SpectrumTable d65 = catalog().loadSpectrum("D65");
+  sphere.emission = emission(d65, EmissionUnit::kRadiometric, scale);
+  d.shapes.push_back(sphere);
+  ShapeDesc ball;
+  ball.geometry = SphereShape{0.4f};
+  ball.material = 1;
+  d.shapes.push_back(ball);
+
+  Scene scene(d);
+  WavelengthDistribution hero{UniformWavelengths(scene.sensor().minLambda(), scene.sensor().maxLambda())};
+  PathRenderOptions o;
+  o.budget.samplesPerPixel = 64;
+  o.path.maxDepth = 200;
+  o.path.dispersion = GetParam();
+  o.seed = 5;
+  RenderOutcome out = renderPathTraced(scene, hero, o);
+  EXPECT_EQ(out.nonFinite, 0u);
+  for (std::size_t c = 0; c < 3; ++c) {
+    double expected = kKm * scale * integrateProduct(d65, d.sensor.channels()[c].response) / (1.0 - albedo);
+    MeanEstimate e = meanOf(pixels(out.film, c));
+    EXPECT_LT(std::abs(zScore(e, expected)), kZTestSigmas) << d.sensor.channels()[c].name << ": " << describe(e, expected);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(BothDispersionModes, FurnaceWithGlass,
+                         ::testing::Values(DispersionMode::kMis, DispersionMode::kTerminateSecondary),
+                         [](const auto& info) {
+                           return info.param == DispersionMode::kMis ? std::string("Mis") : std::string("Terminate");
+                         });
+
 // An emitter seen directly has the luminance the user asked for.
 TEST(ClosedFormRender, EmitterSeenDirectlyHasItsLuminance) {
   SceneDescription d = emptyScene(16, Vec3(0, 0, 3), Vec3(0, 0, 0), 20.0f);
