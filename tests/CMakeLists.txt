@@ -88,3 +88,10 @@ set_tests_properties(cli.rejects_zero_spp PROPERTIES
   PASS_REGULAR_EXPRESSION "phosphor: error: --spp must be at least 1")
 set_tests_properties(cli.render_default_scene cli.render_line_lamps cli.rejects_zero_spp
   PROPERTIES LABELS render)
+
+# Counts allocations on the hot path (replaces global operator new, so it is
+# a binary of its own).
+add_executable(phosphor_hot_path_tests render/hot_path_allocation_test.cpp)
+target_include_directories(phosphor_hot_path_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(phosphor_hot_path_tests PRIVATE phosphor_integrators phosphor_test_support GTest::gtest_main)
+gtest_discover_tests(phosphor_hot_path_tests PROPERTIES LABELS render DISCOVERY_TIMEOUT 60)
