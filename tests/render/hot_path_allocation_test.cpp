@@ -72,7 +72,7 @@ TEST(HotPath, TracingAndAccumulatingAllocatesNothing) {
   double values[kMaxSensorChannels];
 
   long before = allocations.load();
-  delete new int(1);  // the counter counts
+  ::operator delete(::operator new(4));  // the counter counts (a call, which cannot be elided)
   ASSERT_EQ(allocations.load(), before + 1);
   before = allocations.load();
   for (std::uint32_t s = 0; s < 4; ++s)
