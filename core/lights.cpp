@@ -64,6 +64,8 @@ const SpectrumTable& tableOf(const Light& light) {
 }
 }  // namespace
 
+const SpectrumTable& LightSet::emissionTable(std::size_t l) const { return tableOf(lights_[l]); }
+
 double LightSet::power(std::size_t l, double lambda) const {
   return factor_[l] * tableOf(lights_[l]).eval(lambda);
 }

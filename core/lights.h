@@ -76,6 +76,10 @@ class LightSet {
   }
   // Φ_l(λ), W/nm.
   double power(std::size_t l, double lambda) const;
+  // Φ_l(λ) = powerFactorOf(l) · emissionTable(l)(λ): the table (radiance or
+  // intensity) and the constant, for exact integrals over the spectrum.
+  const SpectrumTable& emissionTable(std::size_t l) const;
+  double powerFactorOf(std::size_t l) const { return factor_[l]; }
 
   LanePowers makeScratch() const;
   void evaluate(const WavelengthSample& lambda, LanePowers& out) const;

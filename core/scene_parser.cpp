@@ -102,7 +102,7 @@ RenderSettingsDesc parseRender(const ParamSet& r) {
     if (v != std::floor(v)) seed->failKind("an integer");
     s.seed = static_cast<unsigned>(v);
   }
-  s.integrator = r.getChoice("integrator", s.integrator, {"path", "path_reuse"});
+  s.integrator = r.getChoice("integrator", s.integrator, {"path"});
   s.wavelengths = r.getChoice("wavelengths", s.wavelengths, {"hero", "visible", "cmis"});
   s.dispersion = r.getChoice("dispersion", s.dispersion, {"mis", "terminate"});
   return s;

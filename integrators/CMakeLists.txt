@@ -4,6 +4,7 @@
 add_library(phosphor_integrators STATIC
   path/path_integrator.cpp
   path/path_tracer.cpp
+  wavelength_samplers.cpp
 )
 target_include_directories(phosphor_integrators PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(phosphor_integrators PUBLIC phosphor_core TBB::tbb)

@@ -35,7 +35,7 @@ int main(int argc, char** argv) {
   renderCmd->add_option("--threads", render.threads, "Worker threads (default: all cores)");
   renderCmd->add_option("--seed", render.seed, "Seed of the sampler");
   renderCmd->add_option("--integrator", render.integrator, "Integrator: path");
-  renderCmd->add_option("--wavelengths", render.wavelengths, "Wavelength sampler: hero");
+  renderCmd->add_option("--wavelengths", render.wavelengths, "Wavelength sampler: hero, visible or cmis");
   renderCmd->add_option("--max-depth", render.maxDepth, "Maximum number of bounces");
   renderCmd->add_option("--dispersion", render.dispersion, "mis (default) or terminate");
   renderCmd->add_flag("-q,--quiet", render.quiet, "No progress line");

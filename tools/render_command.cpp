@@ -14,14 +14,10 @@
 #include "core/scene_parser.h"
 #include "core/version.h"
 #include "integrators/path/path_integrator.h"
+#include "integrators/wavelength_samplers.h"
 
 namespace phosphor {
 namespace {
-
-WavelengthDistribution makeWavelengths(const std::string& name, const Sensor& sensor) {
-  if (name == "hero") return WavelengthDistribution{UniformWavelengths(sensor.minLambda(), sensor.maxLambda())};
-  throw std::runtime_error("unknown wavelength sampler '" + name + "' (available: hero)");
-}
 
 DispersionMode dispersionMode(const std::string& name) {
   if (name == "mis") return DispersionMode::kMis;
@@ -69,7 +65,7 @@ int runRender(const RenderCommandOptions& o) {
   if (scene.droppedTriangles() > 0)
     fmt::print(stderr, "phosphor: warning: dropped {} degenerate triangles\n", scene.droppedTriangles());
   if (scene.lights().size() == 0) fmt::print(stderr, "phosphor: warning: the scene has no lights\n");
-  WavelengthDistribution wavelengths = makeWavelengths(r.wavelengths, scene.sensor());
+  WavelengthDistribution wavelengths = makeWavelengthSampler(r.wavelengths, scene.sensor(), scene.lights());
 
   std::unique_ptr<tbb::global_control> threadLimit;
   if (o.threads)

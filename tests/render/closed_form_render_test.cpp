@@ -84,8 +84,8 @@ TEST_P(FurnaceWithGlass, KeepsTheFurnaceRadiance) {
 
 INSTANTIATE_TEST_SUITE_P(BothDispersionModes, FurnaceWithGlass,
                          ::testing::Values(DispersionMode::kMis, DispersionMode::kTerminateSecondary),
-                         [](const auto& info) {
-                           return info.param == DispersionMode::kMis ? std::string("Mis") : std::string("Terminate");
+                         [](const ::testing::TestParamInfo<DispersionMode>& mode) {
+                           return mode.param == DispersionMode::kMis ? std::string("Mis") : std::string("Terminate");
                          });
 
 // An emitter seen directly has the luminance the user asked for.

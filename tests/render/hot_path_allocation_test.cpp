@@ -17,6 +17,11 @@ namespace {
 std::atomic<long> allocations{0};
 }
 
+// The replacements below pair operator new with malloc and operator delete
+// with free, which is correct; GCC 12 cannot see the pairing through inlined
+// standard containers and warns.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+
 void* operator new(std::size_t n) {
   allocations.fetch_add(1, std::memory_order_relaxed);
   if (void* p = std::malloc(n ? n : 1)) return p;
