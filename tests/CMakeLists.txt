@@ -56,18 +56,20 @@ add_executable(phosphor_stat_tests
   stat/bsdf_chi_square_test.cpp
   stat/bsdf_furnace_test.cpp
   stat/chi_square_test.cpp
+  stat/cmis_distribution_test.cpp
   stat/ggx_visible_normal_test.cpp
   stat/light_sampling_test.cpp
   stat/sphere_chi_square_test.cpp
   stat/wavelength_distribution_test.cpp
 )
-target_link_libraries(phosphor_stat_tests PRIVATE phosphor_core phosphor_test_support
+target_link_libraries(phosphor_stat_tests PRIVATE phosphor_integrators phosphor_test_support
   GTest::gtest_main)
 gtest_discover_tests(phosphor_stat_tests PROPERTIES LABELS stat DISCOVERY_TIMEOUT 60)
 
 # Render tests: whole images against closed forms and each other (z-tests).
 add_executable(phosphor_render_tests
   render/closed_form_render_test.cpp
+  render/wavelength_sampler_comparison_test.cpp
 )
 target_include_directories(phosphor_render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(phosphor_render_tests PRIVATE phosphor_integrators phosphor_test_support
