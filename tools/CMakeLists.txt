@@ -1,8 +1,10 @@
 # The command-line program.
 add_executable(phosphor
+  compare_command.cpp
   phosphor_main.cpp
   render_command.cpp
   spectrum_commands.cpp
 )
-target_link_libraries(phosphor PRIVATE phosphor_integrators phosphor_core CLI11::CLI11 fmt::fmt)
+target_link_libraries(phosphor PRIVATE phosphor_integrators phosphor_core CLI11::CLI11 fmt::fmt
+  PkgConfig::OIIO)
 install(TARGETS phosphor RUNTIME DESTINATION bin)

@@ -7,6 +7,7 @@
 #include <exception>
 
 #include "core/version.h"
+#include "compare_command.h"
 #include "render_command.h"
 #include "spectrum_commands.h"
 
@@ -38,11 +39,22 @@ int main(int argc, char** argv) {
   renderCmd->add_option("--wavelengths", render.wavelengths, "Wavelength sampler: hero, visible or cmis");
   renderCmd->add_option("--max-depth", render.maxDepth, "Maximum number of bounces");
   renderCmd->add_option("--dispersion", render.dispersion, "mis (default) or terminate");
+  renderCmd->add_option("--resolution", render.resolution, "Override the camera resolution: WIDTH HEIGHT")->expected(2);
+  renderCmd->add_option("--cmis-epsilon", render.cmisEpsilon, "Defensive fraction of the cmis pdf (default 0.05)");
   renderCmd->add_flag("-q,--quiet", render.quiet, "No progress line");
+
+  std::string image, reference, channel = "Y";
+  bool json = false;
+  CLI::App* compareCmd = app.add_subcommand("compare", "Error metrics of an EXR against a reference EXR");
+  compareCmd->add_option("image", image, "The image")->required();
+  compareCmd->add_option("reference", reference, "The reference")->required();
+  compareCmd->add_option("--channel", channel, "Luminance channel")->capture_default_str();
+  compareCmd->add_flag("--json", json, "JSON instead of a table");
 
   try {
     app.parse(argc, argv);
     if (*renderCmd) return phosphor::runRender(render);
+    if (*compareCmd) return phosphor::runCompare(image, reference, channel, json);
     if (*spectra) return phosphor::listSpectra(kind);
     if (*info) return phosphor::describeSpectrum(spectrum, observer);
     fmt::print("{}", app.help());

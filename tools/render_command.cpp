@@ -48,6 +48,13 @@ int runRender(const RenderCommandOptions& o) {
   if (o.dispersion) r.dispersion = *o.dispersion;
   if (o.seed) r.seed = *o.seed;
   if (o.maxDepth) r.maxDepth = *o.maxDepth;
+  if (!o.resolution.empty()) {
+    if (o.resolution.size() != 2 || o.resolution[0] < 1 || o.resolution[1] < 1)
+      throw std::runtime_error("--resolution takes a positive width and height");
+    desc.camera.width = o.resolution[0];
+    desc.camera.height = o.resolution[1];
+    desc.camera.crop = {0, 0, 0, 0};
+  }
   if (r.integrator != "path")
     throw std::runtime_error("unknown integrator '" + r.integrator + "' (available: path)");
 
@@ -65,7 +72,10 @@ int runRender(const RenderCommandOptions& o) {
   if (scene.droppedTriangles() > 0)
     fmt::print(stderr, "phosphor: warning: dropped {} degenerate triangles\n", scene.droppedTriangles());
   if (scene.lights().size() == 0) fmt::print(stderr, "phosphor: warning: the scene has no lights\n");
-  WavelengthDistribution wavelengths = makeWavelengthSampler(r.wavelengths, scene.sensor(), scene.lights());
+  if (o.cmisEpsilon && !(*o.cmisEpsilon >= 0.0 && *o.cmisEpsilon <= 1.0))
+    throw std::runtime_error("--cmis-epsilon must be in [0, 1]");
+  double epsilon = o.cmisEpsilon.value_or(kDefaultCmisEpsilon);
+  WavelengthDistribution wavelengths = makeWavelengthSampler(r.wavelengths, scene.sensor(), scene.lights(), epsilon);
 
   std::unique_ptr<tbb::global_control> threadLimit;
   if (o.threads)
@@ -78,6 +88,7 @@ int runRender(const RenderCommandOptions& o) {
       {"phosphor:scene", std::filesystem::absolute(o.scene).string()},
       {"phosphor:integrator", r.integrator},
       {"phosphor:wavelengths", r.wavelengths},
+      {"phosphor:cmisEpsilon", r.wavelengths == "cmis" ? fmt::format("{}", epsilon) : "n/a"},
       {"phosphor:dispersion", r.dispersion},
       {"phosphor:seed", std::to_string(r.seed)},
       {"phosphor:spp", std::to_string(out.passes)},

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace phosphor {
 
@@ -18,6 +19,8 @@ struct RenderCommandOptions {
   std::optional<std::string> wavelengths;
   std::optional<int> maxDepth;
   std::optional<std::string> dispersion;
+  std::optional<double> cmisEpsilon;
+  std::vector<int> resolution;  // empty, or width and height
   bool quiet = false;
 };
 
