@@ -26,8 +26,10 @@ std::vector<std::string> split(const std::string& s, char sep) {
   }
 }
 
+// "basis": spectra that are combined linearly, not used alone (srgb-basis,
+// the RGB-to-spectrum basis of textures; spectral/srgb_basis.h).
 const std::vector<std::string> kKinds = {"illuminant", "observer", "action_spectrum",
-                                         "camera", "reflectance", "line_source"};
+                                         "camera", "reflectance", "line_source", "basis"};
 
 }  // namespace
 

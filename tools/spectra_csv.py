@@ -24,7 +24,8 @@ from pathlib import Path
 
 import numpy as np
 
-KINDS = ("illuminant", "observer", "action_spectrum", "camera", "reflectance", "line_source")
+KINDS = ("illuminant", "observer", "action_spectrum", "camera", "reflectance", "line_source",
+         "basis")
 
 
 @dataclass
@@ -70,7 +71,7 @@ def check_table(t: Table) -> None:
         assert text and "\n" not in text, f"{where}: empty or multi-line {key}"
 
 
-def write_table(t: Table, out_dir: Path) -> Path:
+def write_table(t: Table, out_dir: Path, generator: str = "tools/make_spectra.py") -> Path:
     """Write one table to out_dir/t.file; returns the path."""
     check_table(t)
     lines = [
@@ -82,7 +83,7 @@ def write_table(t: Table, out_dir: Path) -> Path:
         f"# sampling: {describe_sampling(t.wavelengths)}",
     ]
     lines += [f"# note: {n}" for n in t.notes]
-    lines.append("# generator: tools/make_spectra.py (do not edit by hand; see PROVENANCE.md)")
+    lines.append(f"# generator: {generator} (do not edit by hand; see PROVENANCE.md)")
     lines.append(",".join(["wavelength_nm", *t.columns]))
     for w, row in zip(t.wavelengths, t.values):
         lines.append(",".join([format_number(w), *(format_number(v) for v in row)]))

@@ -47,6 +47,13 @@ TEST(Catalog, HoldsTheDatasetsThePojectPromises) {
   EXPECT_GT(cameras, 0);
 }
 
+TEST(Catalog, TheTextureBasisIsItsOwnKindWithThreeColumns) {
+  const CatalogEntry* e = catalog().find("srgb-basis");
+  ASSERT_NE(e, nullptr);
+  EXPECT_EQ(e->kind, "basis");
+  EXPECT_EQ(e->columns, (std::vector<std::string>{"r", "g", "b"}));
+}
+
 TEST(Catalog, NamesMatchWithoutCaseAndUnknownNamesSuggestSimilarOnes) {
   EXPECT_EQ(catalog().find("fl11"), catalog().find("FL11"));
   try {
