@@ -14,6 +14,7 @@ add_library(phosphor_spectral STATIC
   spectrum_csv.cpp
   spectrum_integral.cpp
   spectrum_table.cpp
+  srgb_basis.cpp
   wavelength_distribution.cpp
 )
 target_include_directories(phosphor_spectral PUBLIC ${CMAKE_SOURCE_DIR})

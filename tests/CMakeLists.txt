@@ -43,6 +43,7 @@ add_executable(phosphor_scene_tests
   unit/scene_format_doc_test.cpp
   unit/scene_parser_test.cpp
   unit/spectrum_value_test.cpp
+  unit/srgb_basis_test.cpp
   unit/transform_value_test.cpp
 )
 target_link_libraries(phosphor_scene_tests PRIVATE phosphor_scene phosphor_test_support
