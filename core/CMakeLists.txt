@@ -38,6 +38,7 @@ add_library(phosphor_core STATIC
   materials/material.cpp
   materials/microfacet.cpp
   materials/parameter_checks.cpp
+  materials/texture.cpp
   render_progress.cpp
   sampler.cpp
   scene.cpp
