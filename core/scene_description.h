@@ -14,6 +14,7 @@
 
 #include "core/math.h"
 #include "spectral/sensor.h"
+#include "spectral/srgb_basis.h"
 #include "spectral/spectrum_table.h"
 
 namespace phosphor {
@@ -36,9 +37,15 @@ using IorDesc = std::variant<double, CauchyIor, SellmeierIor, SpectrumTable>;
 
 // ---- Materials -----------------------------------------------------------
 
+// An RGB image whose linear Rec.709 texels become reflectances through the
+// basis: ρ(λ) = r b_r(λ) + g b_g(λ) + b b_b(λ) (spectral/srgb_basis.h).
+struct TextureDesc {
+  std::filesystem::path file;  // absolute; any image OpenImageIO reads
+  SrgbBasis basis;
+};
 struct DiffuseDesc {
-  SpectrumTable reflectance;                  // values in [0, 1]
-  std::optional<std::filesystem::path> texture;  // RGB image (OIIO); overrides reflectance
+  SpectrumTable reflectance;           // values in [0, 1]; empty when textured
+  std::optional<TextureDesc> texture;  // the reflectance varies over the surface
 };
 struct ConductorDesc {
   SpectrumTable eta, k;  // complex IOR n = η + i k of the metal

@@ -47,6 +47,17 @@ std::filesystem::path meshFile(const ParamValue& file, const SpectrumResolver& s
   return path;
 }
 
+// An image file that exists; whether OpenImageIO can read it is checked when
+// the material is built (makeMaterial), which reports this same line.
+std::filesystem::path textureFile(const ParamValue& file, const SpectrumResolver& spectra) {
+  std::filesystem::path path = spectra.resolvePath(file.asString());
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    file.fail(file.label() + ": texture file '" + file.asString() + "' not found (looked for " +
+              path.string() + ")");
+  return path;
+}
+
 }  // namespace
 
 std::vector<MaterialDesc> parseMaterials(const ParamSet& materials,
@@ -60,7 +71,12 @@ std::vector<MaterialDesc> parseMaterials(const ParamSet& materials,
     d.where = where(m);
     std::string type = m.requireChoice("type", {"diffuse", "conductor", "dielectric"});
     if (type == "diffuse") {
-      d.model = DiffuseDesc{spectra.resolve(m.require("reflectance"), SpectrumRole::kReflectance), {}};
+      DiffuseDesc diffuse;
+      if (m.requireOneOf({"reflectance", "texture"}) == "reflectance")
+        diffuse.reflectance = spectra.resolve(m.require("reflectance"), SpectrumRole::kReflectance);
+      else
+        diffuse.texture = TextureDesc{textureFile(m.require("texture"), spectra), spectra.srgbBasis()};
+      d.model = std::move(diffuse);
       d.twoSided = m.getBool("two_sided", false);
     } else if (type == "conductor") {
       ConductorDesc c;

@@ -45,6 +45,11 @@ const RgbUpsampler& SpectrumResolver::upsampler() const {
   return *upsampler_;
 }
 
+const SrgbBasis& SpectrumResolver::srgbBasis() const {
+  if (!srgbBasis_) srgbBasis_.emplace(SrgbBasis::load(catalog_));
+  return *srgbBasis_;
+}
+
 SpectrumTable SpectrumResolver::resolve(const ParamValue& value, SpectrumRole role) const {
   SpectrumTable table = resolveUnchecked(value, role);
   if (role == SpectrumRole::kReflectance && table.maxValue() > 1.0) {

@@ -22,6 +22,7 @@
 #include "core/param_set.h"
 #include "spectral/rgb_upsampling.h"
 #include "spectral/spectrum_catalog.h"
+#include "spectral/srgb_basis.h"
 #include "spectral/spectrum_table.h"
 
 namespace phosphor {
@@ -58,6 +59,8 @@ class SpectrumResolver {
   const SpectrumTable& photopic() const;
   // D65 with the CIE 1931 observer (built on first use).
   const RgbUpsampler& upsampler() const;
+  // The texture basis, built-in 'srgb-basis' (loaded on first use).
+  const SrgbBasis& srgbBasis() const;
 
  private:
   SpectrumTable resolveUnchecked(const ParamValue& value, SpectrumRole role) const;
@@ -71,6 +74,7 @@ class SpectrumResolver {
   std::filesystem::path baseDir_;
   mutable std::optional<SpectrumTable> photopic_;
   mutable std::optional<RgbUpsampler> upsampler_;
+  mutable std::optional<SrgbBasis> srgbBasis_;
 };
 
 }  // namespace phosphor

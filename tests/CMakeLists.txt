@@ -25,6 +25,7 @@ add_executable(phosphor_unit_tests
   unit/spectrum_csv_test.cpp
   unit/spectrum_integral_test.cpp
   unit/spectrum_table_test.cpp
+  unit/texture_test.cpp
 )
 target_link_libraries(phosphor_unit_tests PRIVATE phosphor_core phosphor_test_support
   GTest::gtest_main embree PkgConfig::OIIO PkgConfig::OCIO)

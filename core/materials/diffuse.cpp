@@ -9,12 +9,22 @@
 namespace phosphor {
 
 DiffuseMaterial::DiffuseMaterial(const DiffuseDesc& desc) : reflectance_(desc.reflectance) {
-  if (desc.texture) throw std::invalid_argument("textures are not supported yet");
+  if (desc.texture) {
+    texture_ = RgbTexture::load(desc.texture->file);
+    basis_ = desc.texture->basis;
+    return;
+  }
   requireValuesWithin(reflectance_, 0.0, 1.0, "diffuse reflectance");
 }
 
-LaneSpectrum DiffuseMaterial::reflectance(const ShadingPoint&, const WavelengthSample& lambda) const {
+LaneSpectrum DiffuseMaterial::reflectance(const ShadingPoint& sp, const WavelengthSample& lambda) const {
   LaneSpectrum r;
+  if (texture_) {
+    Vec3 c = glm::clamp(texture_->rgb(sp.uv), Vec3(0.0f), Vec3(1.0f));
+    Vector3d rgb{c.x, c.y, c.z};
+    for (int j = 0; j < kLanes; ++j) r[j] = basis_->reflectance(rgb, lambda.lambda[j]);
+    return r;
+  }
   for (int j = 0; j < kLanes; ++j) r[j] = reflectance_.eval(lambda.lambda[j]);
   return r;
 }

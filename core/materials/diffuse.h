@@ -1,6 +1,10 @@
 #pragma once
-// Lambertian reflection with a measured spectral reflectance R(λ):
-//   f(wo, wi, λ) = R(λ) / π   for wo.z > 0 and wi.z > 0, else 0.
+// Lambertian reflection with a spectral reflectance R(λ), a measured table
+// or an RGB texture turned into spectra by the basis of spectral/srgb_basis.h:
+//   f(wo, wi, λ) = R(λ) / π   for wo.z > 0 and wi.z > 0, else 0,
+//   R(λ) = r b_r(λ) + g b_g(λ) + b b_b(λ),  (r, g, b) = clamp(texture(sp.uv), 0, 1)
+// (Mallett and Yuksel 2019: the basis is linear, so the texture's bilinear
+// filtering of RGB is exactly filtering of the spectra.)
 // Implements the contract of bsdf.h for the front side (z > 0); the back
 // side is black here, and Material (material.h) mirrors directions for
 // two-sided surfaces.
@@ -11,14 +15,17 @@
 //          values eval() and pdf() return at the returned wi, exactly.
 //          std::nullopt when wo.z ≤ 0 or the sample lands on the horizon.
 //
+//   eval and sample look the texture up once per call (at sp.uv); pdf never.
+//
 // The constructor throws std::invalid_argument when the reflectance has
-// values outside [0, 1], or when DiffuseDesc::texture is set (textures are
-// not supported yet; reflectance() is the hook they will replace).
+// values outside [0, 1], or when the texture cannot be read (texture.h).
 
+#include <memory>
 #include <optional>
 
 #include "core/lane_spectrum.h"
 #include "core/materials/bsdf.h"
+#include "core/materials/texture.h"
 #include "core/scene_description.h"
 
 namespace phosphor {
@@ -36,11 +43,17 @@ class DiffuseMaterial {
                                    const WavelengthSample& lambda) const;
   bool hasNonDeltaLobe() const { return true; }
 
-  // R(λ_j) at the shading point, per lane: the table now, a texture later.
+  // R(λ_j) at the shading point, per lane: the table, or the texel at sp.uv
+  // through the basis.
   LaneSpectrum reflectance(const ShadingPoint& sp, const WavelengthSample& lambda) const;
+
+  // Null without a texture.
+  const RgbTexture* texture() const { return texture_.get(); }
 
  private:
   SpectrumTable reflectance_;
+  std::shared_ptr<const RgbTexture> texture_;  // shared: Material is copied
+  std::optional<SrgbBasis> basis_;
 };
 
 }  // namespace phosphor

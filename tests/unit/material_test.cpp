@@ -91,9 +91,6 @@ std::string errorOf(const MaterialDesc& desc) {
 }
 
 TEST(Material, InvalidDescriptionsThrow) {
-  DiffuseDesc textured{test::flatSpectrum(0.5), std::filesystem::path("wood.png")};
-  EXPECT_EQ(errorOf(desc("wood", textured, false)), "textures are not supported yet");
-  EXPECT_THROW(makeMaterial(desc("wood", textured, false)), std::invalid_argument);
   EXPECT_NE(errorOf(desc("hot", DiffuseDesc{test::flatSpectrum(1.2), {}}, false)).find("outside [0, 1]"),
             std::string::npos);
   EXPECT_NE(errorOf(desc("m", ConductorDesc{test::flatSpectrum(0.2), test::flatSpectrum(3), -0.1f}, false))
