@@ -37,6 +37,8 @@ TEST(SceneFormatDoc, EveryJsonExampleParses) {
   testing_support::TempFolder dir;
   dir.write("bunny.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
   dir.write("meshes/teapot.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  dir.write("textures/wood.png", "not read by the scene reader");
+  dir.write("sky.exr", "not read by the scene reader");
   dir.write("lamp.csv", "wavelength_nm,value\n380,0.2\n550,1.0\n780,0.4\n");
   dir.write("cmf.csv", "wavelength_nm,x_bar,y_bar,z_bar\n400,0.3,0.1,0.9\n700,0.1,0.2,0.0\n");
   dir.write("measured/gold_eta.csv", "wavelength_nm,value\n300,1.5\n500,0.8\n900,0.2\n");
