@@ -137,5 +137,14 @@ def write_index(tables: list[Table], out_dir: Path) -> Path:
         assert "," not in t.name and " " not in t.name, t.name
         lines.append(f"{t.name},{t.file},{t.kind},{';'.join(t.columns)}")
     path = out_dir / "index.csv"
+    # Keep the rows of tables this script does not write (the transcribed
+    # Cornell box reflectances, the srgb-basis of make_srgb_basis.py), so
+    # regenerating never drops them.
+    written = {t.file for t in tables}
+    if path.exists():
+        for row in path.read_text(encoding="utf-8").splitlines()[1:]:
+            cells = row.split(",")
+            if len(cells) == 4 and cells[1] not in written and (out_dir / cells[1]).exists():
+                lines.append(row)
     path.write_text("\n".join(lines) + "\n", encoding="utf-8", newline="\n")
     return path
