@@ -91,20 +91,31 @@ double PiecewiseQuadraticDistribution::sample(double u) const {
   while (i > 0 && cdf_[i + 1] <= cdf_[i]) --i;  // only reachable for u == 1
   double need = target - cdf_[i];
   double mass = cdf_[i + 1] - cdf_[i];
-  // Solve segmentCdf(i, t) = need for t in [0, 1]: monotone cubic, so Newton
-  // steps safeguarded by bisection converge to machine precision.
+  // Solve segmentCdf(i, t) = need for t in [0, 1]: a monotone cubic, so
+  // Newton steps safeguarded by bisection. Stop once t is known to 1e-12 of
+  // the interval (far below a wavelength's float resolution) or the CDF is
+  // matched to 1e-13 of the interval's mass; near a zero of the density
+  // (the foot of a line) Newton slows down and bisection carries on.
   double lo = 0.0, hi = 1.0;
-  double t = std::clamp(need / mass, 0.0, 1.0);
   const Segment& s = segment_[i];
   double h = x_[i + 1] - x_[i];
-  for (int iter = 0; iter < 60; ++iter) {
+  // Start from the exact inverse for the linear density through the
+  // segment's end values, c0 t + (f1 − c0) t²/2 = u (c0 + f1)/2, written in
+  // the form that is stable as f1 → c0: usually one or two Newton steps
+  // remain.
+  double f1 = std::max(0.0, s.c0 + s.c1 + s.c2);
+  double linearTarget = std::clamp(need / mass, 0.0, 1.0) * 0.5 * (s.c0 + f1);
+  double a = 0.5 * (f1 - s.c0);
+  double root = std::sqrt(std::max(0.0, s.c0 * s.c0 + 4.0 * a * linearTarget));
+  double t = s.c0 + root > 0.0 ? std::clamp(2.0 * linearTarget / (s.c0 + root), 0.0, 1.0) : need / mass;
+  for (int iter = 0; iter < 64; ++iter) {
     double g = segmentCdf(i, t) - need;
+    if (std::abs(g) <= 1e-13 * mass) break;
     if (g > 0.0) hi = t; else lo = t;
+    if (hi - lo <= 1e-12) break;
     double dg = h * (s.c0 + t * (s.c1 + t * s.c2));
     double next = dg > 0.0 ? t - g / dg : 0.5 * (lo + hi);
-    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-    if (std::abs(next - t) <= 1e-15 * std::max(1.0, t) || hi - lo <= 1e-15) { t = next; break; }
-    t = next;
+    t = next > lo && next < hi ? next : 0.5 * (lo + hi);
   }
   return x_[i] + std::clamp(t, 0.0, 1.0) * h;
 }
