@@ -85,6 +85,10 @@ TEST_P(SamplersAgree, OnEveryRegionAndChannel) {
   Film hero = renderWith(scene, "hero", sc.spp, 101, sc.maxDepth);
   Film visible = renderWith(scene, "visible", sc.spp, 202, sc.maxDepth);
   Film cmis = renderWith(scene, "cmis", sc.spp, 303, sc.maxDepth);
+  // Agreement of black images would prove nothing.
+  double signal = 0;
+  for (double v : pixels(cmis, 1)) signal += v;
+  ASSERT_GT(signal, 0.0) << sc.file << " renders black";
   expectSameExpectation(cmis, hero, std::string(sc.file) + " cmis vs hero");
   expectSameExpectation(cmis, visible, std::string(sc.file) + " cmis vs visible");
   expectSameExpectation(visible, hero, std::string(sc.file) + " visible vs hero");
@@ -93,7 +97,19 @@ TEST_P(SamplersAgree, OnEveryRegionAndChannel) {
 INSTANTIATE_TEST_SUITE_P(ShippedScenes, SamplersAgree,
                          ::testing::Values(SceneCase{"cornell-fl11.json", 32, 32, 64, 8},
                                            SceneCase{"cornell-d65.json", 32, 32, 64, 8},
-                                           SceneCase{"line-lamps.json", 32, 24, 256, 6}),
+                                           SceneCase{"cornell-led.json", 32, 32, 64, 8},
+                                           SceneCase{"line-lamps.json", 32, 24, 256, 6},
+                                           SceneCase{"laser-plane.json", 32, 32, 256, 4},
+                                           SceneCase{"prism-fl11.json", 32, 24, 256, 8},
+                                           SceneCase{"lamp-beyond-sensor.json", 32, 24, 64, 6},
+                                           // Hard cases for stability (finite output, agreement).
+                                           // hero and visible see the bright laser line in few
+                                           // samples, so that case needs enough samples for their
+                                           // per-pixel estimates to have several hits each.
+                                           SceneCase{"hard-narrow-line.json", 32, 24, 256, 6},
+                                           SceneCase{"hard-dim-sensor.json", 32, 24, 64, 6},
+                                           SceneCase{"hard-closed-box.json", 32, 24, 32, 60},
+                                           SceneCase{"hard-bright-line-dim-lamp.json", 32, 24, 2048, 6}),
                          caseName);
 
 // The furnace under a peaky lamp, where the answer is known: every sampler
@@ -157,7 +173,10 @@ TEST_P(CmisBeatsHero, AtEqualSampleCountOnPeakyLamps) {
 
 INSTANTIATE_TEST_SUITE_P(PeakyScenes, CmisBeatsHero,
                          ::testing::Values(SceneCase{"cornell-fl11.json", 32, 32, 16, 8},
-                                           SceneCase{"line-lamps.json", 32, 24, 16, 6}),
+                                           SceneCase{"cornell-led.json", 32, 32, 16, 8},
+                                           SceneCase{"line-lamps.json", 32, 24, 16, 6},
+                                           SceneCase{"laser-plane.json", 32, 32, 16, 4},
+                                           SceneCase{"hard-narrow-line.json", 32, 24, 16, 6}),
                          caseName);
 
 // On the smooth D65 scene cmis is not worse than hero beyond noise.
