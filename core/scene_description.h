@@ -134,7 +134,7 @@ struct RenderSettingsDesc {
   int maxDepth = 16;
   unsigned seed = 0;
   std::string integrator = "path";
-  std::string wavelengths = "hero";
+  std::string wavelengths = "cmis";
   std::string dispersion = "mis";  // or "terminate"
 };
 

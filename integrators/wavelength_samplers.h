@@ -24,6 +24,10 @@
 
 namespace phosphor {
 
+// Measured with tools/measure_cmis_epsilon.sh (README, "Choosing ε"): on
+// the shipped peaky scenes ε = 0.05 costs 0.2–6 % relative MSE against
+// ε = 0, and ε = 1 (sensor only) is 2–160× worse; 0.05 keeps a real
+// defensive share at that small price.
 inline constexpr double kDefaultCmisEpsilon = 0.05;
 
 // Throws std::runtime_error for an unknown name, listing the valid ones.

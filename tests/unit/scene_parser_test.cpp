@@ -153,7 +153,7 @@ TEST_F(SceneParser, DefaultsForEverythingOptional) {
   EXPECT_EQ(s.render.maxDepth, 16);
   EXPECT_EQ(s.render.seed, 0u);
   EXPECT_EQ(s.render.integrator, "path");
-  EXPECT_EQ(s.render.wavelengths, "hero");
+  EXPECT_EQ(s.render.wavelengths, "cmis");
   EXPECT_EQ(s.render.dispersion, "mis");
   EXPECT_TRUE(s.materials.empty());
   EXPECT_FLOAT_EQ(std::get<SphereShape>(s.shapes[0].geometry).radius, 1.0f);
