@@ -18,15 +18,8 @@ namespace {
 // wavelength (the furnace); the sensor then reads K_m ∫ s_c L_e / (1 − a).
 TEST(ClosedFormRender, FurnaceSphere) {
   const double albedo = 0.6, scale = 0.01;
-  SceneDescription d = emptyScene(16, Vec3(0.1f, -0.2f, 0.05f), Vec3(0.3f, 0.1f, 1.0f), 90.0f);
-  d.materials.push_back(diffuse("grey", SpectrumTable::constant(albedo, 300, 900, "albedo")));
-  ShapeDesc sphere;
-  sphere.geometry = SphereShape{1.0f};
-  sphere.material = 0;
-  sphere.flipNormals = true;  // the inside is the front
   SpectrumTable d65 = catalog().loadSpectrum("D65");
-  sphere.emission = emission(d65, EmissionUnit::kRadiometric, scale);
-  d.shapes.push_back(sphere);
+  SceneDescription d = furnaceScene(d65, albedo, scale);
   Film film = render(d, 32, 200);
   for (std::size_t c = 0; c < 3; ++c) {
     double expected = kKm * scale * integrateProduct(d65, d.sensor.channels()[c].response) / (1.0 - albedo);

@@ -44,6 +44,21 @@ inline EmissionDesc emission(SpectrumTable s, EmissionUnit unit, double amount) 
   return e;
 }
 
+// The furnace: a closed unit sphere, seen from inside (its inside is the
+// front), emitting `scale` × `spectrum` radiance and reflecting diffusely
+// with `albedo`. Radiance is L_e / (1 − a) everywhere inside.
+inline SceneDescription furnaceScene(const SpectrumTable& spectrum, double albedo, double scale) {
+  SceneDescription d = emptyScene(16, Vec3(0.1f, -0.2f, 0.05f), Vec3(0.3f, 0.1f, 1.0f), 90.0f);
+  d.materials.push_back(diffuse("grey", SpectrumTable::constant(albedo, 300, 900, "albedo")));
+  ShapeDesc sphere;
+  sphere.geometry = SphereShape{1.0f};
+  sphere.material = 0;
+  sphere.flipNormals = true;
+  sphere.emission = emission(spectrum, EmissionUnit::kRadiometric, scale);
+  d.shapes.push_back(sphere);
+  return d;
+}
+
 // Renders with the hero sampler and returns the film.
 inline Film render(const SceneDescription& d, int spp, int maxDepth = 64, std::uint32_t seed = 1) {
   Scene scene(d);

@@ -116,15 +116,8 @@ INSTANTIATE_TEST_SUITE_P(ShippedScenes, SamplersAgree,
 // converges to K_m ∫ s_c L_e / (1 − a).
 TEST(SamplersAgree, WithTheFurnaceClosedFormUnderFl11) {
   const double albedo = 0.5, scale = 0.01;
-  SceneDescription d = emptyScene(16, Vec3(0.1f, -0.2f, 0.05f), Vec3(0.3f, 0.1f, 1.0f), 90.0f);
-  d.materials.push_back(diffuse("grey", SpectrumTable::constant(albedo, 300, 900, "albedo")));
-  ShapeDesc sphere;
-  sphere.geometry = SphereShape{1.0f};
-  sphere.material = 0;
-  sphere.flipNormals = true;
   SpectrumTable fl11 = catalog().loadSpectrum("FL11");
-  sphere.emission = emission(fl11, EmissionUnit::kRadiometric, scale);
-  d.shapes.push_back(sphere);
+  SceneDescription d = furnaceScene(fl11, albedo, scale);
   Scene scene(d);
   for (const char* sampler : {"hero", "visible", "cmis"}) {
     Film f = renderWith(scene, sampler, 32, 7, 100);
