@@ -90,8 +90,12 @@ add_test(NAME cli.rejects_zero_spp
   COMMAND phosphor render ${CMAKE_SOURCE_DIR}/data/scenes/cornell-fl11.json -o unused.exr --spp 0)
 set_tests_properties(cli.rejects_zero_spp PROPERTIES
   PASS_REGULAR_EXPRESSION "phosphor: error: --spp must be at least 1")
+add_test(NAME cli.rejects_an_unwritable_output_before_rendering
+  COMMAND phosphor render ${CMAKE_SOURCE_DIR}/data/scenes/cornell-fl11.json -o /nonexistent-folder/x.exr)
+set_tests_properties(cli.rejects_an_unwritable_output_before_rendering PROPERTIES
+  PASS_REGULAR_EXPRESSION "does not exist or is not writable")
 set_tests_properties(cli.render_default_scene cli.render_line_lamps cli.rejects_zero_spp
-  PROPERTIES LABELS render)
+  cli.rejects_an_unwritable_output_before_rendering PROPERTIES LABELS render)
 
 # Counts allocations on the hot path (replaces global operator new, so it is
 # a binary of its own).

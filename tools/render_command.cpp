@@ -3,6 +3,8 @@
 #include <fmt/core.h>
 #include <oneapi/tbb/global_control.h>
 
+#include <unistd.h>
+
 #include <chrono>
 #include <ctime>
 #include <memory>
@@ -40,6 +42,11 @@ int runRender(const RenderCommandOptions& o) {
   if (o.threads && *o.threads < 1) throw std::runtime_error("--threads must be at least 1");
   if (o.maxDepth && *o.maxDepth < 0) throw std::runtime_error("--max-depth must be 0 or more");
   if (o.output.empty()) throw std::runtime_error("no output file (-o OUT.exr)");
+
+  // Fail before rendering, not after, when the image could not be written.
+  std::filesystem::path outDir = std::filesystem::absolute(o.output).parent_path();
+  if (!std::filesystem::is_directory(outDir) || ::access(outDir.c_str(), W_OK) != 0)
+    throw std::runtime_error(o.output + ": the folder " + outDir.string() + " does not exist or is not writable");
 
   SceneDescription desc = parseSceneFile(o.scene);
   RenderSettingsDesc& r = desc.render;
