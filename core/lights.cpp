@@ -124,7 +124,7 @@ std::optional<LightSample> LightSet::sample(const Vec3& p, double uLight, const 
     if (cosLight <= 0.0f && !a->twoSided) return std::nullopt;
     float c = std::abs(cosLight);
     if (c < 1e-7f) return std::nullopt;
-    s.pdfSolidAngle = dist2 / (a->area * c);
+    s.pdfSolidAngle = double(dist2) / (double(a->area) * c);
     for (int k = 0; k < kLanes; ++k) s.emitted[k] = a->radiance.eval(lambda.lambda[k]);
     return s;
   }
@@ -137,7 +137,7 @@ std::optional<LightSample> LightSet::sample(const Vec3& p, double uLight, const 
   s.distance = std::sqrt(dist2);
   s.wi = d / s.distance;
   s.delta = true;
-  s.pdfSolidAngle = 1.0f;
+  s.pdfSolidAngle = 1.0;
   float scale = 1.0f / dist2;
   const SpectrumTable* intensity = nullptr;
   if (spot) {

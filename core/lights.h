@@ -58,7 +58,7 @@ struct LightSample {
   Vec3 wi{0.0f};          // unit, from the shading point toward the light
   float distance = 0.0f;  // to the sampled point
   LaneSpectrum emitted;   // radiance (area) or intensity / d² (point, spot) per lane
-  float pdfSolidAngle = 0.0f;  // of the position sample given the light; 1 for delta lights
+  double pdfSolidAngle = 0.0;  // of the position sample given the light; 1 for delta lights
   bool delta = false;          // point and spot lights: not reachable by BSDF sampling
   LaneSpectrum selection;      // P(light | λ_k) for every lane k
 };

@@ -43,7 +43,11 @@ PiecewiseQuadraticDistribution makeCmisDistribution(const Sensor& sensor, const 
 WavelengthDistribution makeWavelengthSampler(const std::string& name, const Sensor& sensor,
                                              const LightSet& lights, double epsilon) {
   if (name == "hero") return WavelengthDistribution{UniformWavelengths(sensor.minLambda(), sensor.maxLambda())};
-  if (name == "visible") return WavelengthDistribution{VisibleWavelengths()};
+  if (name == "visible") {
+    // The fixed pdf, restricted to where the sensor responds.
+    double lo = std::max(360.0, sensor.minLambda()), hi = std::min(830.0, sensor.maxLambda());
+    return WavelengthDistribution{VisibleWavelengths(lo, hi)};
+  }
   if (name == "cmis") return WavelengthDistribution{makeCmisDistribution(sensor, lights, epsilon)};
   throw std::runtime_error("unknown wavelength sampler '" + name + "' (available: cmis, hero, visible)");
 }

@@ -50,8 +50,9 @@ struct BsdfSample {
   // and f 0: the hero carries on alone (DESIGN.md §3).
   LaneSpectrum pdf;
   bool delta = false;
-  // The hero's direction depends on λ (a dispersive delta): the caller can
-  // terminate the secondary lanes instead of MIS (the mainstream option).
+  // The hero's direction depends on λ (a dispersive delta): the other
+  // lanes have pdf 0 here. (Terminating the secondary lanes, the
+  // mainstream option, is decided per material: Material::isDispersive.)
   bool dispersive = false;
 };
 

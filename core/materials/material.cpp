@@ -49,6 +49,11 @@ std::optional<BsdfSample> Material::sample(const ShadingPoint& sp, Vec3 wo, Vec2
       model_);
 }
 
+bool Material::isDispersive() const {
+  const auto* d = std::get_if<DielectricMaterial>(&model_);
+  return d && d->ior().dispersive();
+}
+
 bool Material::hasNonDeltaLobe() const {
   return std::visit([](const auto& m) { return m.hasNonDeltaLobe(); }, model_);
 }

@@ -36,6 +36,10 @@ class Material {
   std::optional<BsdfSample> sample(const ShadingPoint& sp, Vec3 wo, Vec2 u, double uLobe,
                                    const WavelengthSample& lambda) const;
   bool hasNonDeltaLobe() const;
+  // Its scattering depends on λ in direction, not only in value: a
+  // dielectric whose IOR varies with λ. DispersionMode::kTerminateSecondary
+  // keeps only the hero lane from such a vertex on.
+  bool isDispersive() const;
 
   const MaterialModel& model() const { return model_; }
   bool twoSided() const { return twoSided_; }

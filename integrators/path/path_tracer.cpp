@@ -31,9 +31,11 @@ namespace phosphor {
 // (specular bounces, point lights) have no competing technique.
 //
 // Dispersion through a smooth dielectric gives p_B(λ_k) = 0 for k ≠ 0, and
-// the formula then weights the hero alone, as it should. DispersionMode::
-// kTerminateSecondary additionally kills the secondary lanes at any
-// dispersive event, the mainstream alternative, so the two can be compared.
+// the formula then weights the hero alone, as it should; rough dispersive
+// glass keeps every lane alive with its own pdf. DispersionMode::
+// kTerminateSecondary instead kills the secondary lanes at the first vertex
+// whose material disperses (smooth or rough), the mainstream alternative, so
+// the two can be compared.
 
 LaneSpectrum PathTracer::trace(const CameraRay& cameraRay, const WavelengthSample& lambda,
                                PixelSampler& sampler, PathScratch& scratch, PathStats& stats) const {
@@ -87,6 +89,15 @@ LaneSpectrum PathTracer::trace(const CameraRay& cameraRay, const WavelengthSampl
       return hit->position + (glm::dot(wiWorld, ng) > 0.0f ? offset : -offset) * ng;
     };
 
+    // The mainstream alternative to MIS across lanes at dispersion: from the
+    // first dispersive vertex on, the hero carries on alone. Done before
+    // next-event estimation so that both techniques at this vertex, and all
+    // later ones, are weighted over the hero only (their weights still sum
+    // to one).
+    if (settings_.dispersion == DispersionMode::kTerminateSecondary && material.isDispersive()) {
+      for (int k = 1; k < kLanes; ++k) beta[k] = pi[k] = piBefore[k] = 0.0;
+    }
+
     // Next-event estimation.
     if (material.hasNonDeltaLobe()) {
       std::optional<LightSample> ls = lights.sample(hit->position, uLight, uLightPoint, lambda, powers);
@@ -97,9 +108,11 @@ LaneSpectrum PathTracer::trace(const CameraRay& cameraRay, const WavelengthSampl
           if (!f.isZero()) {
             ++stats.rays;
             Vec3 o = spawnOrigin(ls->wi);
-            float tMax = ls->distance * (1.0f - 1e-4f) - offset;
+            // Stop short of the light by an absolute offset at its end (a
+            // relative one would let occluders near a distant light through).
+            float tMax = ls->distance - offset - spawnOffset(hit->position + ls->wi * ls->distance);
             if (tMax > 0.0f && !scene_.occluded(o, ls->wi, tMax)) {
-              LaneSpectrum pTechniques = ls->selection * double(ls->pdfSolidAngle);
+              LaneSpectrum pTechniques = ls->selection * ls->pdfSolidAngle;
               if (!ls->delta) pTechniques += material.pdf(sp, wo, wi, lambda);
               double sum = (pi * pTechniques).sum();
               if (sum > 0.0) radiance += beta * f * ls->emitted * (1.0 / sum);
@@ -117,9 +130,6 @@ LaneSpectrum PathTracer::trace(const CameraRay& cameraRay, const WavelengthSampl
     piBefore = pi;
     beta *= bs->f;
     pi *= bs->pdf;
-    if (bs->dispersive && settings_.dispersion == DispersionMode::kTerminateSecondary) {
-      for (int k = 1; k < kLanes; ++k) beta[k] = pi[k] = piBefore[k] = 0.0;
-    }
     double scale = pi.max();
     if (!(scale > 0.0) || !std::isfinite(scale)) break;
     beta *= 1.0 / scale;
@@ -128,9 +138,12 @@ LaneSpectrum PathTracer::trace(const CameraRay& cameraRay, const WavelengthSampl
     lastDelta = bs->delta;
 
     // Russian roulette on the largest per-lane estimator weight,
-    // n·beta_j / Σ pi: the throughput a single-wavelength tracer would carry.
+    // m·beta_j / Σ pi with m the lanes still alive: the throughput a
+    // single-wavelength tracer would carry.
     if (depth + 1 >= settings_.russianRouletteDepth) {
-      double weight = kLanes * beta.max() / pi.sum();
+      int alive = 0;
+      for (int k = 0; k < kLanes; ++k) alive += pi[k] > 0.0;
+      double weight = alive * beta.max() / pi.sum();
       double survive = std::min(0.95, weight);
       if (!(uRoulette < survive)) break;
       beta *= 1.0 / survive;

@@ -81,6 +81,45 @@ INSTANTIATE_TEST_SUITE_P(BothDispersionModes, FurnaceWithGlass,
                            return mode.param == DispersionMode::kMis ? std::string("Mis") : std::string("Terminate");
                          });
 
+// Rough dispersive glass: MIS keeps every lane alive with its own pdf, the
+// terminate option keeps only the hero from the glass on. Both are unbiased,
+// so they agree in expectation (region z-tests), and they are different
+// estimators, so the same seed gives different films.
+TEST(Dispersion, RoughDispersiveGlassTerminatedAgreesWithMis) {
+  SceneDescription d = furnaceScene(catalog().loadSpectrum("FL11"), 0.5, 0.01);
+  d.camera.width = d.camera.height = 32;
+  MaterialDesc glass;
+  glass.name = "rough-bk7";
+  SellmeierIor bk7;
+  bk7.b = {1.03961212, 0.231792344, 1.01046945};
+  bk7.c = {0.00600069867, 0.0200179144, 103.560653};
+  DielectricDesc dielectric;
+  dielectric.ior = bk7;
+  dielectric.roughness = 0.3f;
+  glass.model = dielectric;
+  d.materials.push_back(glass);
+  ShapeDesc ball;
+  ball.geometry = SphereShape{0.5f};
+  ball.material = 1;
+  ball.toWorld = glm::translate(Mat4(1.0f), Vec3(0.2f, 0.0f, 0.3f));
+  d.shapes.push_back(ball);
+  Scene scene(d);
+  WavelengthDistribution hero{UniformWavelengths(scene.sensor().minLambda(), scene.sensor().maxLambda())};
+  auto renderMode = [&](DispersionMode mode, std::uint32_t seed) {
+    PathRenderOptions o;
+    o.budget.samplesPerPixel = 64;
+    o.path.maxDepth = 50;
+    o.path.dispersion = mode;
+    o.seed = seed;
+    RenderOutcome out = renderPathTraced(scene, hero, o);
+    EXPECT_EQ(out.nonFinite, 0u);
+    return std::move(out.film);
+  };
+  Film mis = renderMode(DispersionMode::kMis, 21), terminate = renderMode(DispersionMode::kTerminateSecondary, 22);
+  expectSameExpectation(mis, terminate, "rough BK7, mis vs terminate");
+  EXPECT_NE(renderMode(DispersionMode::kMis, 23).sums(), renderMode(DispersionMode::kTerminateSecondary, 23).sums());
+}
+
 // An emitter seen directly has the luminance the user asked for.
 TEST(ClosedFormRender, EmitterSeenDirectlyHasItsLuminance) {
   SceneDescription d = emptyScene(16, Vec3(0, 0, 3), Vec3(0, 0, 0), 20.0f);

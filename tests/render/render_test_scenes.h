@@ -2,13 +2,17 @@
 // Small scenes built in code for the render tests, each with a closed-form
 // answer, and a helper that renders one and collects per-pixel estimates.
 
+#include <string>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "core/scene.h"
 #include "core/scene_description.h"
 #include "integrators/path/path_integrator.h"
 #include "spectral/data_directory.h"
 #include "spectral/spectrum_catalog.h"
+#include "support/z_test.h"
 
 namespace phosphor::test {
 
@@ -78,5 +82,26 @@ inline std::vector<double> pixels(const Film& f, std::size_t c, int x0, int y0, 
   return v;
 }
 inline std::vector<double> pixels(const Film& f, std::size_t c) { return pixels(f, c, 0, 0, f.width(), f.height()); }
+
+// Two independent renders A and B of one scene give, per pixel p,
+// d_p = A_p − B_p with E[d_p] = 0 if both estimators are unbiased, whatever
+// the pixel's value; the d_p are independent across pixels, so the mean of d
+// over a region divided by its standard error is a z statistic. Four regions
+// × the channels × the pairs a test compares; |z| < kComparisonZ each.
+inline constexpr double kComparisonZ = 4.5;
+
+inline void expectSameExpectation(const Film& a, const Film& b, const std::string& what) {
+  int hw = a.width() / 2, hh = a.height() / 2;
+  for (int region = 0; region < 4; ++region) {
+    int x0 = (region % 2) * hw, y0 = (region / 2) * hh;
+    for (std::size_t c = 0; c < a.channelCount(); ++c) {
+      MeanEstimate d;
+      for (int y = y0; y < y0 + hh; ++y)
+        for (int x = x0; x < x0 + hw; ++x) d.add(a.mean(x, y, c) - b.mean(x, y, c));
+      EXPECT_LT(std::abs(zScore(d, 0.0)), kComparisonZ)
+          << what << ", region " << region << ", channel " << a.channels()[c] << ": " << describe(d, 0.0);
+    }
+  }
+}
 
 }  // namespace phosphor::test

@@ -29,7 +29,6 @@
 namespace phosphor::test {
 namespace {
 
-constexpr double kComparisonZ = 4.5;
 
 SceneDescription shippedScene(const char* name, int width, int height) {
   SceneDescription d = parseSceneFile(dataDirectory() / "scenes" / name);
@@ -48,20 +47,6 @@ Film renderWith(const Scene& scene, const std::string& sampler, int spp, std::ui
   RenderOutcome out = renderPathTraced(scene, w, o);
   EXPECT_EQ(out.nonFinite, 0u) << sampler;
   return std::move(out.film);
-}
-
-void expectSameExpectation(const Film& a, const Film& b, const std::string& what) {
-  int hw = a.width() / 2, hh = a.height() / 2;
-  for (int region = 0; region < 4; ++region) {
-    int x0 = (region % 2) * hw, y0 = (region / 2) * hh;
-    for (std::size_t c = 0; c < a.channelCount(); ++c) {
-      MeanEstimate d;
-      for (int y = y0; y < y0 + hh; ++y)
-        for (int x = x0; x < x0 + hw; ++x) d.add(a.mean(x, y, c) - b.mean(x, y, c));
-      EXPECT_LT(std::abs(zScore(d, 0.0)), kComparisonZ)
-          << what << ", region " << region << ", channel " << a.channels()[c] << ": " << describe(d, 0.0);
-    }
-  }
 }
 
 struct SceneCase {
