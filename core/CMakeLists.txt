@@ -19,9 +19,10 @@ target_link_libraries(phosphor_scene
   PUBLIC phosphor_spectral phosphor_warnings glm::glm
   PRIVATE nlohmann_json::nlohmann_json)
 
-# phosphor_core: math, the Embree device (and, with the renderer core, the
-# scene, camera, materials, lights, film and threads). Embree, OpenImageIO,
-# OpenColorIO, OpenEXR and TBB are linked here, where they are used.
+# phosphor_core: math, the sampler, shapes and OBJ meshes, the Embree scene,
+# camera, lights, materials and textures, film, EXR output and progress.
+# Embree, OpenImageIO, OpenColorIO, OpenEXR and TBB are linked here, where
+# they are used.
 configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/core/phosphor_version.h @ONLY)
 
 add_library(phosphor_core STATIC
