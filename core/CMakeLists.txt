@@ -27,6 +27,7 @@ configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/core/phosphor_
 
 add_library(phosphor_core STATIC
   camera.cpp
+  color_preview.cpp
   embree_scene.cpp
   exr_output.cpp
   film.cpp

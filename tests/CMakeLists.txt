@@ -10,6 +10,7 @@ add_executable(phosphor_unit_tests
   unit/bsdf_sample_consistency_test.cpp
   unit/camera_test.cpp
   unit/catalog_test.cpp
+  unit/color_preview_test.cpp
   unit/colorimetry_test.cpp
   unit/dependencies_smoke_test.cpp
   unit/emission_scale_test.cpp
@@ -83,6 +84,13 @@ gtest_discover_tests(phosphor_render_tests PROPERTIES LABELS render DISCOVERY_TI
 add_test(NAME cli.render_default_scene
   COMMAND phosphor render ${CMAKE_SOURCE_DIR}/data/scenes/cornell-fl11.json
           -o ${CMAKE_CURRENT_BINARY_DIR}/cli_default_scene.exr --spp 1 -q)
+add_test(NAME cli.render_with_a_preview
+  COMMAND phosphor render ${CMAKE_SOURCE_DIR}/data/scenes/cornell-fl11.json --spp 1 -q --resolution 64 64
+          -o ${CMAKE_CURRENT_BINARY_DIR}/cli_preview.exr --preview ${CMAKE_CURRENT_BINARY_DIR}/cli_preview.png)
+add_test(NAME cli.rejects_an_unknown_view_before_rendering
+  COMMAND phosphor render ${CMAKE_SOURCE_DIR}/data/scenes/cornell-fl11.json -o unused.png --view Filmic)
+set_tests_properties(cli.rejects_an_unknown_view_before_rendering PROPERTIES
+  PASS_REGULAR_EXPRESSION "has no view 'Filmic' \\(views: ")
 add_test(NAME cli.render_line_lamps
   COMMAND phosphor render ${CMAKE_SOURCE_DIR}/data/scenes/line-lamps.json
           -o ${CMAKE_CURRENT_BINARY_DIR}/cli_line_lamps.exr --spp 1 -q)
@@ -95,6 +103,7 @@ add_test(NAME cli.rejects_an_unwritable_output_before_rendering
 set_tests_properties(cli.rejects_an_unwritable_output_before_rendering PROPERTIES
   PASS_REGULAR_EXPRESSION "does not exist or is not writable")
 set_tests_properties(cli.render_default_scene cli.render_line_lamps cli.rejects_zero_spp
+  cli.render_with_a_preview cli.rejects_an_unknown_view_before_rendering
   cli.rejects_an_unwritable_output_before_rendering PROPERTIES LABELS render)
 
 # Counts allocations on the hot path (replaces global operator new, so it is

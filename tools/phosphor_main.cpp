@@ -30,7 +30,12 @@ int main(int argc, char** argv) {
   phosphor::RenderCommandOptions render;
   CLI::App* renderCmd = app.add_subcommand("render", "Render a scene file to an EXR");
   renderCmd->add_option("scene", render.scene, "Scene file (JSON, see docs/scene-format.md)")->required();
-  renderCmd->add_option("-o,--output", render.output, "Output EXR")->required();
+  renderCmd->add_option("-o,--output", render.output, "Output EXR (or a .png: the preview only)")->required();
+  renderCmd->add_option("--preview", render.preview, "Also write a display-referred PNG through OpenColorIO");
+  renderCmd->add_option("--ocio-config", render.ocioConfig, "OpenColorIO config (default: $OCIO, else Phosphor's)");
+  renderCmd->add_option("--display", render.display, "OCIO display of the preview (default sRGB)");
+  renderCmd->add_option("--view", render.view, "OCIO view of the preview (default 'ACES 1.0 - SDR Video')");
+  renderCmd->add_option("--exposure", render.exposure, "Preview exposure in stops (default: automatic)");
   renderCmd->add_option("--spp", render.spp, "Samples per pixel (default: the scene's)");
   renderCmd->add_option("--time", render.seconds, "Time budget in seconds (with --spp: whichever ends first)");
   renderCmd->add_option("--threads", render.threads, "Worker threads (default: all cores)");

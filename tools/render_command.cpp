@@ -10,6 +10,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "core/color_preview.h"
 #include "core/exr_output.h"
 #include "core/render_progress.h"
 #include "core/scene.h"
@@ -43,10 +44,21 @@ int runRender(const RenderCommandOptions& o) {
   if (o.maxDepth && *o.maxDepth < 0) throw std::runtime_error("--max-depth must be 0 or more");
   if (o.output.empty()) throw std::runtime_error("no output file (-o OUT.exr)");
 
-  // Fail before rendering, not after, when the image could not be written.
-  std::filesystem::path outDir = std::filesystem::absolute(o.output).parent_path();
-  if (!std::filesystem::is_directory(outDir) || ::access(outDir.c_str(), W_OK) != 0)
-    throw std::runtime_error(o.output + ": the folder " + outDir.string() + " does not exist or is not writable");
+  // Fail before rendering, not after, when an image could not be written.
+  bool pngOnly = std::filesystem::path(o.output).extension() == ".png";
+  std::string previewPath = pngOnly ? o.output : o.preview;
+  for (const std::string& out : {o.output, o.preview}) {
+    if (out.empty()) continue;
+    std::filesystem::path dir = std::filesystem::absolute(out).parent_path();
+    if (!std::filesystem::is_directory(dir) || ::access(dir.c_str(), W_OK) != 0)
+      throw std::runtime_error(out + ": the folder " + dir.string() + " does not exist or is not writable");
+  }
+  PreviewOptions preview;
+  if (o.ocioConfig) preview.config = *o.ocioConfig;
+  if (o.display) preview.display = *o.display;
+  if (o.view) preview.view = *o.view;
+  preview.stops = o.exposure;
+  if (!previewPath.empty()) validatePreviewOptions(preview);
 
   SceneDescription desc = parseSceneFile(o.scene);
   RenderSettingsDesc& r = desc.render;
@@ -109,14 +121,16 @@ int runRender(const RenderCommandOptions& o) {
       {"phosphor:units", scene.sensor().units()},
       {"phosphor:date", nowUtc()},
   };
-  writeExr(o.output, out.film, meta);
+  if (!pngOnly) writeExr(o.output, out.film, meta);
+  if (!previewPath.empty()) writePreviewPng(previewPath, out.film, preview);
 
   double rate = out.seconds > 0 ? out.paths / out.seconds : 0.0;
   fmt::print(stderr, "phosphor: {}x{}, {} spp in {:.2f} s, {:.3f} Msamples/s, {:.3f} Mrays/s{}{} -> {}\n",
              scene.camera().width(), scene.camera().height(), out.passes, out.seconds, rate * 1e-6,
              out.seconds > 0 ? out.rays / out.seconds * 1e-6 : 0.0,
              out.nonFinite ? fmt::format(", {} non-finite samples discarded", out.nonFinite) : "",
-             out.interrupted ? ", interrupted" : "", o.output);
+             out.interrupted ? ", interrupted" : "",
+             pngOnly || o.preview.empty() ? o.output : o.output + " and " + o.preview);
   return out.interrupted ? 130 : 0;
 }
 

@@ -21,6 +21,9 @@ struct RenderCommandOptions {
   std::optional<std::string> dispersion;
   std::optional<double> cmisEpsilon;
   std::vector<int> resolution;  // empty, or width and height
+  std::string preview;             // PNG beside the EXR (or -o itself ends in .png)
+  std::optional<std::string> ocioConfig, display, view;
+  std::optional<double> exposure;  // stops; none: automatic
   bool quiet = false;
 };
 

@@ -1,0 +1,124 @@
+#include "color_preview.h"
+
+#include <OpenColorIO/OpenColorIO.h>
+#include <OpenImageIO/imageio.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <stdexcept>
+
+#include "spectral/data_directory.h"
+
+namespace OCIO = OCIO_NAMESPACE;
+
+namespace phosphor {
+namespace {
+
+OCIO::ConstConfigRcPtr loadConfig(const std::filesystem::path& path) {
+  try {
+    OCIO::ConstConfigRcPtr config = OCIO::Config::CreateFromFile(path.c_str());
+    config->validate();
+    return config;
+  } catch (const OCIO::Exception& e) {
+    throw std::runtime_error(path.string() + ": not a usable OpenColorIO config: " + e.what());
+  }
+}
+
+std::string join(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+void requireNames(const OCIO::ConstConfigRcPtr& config, const PreviewOptions& o, const std::filesystem::path& path) {
+  std::vector<std::string> displays;
+  for (int i = 0; i < config->getNumDisplays(); ++i) displays.emplace_back(config->getDisplay(i));
+  if (std::find(displays.begin(), displays.end(), o.display) == displays.end())
+    throw std::runtime_error(path.string() + ": no display '" + o.display + "' (displays: " + join(displays) + ")");
+  std::vector<std::string> views;
+  for (int i = 0; i < config->getNumViews(o.display.c_str()); ++i) views.emplace_back(config->getView(o.display.c_str(), i));
+  if (std::find(views.begin(), views.end(), o.view) == views.end())
+    throw std::runtime_error(path.string() + ": display '" + o.display + "' has no view '" + o.view +
+                             "' (views: " + join(views) + ")");
+  if (!config->getColorSpace("CIE-XYZ-D65"))
+    throw std::runtime_error(path.string() + ": the config has no 'CIE-XYZ-D65' colour space, which the film holds");
+}
+
+int channel(const Film& film, const char* name) {
+  const auto& c = film.channels();
+  auto it = std::find(c.begin(), c.end(), name);
+  if (it == c.end()) throw std::runtime_error("a preview needs the channels X, Y, Z (a CIE observer sensor)");
+  return int(it - c.begin());
+}
+
+}  // namespace
+
+std::filesystem::path previewConfigPath(const PreviewOptions& o) {
+  if (o.config) return *o.config;
+  if (const char* env = std::getenv("OCIO"); env && *env) return env;
+  return dataDirectory() / "ocio" / "config.ocio";
+}
+
+void validatePreviewOptions(const PreviewOptions& o) {
+  std::filesystem::path path = previewConfigPath(o);
+  if (!std::filesystem::exists(path)) throw std::runtime_error(path.string() + ": no such OpenColorIO config");
+  requireNames(loadConfig(path), o, path);
+}
+
+std::vector<float> previewPixels(const Film& film, const PreviewOptions& o) {
+  std::filesystem::path path = previewConfigPath(o);
+  OCIO::ConstConfigRcPtr config = loadConfig(path);
+  requireNames(config, o, path);
+  int cx = channel(film, "X"), cy = channel(film, "Y"), cz = channel(film, "Z");
+
+  std::size_t n = std::size_t(film.width()) * film.height();
+  std::vector<float> rgb(3 * n);
+  double logSum = 0.0;
+  for (int y = 0; y < film.height(); ++y)
+    for (int x = 0; x < film.width(); ++x) {
+      std::size_t p = std::size_t(y) * film.width() + x;
+      rgb[3 * p] = float(film.mean(x, y, cx));
+      rgb[3 * p + 1] = float(film.mean(x, y, cy));
+      rgb[3 * p + 2] = float(film.mean(x, y, cz));
+      logSum += std::log(1e-6 + std::max(0.0, film.mean(x, y, cy)));
+    }
+  double scale = o.stops ? std::exp2(*o.stops) : 0.18 / std::exp(logSum / double(n));
+  for (float& v : rgb) v = float(v * scale);
+
+  OCIO::DisplayViewTransformRcPtr t = OCIO::DisplayViewTransform::Create();
+  t->setSrc("CIE-XYZ-D65");
+  t->setDisplay(o.display.c_str());
+  t->setView(o.view.c_str());
+  try {
+    OCIO::ConstCPUProcessorRcPtr cpu = config->getProcessor(t)->getDefaultCPUProcessor();
+    OCIO::PackedImageDesc image(rgb.data(), film.width(), film.height(), 3);
+    cpu->apply(image);
+  } catch (const OCIO::Exception& e) {
+    throw std::runtime_error(path.string() + ": OpenColorIO cannot build the view: " + e.what());
+  }
+  for (float& v : rgb) v = std::isfinite(v) ? std::clamp(v, 0.0f, 1.0f) : 0.0f;
+  return rgb;
+}
+
+void writePreviewPng(const std::filesystem::path& path, const Film& film, const PreviewOptions& o) {
+  std::vector<float> rgb = previewPixels(film, o);
+  std::filesystem::path tmp = path;
+  tmp += ".tmp-" + std::to_string(::getpid()) + ".png";
+  OIIO::ImageSpec spec(film.width(), film.height(), 3, OIIO::TypeDesc::UINT8);
+  spec.attribute("Software", "Phosphor");
+  auto out = OIIO::ImageOutput::create("png");
+  if (!out || !out->open(tmp.string(), spec) || !out->write_image(OIIO::TypeDesc::FLOAT, rgb.data()) ||
+      !out->close()) {
+    std::string why = out ? out->geterror() : OIIO::geterror();
+    std::error_code ec;
+    std::filesystem::remove(tmp, ec);
+    throw std::runtime_error(path.string() + ": cannot write the preview: " + why);
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) throw std::runtime_error(path.string() + ": cannot move the preview into place: " + ec.message());
+}
+
+}  // namespace phosphor
