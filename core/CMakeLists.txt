@@ -29,6 +29,7 @@ add_library(phosphor_core STATIC
   camera.cpp
   color_preview.cpp
   embree_scene.cpp
+  exr_layers.cpp
   exr_output.cpp
   film.cpp
   lights.cpp

@@ -9,15 +9,26 @@
 namespace phosphor {
 
 void writeExr(const std::filesystem::path& path, const Film& film, const ImageMetadata& metadata) {
-  std::vector<float> pixels = film.meanImage();
+  ExrImage image;
+  image.width = film.width();
+  image.height = film.height();
+  image.channels = film.channels();
+  image.pixels = film.meanImage();
+  writeExr(path, image, metadata);
+}
+
+void writeExr(const std::filesystem::path& path, const ExrImage& image, const ImageMetadata& metadata) {
+  const std::vector<float>& pixels = image.pixels;
   for (float v : pixels)
     if (!std::isfinite(v)) throw std::logic_error("non-finite value reached the film");
 
-  OIIO::ImageSpec spec(film.width(), film.height(), static_cast<int>(film.channelCount()),
-                       OIIO::TypeDesc::FLOAT);
-  spec.channelnames = film.channels();
+  OIIO::ImageSpec spec(image.width, image.height, static_cast<int>(image.channels.size()), OIIO::TypeDesc::FLOAT);
+  spec.channelnames = image.channels;
   spec.attribute("compression", "zip");
   for (const auto& [key, value] : metadata) spec.attribute(key, value);
+  for (const auto& [key, value] : image.metadata) spec.attribute(key, value);
+  if (image.chromaticities)
+    spec.attribute("chromaticities", OIIO::TypeDesc(OIIO::TypeDesc::FLOAT, 8), image.chromaticities->data());
 
   std::filesystem::path tmp = path;
   tmp += ".tmp-" + std::to_string(::getpid()) + ".exr";

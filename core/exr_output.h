@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/exr_layers.h"
 #include "core/film.h"
 
 namespace phosphor {
@@ -19,6 +20,8 @@ using ImageMetadata = std::vector<std::pair<std::string, std::string>>;
 
 // Throws std::runtime_error naming the file on failure. Non-finite values
 // never reach the film, and are checked again here.
+void writeExr(const std::filesystem::path& path, const ExrImage& image, const ImageMetadata& metadata);
+// The film's own channels, as they are.
 void writeExr(const std::filesystem::path& path, const Film& film, const ImageMetadata& metadata);
 
 }  // namespace phosphor

@@ -14,6 +14,7 @@ add_executable(phosphor_unit_tests
   unit/colorimetry_test.cpp
   unit/dependencies_smoke_test.cpp
   unit/emission_scale_test.cpp
+  unit/exr_layers_test.cpp
   unit/exr_output_test.cpp
   unit/fresnel_test.cpp
   unit/ior_test.cpp

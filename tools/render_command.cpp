@@ -59,6 +59,10 @@ int runRender(const RenderCommandOptions& o) {
   if (o.view) preview.view = *o.view;
   preview.stops = o.exposure;
   if (!previewPath.empty()) validatePreviewOptions(preview);
+  ExrColorOptions exrColor;
+  if (o.ocioConfig) exrColor.config = *o.ocioConfig;
+  if (o.colorspace) exrColor.colorspace = *o.colorspace;
+  if (!pngOnly) validateExrColorOptions(exrColor);
 
   SceneDescription desc = parseSceneFile(o.scene);
   RenderSettingsDesc& r = desc.render;
@@ -121,7 +125,7 @@ int runRender(const RenderCommandOptions& o) {
       {"phosphor:units", scene.sensor().units()},
       {"phosphor:date", nowUtc()},
   };
-  if (!pngOnly) writeExr(o.output, out.film, meta);
+  if (!pngOnly) writeExr(o.output, exrImageFromFilm(out.film, exrColor), meta);
   if (!previewPath.empty()) writePreviewPng(previewPath, out.film, preview);
 
   double rate = out.seconds > 0 ? out.paths / out.seconds : 0.0;

@@ -22,7 +22,7 @@ struct RenderCommandOptions {
   std::optional<double> cmisEpsilon;
   std::vector<int> resolution;  // empty, or width and height
   std::string preview;             // PNG beside the EXR (or -o itself ends in .png)
-  std::optional<std::string> ocioConfig, display, view;
+  std::optional<std::string> ocioConfig, display, view, colorspace;
   std::optional<double> exposure;  // stops; none: automatic
   bool quiet = false;
 };

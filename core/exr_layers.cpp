@@ -1,0 +1,105 @@
+#include "exr_layers.h"
+
+#include <OpenColorIO/OpenColorIO.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <stdexcept>
+
+#include "spectral/data_directory.h"
+
+namespace OCIO = OCIO_NAMESPACE;
+
+namespace phosphor {
+namespace {
+
+std::filesystem::path configPath(const ExrColorOptions& o) {
+  if (o.config) return *o.config;
+  if (const char* env = std::getenv("OCIO"); env && *env) return env;
+  return dataDirectory() / "ocio" / "config.ocio";
+}
+
+OCIO::ConstConfigRcPtr loadConfig(const ExrColorOptions& o) {
+  std::filesystem::path path = configPath(o);
+  if (!std::filesystem::exists(path)) throw std::runtime_error(path.string() + ": no such OpenColorIO config");
+  OCIO::ConstConfigRcPtr config;
+  try {
+    config = OCIO::Config::CreateFromFile(path.c_str());
+  } catch (const OCIO::Exception& e) {
+    throw std::runtime_error(path.string() + ": not a usable OpenColorIO config: " + e.what());
+  }
+  if (!config->getColorSpace(o.colorspace.c_str())) {
+    std::string names;
+    for (int i = 0; i < config->getNumColorSpaces(); ++i)
+      names += std::string(names.empty() ? "" : ", ") + config->getColorSpaceNameByIndex(i);
+    throw std::runtime_error(path.string() + ": no colour space '" + o.colorspace + "' (colour spaces: " + names + ")");
+  }
+  if (!config->getColorSpace("CIE-XYZ-D65"))
+    throw std::runtime_error(path.string() + ": the config has no 'CIE-XYZ-D65' colour space, which the film holds");
+  return config;
+}
+
+int channel(const Film& f, const char* name) {
+  auto it = std::find(f.channels().begin(), f.channels().end(), name);
+  return it == f.channels().end() ? -1 : int(it - f.channels().begin());
+}
+
+}  // namespace
+
+void validateExrColorOptions(const ExrColorOptions& o) { loadConfig(o); }
+
+ExrImage exrImageFromFilm(const Film& film, const ExrColorOptions& o) {
+  ExrImage img;
+  img.width = film.width();
+  img.height = film.height();
+  std::vector<float> mean = film.meanImage();
+  int cx = channel(film, "X"), cy = channel(film, "Y"), cz = channel(film, "Z");
+  if (cx < 0 || cy < 0 || cz < 0 || film.channelCount() != 3) {
+    img.channels = film.channels();
+    img.pixels = std::move(mean);
+    return img;
+  }
+  OCIO::ConstConfigRcPtr config = loadConfig(o);
+  std::size_t n = std::size_t(img.width) * img.height, nc = film.channelCount();
+  std::vector<float> rgb(3 * n);
+  for (std::size_t p = 0; p < n; ++p) {
+    rgb[3 * p] = mean[p * nc + cx];
+    rgb[3 * p + 1] = mean[p * nc + cy];
+    rgb[3 * p + 2] = mean[p * nc + cz];
+  }
+  std::vector<float> xyz = rgb;
+  // The scene-linear conversion is linear, so it applies to absolute values.
+  OCIO::ConstCPUProcessorRcPtr toRgb =
+      config->getProcessor("CIE-XYZ-D65", o.colorspace.c_str())->getDefaultCPUProcessor();
+  OCIO::PackedImageDesc desc(rgb.data(), img.width, img.height, 3);
+  toRgb->apply(desc);
+
+  // Primaries and white of the output space, as OCIO sees them.
+  OCIO::ConstCPUProcessorRcPtr toXyz =
+      config->getProcessor(o.colorspace.c_str(), "CIE-XYZ-D65")->getDefaultCPUProcessor();
+  std::vector<float> chroma;
+  const float corners[4][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 1}};
+  for (const auto& c : corners) {
+    float v[3] = {c[0], c[1], c[2]};
+    toXyz->applyRGB(v);
+    float sum = v[0] + v[1] + v[2];
+    chroma.push_back(v[0] / sum);
+    chroma.push_back(v[1] / sum);
+  }
+  img.chromaticities = chroma;
+
+  img.channels = {"R", "G", "B", "XYZ.X", "XYZ.Y", "XYZ.Z", "Y"};
+  img.pixels.resize(7 * n);
+  for (std::size_t p = 0; p < n; ++p) {
+    float* out = &img.pixels[7 * p];
+    for (int c = 0; c < 3; ++c) out[c] = std::isfinite(rgb[3 * p + c]) ? rgb[3 * p + c] : 0.0f;
+    for (int c = 0; c < 3; ++c) out[3 + c] = xyz[3 * p + c];
+    out[6] = xyz[3 * p + 1];
+  }
+  img.metadata = {{"oiio:ColorSpace", o.colorspace}, {"phosphor:colorspace", o.colorspace},
+                  {"phosphor:ocioConfig", configPath(o).string()}};
+  return img;
+}
+
+}  // namespace phosphor

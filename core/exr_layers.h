@@ -1,0 +1,39 @@
+#pragma once
+// What the EXR holds (README "Output"): for a CIE observer sensor,
+//   R, G, B      the scene-linear colour in the chosen OCIO colour space
+//                (default ACEScg), converted from XYZ by OpenColorIO, with
+//                the space's chromaticities in the header;
+//   XYZ.X/Y/Z    absolute CIE XYZ (Y in cd/m²);
+//   Y            luminance in cd/m² (the same as XYZ.Y, where pipelines look);
+// for any other sensor, its own channels by name.
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/film.h"
+
+namespace phosphor {
+
+struct ExrImage {
+  int width = 0, height = 0;
+  std::vector<std::string> channels;
+  std::vector<float> pixels;  // interleaved
+  std::vector<std::pair<std::string, std::string>> metadata;  // oiio:ColorSpace and the like
+  std::optional<std::vector<float>> chromaticities;           // 8 floats: R, G, B, white (x, y)
+};
+
+struct ExrColorOptions {
+  std::optional<std::filesystem::path> config;  // else $OCIO, else data/ocio/config.ocio
+  std::string colorspace = "ACEScg";
+};
+
+// Throws std::runtime_error listing the config's colour spaces when the
+// name does not exist.
+void validateExrColorOptions(const ExrColorOptions& options);
+
+ExrImage exrImageFromFilm(const Film& film, const ExrColorOptions& options);
+
+}  // namespace phosphor

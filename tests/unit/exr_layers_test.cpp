@@ -1,0 +1,69 @@
+// The EXR's layers: R, G, B through OpenColorIO (D65 white is (1, 1, 1) in
+// ACEScg and in linear Rec.709, to 1e-4), absolute XYZ and Y kept exactly,
+// the space's chromaticities in the header, other sensors' channels as they
+// are, and unknown colour spaces an error listing the valid ones.
+
+#include <gtest/gtest.h>
+
+#include "core/exr_layers.h"
+
+namespace phosphor {
+namespace {
+
+// D65 as RGB colour spaces define it, x = 0.3127, y = 0.3290 (ITU-R BT.709).
+constexpr double kD65X = 0.3127 / 0.3290, kD65Z = (1.0 - 0.3127 - 0.3290) / 0.3290;
+
+Film whiteFilm(double luminance) {
+  Film f(2, 1, {"X", "Y", "Z"});
+  double v[3] = {kD65X * luminance, luminance, kD65Z * luminance};
+  f.add(0, 0, v);
+  f.add(1, 0, v);
+  return f;
+}
+
+TEST(ExrLayers, D65WhiteIsRgbWhiteInAcescgAndRec709) {
+  for (const char* space : {"ACEScg", "Linear Rec.709 (sRGB)"}) {
+    ExrColorOptions o;
+    o.colorspace = space;
+    ExrImage img = exrImageFromFilm(whiteFilm(1.0), o);
+    ASSERT_EQ(img.channels, (std::vector<std::string>{"R", "G", "B", "XYZ.X", "XYZ.Y", "XYZ.Z", "Y"}));
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(img.pixels[c], 1.0f, 1e-4f) << space;
+    ASSERT_TRUE(img.chromaticities);
+    EXPECT_NEAR((*img.chromaticities)[6], 0.3127f, 1e-3f);  // white point: D65
+    EXPECT_NEAR((*img.chromaticities)[7], 0.3290f, 1e-3f);
+  }
+}
+
+TEST(ExrLayers, AbsoluteXyzAndLuminanceAreKeptExactly) {
+  ExrImage img = exrImageFromFilm(whiteFilm(250.0), ExrColorOptions{});
+  EXPECT_FLOAT_EQ(img.pixels[3], float(kD65X * 250.0));
+  EXPECT_FLOAT_EQ(img.pixels[4], 250.0f);
+  EXPECT_FLOAT_EQ(img.pixels[6], 250.0f);  // Y, in cd/m²
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(img.pixels[c], 250.0f, 250.0f * 1e-4f);  // linear in scale
+}
+
+TEST(ExrLayers, OtherSensorsKeepTheirChannels) {
+  Film f(1, 1, {"s_cone", "melanopic"});
+  double v[2] = {1.5, 2.5};
+  f.add(0, 0, v);
+  ExrImage img = exrImageFromFilm(f, ExrColorOptions{});
+  EXPECT_EQ(img.channels, f.channels());
+  EXPECT_FALSE(img.chromaticities);
+  EXPECT_FLOAT_EQ(img.pixels[1], 2.5f);
+}
+
+TEST(ExrLayers, UnknownColourSpaceListsTheValidOnes) {
+  ExrColorOptions o;
+  o.colorspace = "Rec.2020";
+  try {
+    validateExrColorOptions(o);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    std::string what = e.what();
+    EXPECT_NE(what.find("no colour space 'Rec.2020'"), std::string::npos) << what;
+    EXPECT_NE(what.find("ACEScg"), std::string::npos) << what;
+  }
+}
+
+}  // namespace
+}  // namespace phosphor
