@@ -17,16 +17,35 @@ void writeExr(const std::filesystem::path& path, const Film& film, const ImageMe
   writeExr(path, image, metadata);
 }
 
-void writeExr(const std::filesystem::path& path, const ExrImage& image, const ImageMetadata& metadata) {
-  const std::vector<float>& pixels = image.pixels;
+void validateExrStorage(const ExrStorage& storage) {
+  for (const char* c : {"zip", "piz", "dwaa", "none"})
+    if (storage.compression == c) return;
+  throw std::runtime_error("unknown EXR compression '" + storage.compression + "' (available: zip, piz, dwaa, none)");
+}
+
+void writeExr(const std::filesystem::path& path, const ExrImage& image, const ImageMetadata& metadata,
+              const ExrStorage& storage) {
+  validateExrStorage(storage);
+  std::vector<float> pixels = image.pixels;
   for (float v : pixels)
     if (!std::isfinite(v)) throw std::logic_error("non-finite value reached the film");
+  // Half floats end at 65504: beyond, a value would become Inf, which an
+  // image never holds. Clamp, and say how many.
+  std::size_t clamped = 0;
+  if (storage.half)
+    for (float& v : pixels)
+      if (std::abs(v) > 65504.0f) {
+        v = std::copysign(65504.0f, v);
+        ++clamped;
+      }
 
-  OIIO::ImageSpec spec(image.width, image.height, static_cast<int>(image.channels.size()), OIIO::TypeDesc::FLOAT);
+  OIIO::ImageSpec spec(image.width, image.height, static_cast<int>(image.channels.size()),
+                       storage.half ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::FLOAT);
   spec.channelnames = image.channels;
-  spec.attribute("compression", "zip");
+  spec.attribute("compression", storage.compression);
   for (const auto& [key, value] : metadata) spec.attribute(key, value);
   for (const auto& [key, value] : image.metadata) spec.attribute(key, value);
+  if (storage.half) spec.attribute("phosphor:halfClampedValues", std::to_string(clamped));
   if (image.chromaticities)
     spec.attribute("chromaticities", OIIO::TypeDesc(OIIO::TypeDesc::FLOAT, 8), image.chromaticities->data());
 

@@ -18,9 +18,23 @@ namespace phosphor {
 
 using ImageMetadata = std::vector<std::pair<std::string, std::string>>;
 
+// Storage of the EXR: compression "zip" (default, lossless), "piz"
+// (lossless), "dwaa" (lossy, and by the EXR library's design only on
+// channels named R, G, B and Y; the XYZ layers stay exact) or "none"; half
+// or float pixels. Half pixels clamp at ±65504 (the count goes in the
+// metadata as phosphor:halfClampedValues), so no value becomes Inf.
+struct ExrStorage {
+  std::string compression = "zip";
+  bool half = false;
+};
+
+// Throws std::runtime_error for an unknown compression, listing the valid ones.
+void validateExrStorage(const ExrStorage& storage);
+
 // Throws std::runtime_error naming the file on failure. Non-finite values
 // never reach the film, and are checked again here.
-void writeExr(const std::filesystem::path& path, const ExrImage& image, const ImageMetadata& metadata);
+void writeExr(const std::filesystem::path& path, const ExrImage& image, const ImageMetadata& metadata,
+              const ExrStorage& storage = {});
 // The film's own channels, as they are.
 void writeExr(const std::filesystem::path& path, const Film& film, const ImageMetadata& metadata);
 

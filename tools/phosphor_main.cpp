@@ -34,6 +34,9 @@ int main(int argc, char** argv) {
   renderCmd->add_option("--preview", render.preview, "Also write a display-referred PNG through OpenColorIO");
   renderCmd->add_option("--ocio-config", render.ocioConfig, "OpenColorIO config (default: $OCIO, else Phosphor's)");
   renderCmd->add_option("--colorspace", render.colorspace, "Scene-linear OCIO colour space of the EXR's R, G, B (default ACEScg)");
+  renderCmd->add_option("--compression", render.compression, "EXR compression: zip, piz, dwaa or none")
+      ->capture_default_str();
+  renderCmd->add_flag("--half", render.half, "Half-float EXR pixels (default float)");
   renderCmd->add_option("--display", render.display, "OCIO display of the preview (default sRGB)");
   renderCmd->add_option("--view", render.view, "OCIO view of the preview (default 'ACES 1.0 - SDR Video')");
   renderCmd->add_option("--exposure", render.exposure, "Preview exposure in stops (default: automatic)");

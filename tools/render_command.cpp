@@ -63,6 +63,8 @@ int runRender(const RenderCommandOptions& o) {
   if (o.ocioConfig) exrColor.config = *o.ocioConfig;
   if (o.colorspace) exrColor.colorspace = *o.colorspace;
   if (!pngOnly) validateExrColorOptions(exrColor);
+  ExrStorage storage{o.compression, o.half};
+  validateExrStorage(storage);
 
   SceneDescription desc = parseSceneFile(o.scene);
   RenderSettingsDesc& r = desc.render;
@@ -125,7 +127,7 @@ int runRender(const RenderCommandOptions& o) {
       {"phosphor:units", scene.sensor().units()},
       {"phosphor:date", nowUtc()},
   };
-  if (!pngOnly) writeExr(o.output, exrImageFromFilm(out.film, exrColor), meta);
+  if (!pngOnly) writeExr(o.output, exrImageFromFilm(out.film, exrColor), meta, storage);
   if (!previewPath.empty()) writePreviewPng(previewPath, out.film, preview);
 
   double rate = out.seconds > 0 ? out.paths / out.seconds : 0.0;

@@ -24,6 +24,8 @@ struct RenderCommandOptions {
   std::string preview;             // PNG beside the EXR (or -o itself ends in .png)
   std::optional<std::string> ocioConfig, display, view, colorspace;
   std::optional<double> exposure;  // stops; none: automatic
+  std::string compression = "zip";
+  bool half = false;
   bool quiet = false;
 };
 

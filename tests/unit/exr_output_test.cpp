@@ -35,6 +35,32 @@ TEST(ExrOutput, WritesChannelsAndMetadataAtomically) {
   EXPECT_EQ(px[(1 * 3 + 1) * 3 + 1], 2.0f);
   EXPECT_EQ(px[0], 0.0f);
 
+  // Half pixels and another compression, read back within half precision.
+  ExrImage image;
+  image.width = 3;
+  image.height = 2;
+  image.channels = film.channels();
+  image.pixels = film.meanImage();
+  writeExr(path, image, {}, ExrStorage{"piz", true});
+  auto half = OIIO::ImageInput::open(path.string());
+  ASSERT_TRUE(half);
+  EXPECT_EQ(half->spec().format, OIIO::TypeDesc::HALF);
+  EXPECT_EQ(half->spec().get_string_attribute("compression"), "piz");
+  ASSERT_TRUE(half->read_image(0, 0, 0, 3, OIIO::TypeDesc::FLOAT, px.data()));
+  half->close();
+  EXPECT_EQ(px[(1 * 3 + 1) * 3 + 1], 2.0f);
+  EXPECT_EQ(half->spec().get_string_attribute("phosphor:halfClampedValues"), "0");
+  EXPECT_THROW(validateExrStorage(ExrStorage{"lzma", false}), std::runtime_error);
+  // Beyond the half range: clamped, counted, never Inf.
+  image.pixels[0] = 1e6f;
+  writeExr(path, image, {}, ExrStorage{"zip", true});
+  auto big = OIIO::ImageInput::open(path.string());
+  ASSERT_TRUE(big);
+  EXPECT_EQ(big->spec().get_string_attribute("phosphor:halfClampedValues"), "1");
+  ASSERT_TRUE(big->read_image(0, 0, 0, 3, OIIO::TypeDesc::FLOAT, px.data()));
+  big->close();
+  EXPECT_EQ(px[0], 65504.0f);
+
   // A directory that does not exist: an error naming the file, nothing written.
   EXPECT_THROW(writeExr(dir / "missing" / "x.exr", film, {}), std::runtime_error);
   std::filesystem::remove_all(dir);
