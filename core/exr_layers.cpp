@@ -55,7 +55,7 @@ ExrImage exrImageFromFilm(const Film& film, const ExrColorOptions& o) {
   img.height = film.height();
   std::vector<float> mean = film.meanImage();
   int cx = channel(film, "X"), cy = channel(film, "Y"), cz = channel(film, "Z");
-  if (cx < 0 || cy < 0 || cz < 0 || film.channelCount() != 3) {
+  if (cx < 0 || cy < 0 || cz < 0) {
     img.channels = film.channels();
     img.pixels = std::move(mean);
     return img;
@@ -90,12 +90,20 @@ ExrImage exrImageFromFilm(const Film& film, const ExrColorOptions& o) {
   img.chromaticities = chroma;
 
   img.channels = {"R", "G", "B", "XYZ.X", "XYZ.Y", "XYZ.Z", "Y"};
-  img.pixels.resize(7 * n);
+  std::vector<int> extra;  // the sensor's other channels (alpha-opic, scotopic, ...), by name
+  for (std::size_t c = 0; c < nc; ++c)
+    if (int(c) != cx && int(c) != cy && int(c) != cz) {
+      extra.push_back(int(c));
+      img.channels.push_back(film.channels()[c]);
+    }
+  std::size_t out = img.channels.size();
+  img.pixels.resize(out * n);
   for (std::size_t p = 0; p < n; ++p) {
-    float* out = &img.pixels[7 * p];
-    for (int c = 0; c < 3; ++c) out[c] = std::isfinite(rgb[3 * p + c]) ? rgb[3 * p + c] : 0.0f;
-    for (int c = 0; c < 3; ++c) out[3 + c] = xyz[3 * p + c];
-    out[6] = xyz[3 * p + 1];
+    float* px = &img.pixels[out * p];
+    for (int c = 0; c < 3; ++c) px[c] = std::isfinite(rgb[3 * p + c]) ? rgb[3 * p + c] : 0.0f;
+    for (int c = 0; c < 3; ++c) px[3 + c] = xyz[3 * p + c];
+    px[6] = xyz[3 * p + 1];
+    for (std::size_t e = 0; e < extra.size(); ++e) px[7 + e] = mean[p * nc + extra[e]];
   }
   img.metadata = {{"oiio:ColorSpace", o.colorspace}, {"phosphor:colorspace", o.colorspace},
                   {"phosphor:ocioConfig", configPath(o).string()}};

@@ -5,7 +5,8 @@
 //                the space's chromaticities in the header;
 //   XYZ.X/Y/Z    absolute CIE XYZ (Y in cd/m²);
 //   Y            luminance in cd/m² (the same as XYZ.Y, where pipelines look);
-// for any other sensor, its own channels by name.
+//   then every extra sensor channel by name (melanopic, scotopic, ...);
+// for a sensor without X, Y, Z, its own channels by name.
 
 #include <filesystem>
 #include <optional>

@@ -18,27 +18,41 @@ bool isSensorKind(const std::string& kind) {
   return kind == "observer" || kind == "action_spectrum" || kind == "camera";
 }
 
-Sensor parseSensor(const ParamSet& camera, const SpectrumCatalog& catalog) {
-  std::optional<ParamValue> value = camera.find("sensor");
-  if (!value) return catalog.loadSensor("CIE1931-2");
-  const std::string& name = value->asString();
+Sensor parseOneSensor(const ParamValue& value, const SpectrumCatalog& catalog) {
+  const std::string& name = value.asString();
   std::vector<std::string> sensors;
   for (const CatalogEntry& e : catalog.entries())
     if (isSensorKind(e.kind)) sensors.push_back(e.name);
   const CatalogEntry* entry = catalog.find(name);
   if (!entry) {
     std::vector<std::string> similar = similarNames(name, sensors, 1);
-    value->fail("unknown sensor '" + name + "'" +
-                (similar.empty() ? "" : " (did you mean '" + similar.front() + "'?)") +
-                "; built-in sensors: " + joinNames(sensors));
+    value.fail("unknown sensor '" + name + "'" +
+               (similar.empty() ? "" : " (did you mean '" + similar.front() + "'?)") +
+               "; built-in sensors: " + joinNames(sensors));
   }
   if (!isSensorKind(entry->kind))
-    value->fail("'" + entry->name + "' is a built-in " + entry->kind +
-                ", not a sensor; built-in sensors: " + joinNames(sensors));
+    value.fail("'" + entry->name + "' is a built-in " + entry->kind +
+               ", not a sensor; built-in sensors: " + joinNames(sensors));
   try {
     return catalog.loadSensor(name);
   } catch (const InputError& e) {
-    value->fail(value->label() + ": " + e.what());
+    value.fail(value.label() + ": " + e.what());
+  }
+}
+
+// "sensor": a built-in name, or a list of them: the first gives the main
+// channels (a CIE observer for RGB output), the others extra channels.
+Sensor parseSensor(const ParamSet& camera, const SpectrumCatalog& catalog) {
+  std::optional<ParamValue> value = camera.find("sensor");
+  if (!value) return catalog.loadSensor("CIE1931-2");
+  if (!value->isArray()) return parseOneSensor(*value, catalog);
+  if (value->size() == 0) value->fail("key 'sensor' lists no sensor");
+  std::vector<Sensor> sensors;
+  for (std::size_t i = 0; i < value->size(); ++i) sensors.push_back(parseOneSensor(value->at(i), catalog));
+  try {
+    return combineSensors(sensors);
+  } catch (const std::invalid_argument& e) {
+    value->fail(std::string("key 'sensor': ") + e.what());
   }
 }
 

@@ -31,9 +31,9 @@ struct SensorLaneWeights {
 
   SensorLaneWeights(const Sensor& sensor, const WavelengthSample& lambda, double exposure) {
     channels = sensor.size();
-    double k = exposure * sensor.scale();
     for (std::size_t c = 0; c < channels; ++c)
       for (int j = 0; j < kLanes; ++j) {
+        double k = exposure * sensor.scale() * sensor.channels()[c].scale;
         double p = lambda.pdf[j];
         weight[c][j] = p > 0.0 ? k * sensor.channels()[c].response.eval(lambda.lambda[j]) / p : 0.0;
       }

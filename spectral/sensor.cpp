@@ -67,3 +67,26 @@ Sensor makeSensor(std::string name, const std::vector<std::string>& channelNames
 }
 
 }  // namespace phosphor
+
+namespace phosphor {
+
+Sensor combineSensors(const std::vector<Sensor>& sensors) {
+  if (sensors.empty()) throw std::invalid_argument("no sensors to combine");
+  if (sensors.size() == 1) return sensors.front();
+  std::vector<SensorChannel> channels;
+  std::string name, units;
+  for (const Sensor& s : sensors) {
+    name += (name.empty() ? "" : "+") + s.name();
+    units += (units.empty() ? "" : "; ") + s.name() + ": " + s.units();
+    for (SensorChannel c : s.channels()) {
+      if (s.size() == 1) c.name = s.name() == "V" ? "photopic" : s.name() == "V'" ? "scotopic" : s.name();
+      c.scale *= s.scale();
+      channels.push_back(std::move(c));
+    }
+  }
+  Sensor combined(name, std::move(channels));
+  combined.setUnits(1.0, units);
+  return combined;
+}
+
+}  // namespace phosphor

@@ -15,6 +15,7 @@ struct SensorChannel {
   std::string name;
   SpectrumTable response;
   double integral = 0.0;  // ∫ s_c dλ, exact
+  double scale = 1.0;     // this channel's unit factor, times Sensor::scale()
 };
 
 class Sensor {
@@ -55,6 +56,14 @@ class Sensor {
   double scale_ = 1.0;
   std::string units_ = "W.m^-2.sr^-1 (response-weighted radiance)";
 };
+
+// One sensor measuring every channel of several: the first (normally a CIE
+// observer, whose X, Y, Z feed the RGB output) and the extra ones (the
+// α-opic set, V(λ), V′(λ), a camera), each channel keeping its sensor's
+// unit factor. A one-channel sensor's channel is named after it ("V" is
+// "photopic", "V'" is "scotopic"). The envelope, and so the cmis pdf, covers
+// all of them. Throws std::invalid_argument when two channels share a name.
+Sensor combineSensors(const std::vector<Sensor>& sensors);
 
 // Builds channels from tables, computing each integral; channel names are
 // given in the same order as the tables.

@@ -5,6 +5,7 @@
 
 #include <oneapi/tbb/global_control.h>
 
+#include "integrators/wavelength_samplers.h"
 #include "render/render_test_scenes.h"
 #include "spectral/colorimetry.h"
 #include "spectral/spectrum_integral.h"
@@ -130,6 +131,35 @@ TEST(ClosedFormRender, EmitterSeenDirectlyHasItsLuminance) {
   Film film = render(d, 16, 4);
   MeanEstimate y = meanOf(pixels(film, 1));
   EXPECT_LT(std::abs(zScore(y, 1000.0)), kZTestSigmas) << describe(y, 1000.0);
+}
+
+// With extra sensor channels, an emitter seen directly reads, in every
+// channel, the exact integral scale_c ∫ s_c L dλ: luminance in Y, and the
+// CIE S 026 melanopic radiance beside it.
+TEST(ClosedFormRender, ExtraSensorChannelsReadTheirExactIntegrals) {
+  SceneDescription d = emptyScene(16, Vec3(0, 0, 3), Vec3(0, 0, 0), 20.0f);
+  d.sensor = combineSensors({catalog().loadSensor("CIE1931-2"), catalog().loadSensor("alpha-opic")});
+  ShapeDesc panel;
+  panel.geometry = RectangleShape{4, 4};
+  SpectrumTable fl11 = catalog().loadSpectrum("FL11");
+  panel.emission = emission(fl11, EmissionUnit::kLuminance, 1000.0);
+  d.shapes.push_back(panel);
+  Scene scene(d);
+  WavelengthDistribution cmis{makeCmisDistribution(scene.sensor(), scene.lights(), 0.05)};
+  PathRenderOptions o;
+  o.budget.samplesPerPixel = 16;
+  o.path.maxDepth = 2;
+  Film film = renderPathTraced(scene, cmis, o).film;
+  double scale = 1000.0 / (kKm * integrateProduct(fl11, catalog().loadSpectrum("V")));
+  for (const char* name : {"Y", "melanopic", "s_cone"}) {
+    int c = scene.sensor().find(name);
+    ASSERT_GE(c, 0) << name;
+    const SensorChannel& ch = scene.sensor().channels()[c];
+    double expected = ch.scale * scale * integrateProduct(fl11, ch.response);
+    MeanEstimate e = meanOf(pixels(film, std::size_t(c)));
+    EXPECT_LT(std::abs(zScore(e, expected)), kZTestSigmas) << name << ": " << describe(e, expected);
+  }
+  EXPECT_NEAR(meanOf(pixels(film, std::size_t(scene.sensor().find("Y")))).mean(), 1000.0, 20.0);
 }
 
 // A point light of I_v cd at height h above a diffuse plane of reflectance

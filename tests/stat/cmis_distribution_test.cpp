@@ -97,6 +97,15 @@ TEST_F(TwoLamps, CmisDensityIsTheFormulaAndSamplesFollowIt) {
   EXPECT_GT(r.pValue, test::kChiSquareAlpha) << r.describe();
 }
 
+TEST_F(TwoLamps, ExtraSensorChannelsDriveThePdf) {
+  // With the α-opic channels beside XYZ, the envelope, and so the pdf,
+  // gains the melanopic peak near 490 nm relative to the red.
+  Sensor both = combineSensors({sensor, catalog.loadSensor("alpha-opic")});
+  PiecewiseQuadraticDistribution xyz = makeCmisDistribution(sensor, lights, 0.05);
+  PiecewiseQuadraticDistribution more = makeCmisDistribution(both, lights, 0.05);
+  EXPECT_GT(more.pdf(490.0) / more.pdf(610.0), 1.2 * xyz.pdf(490.0) / xyz.pdf(610.0));
+}
+
 TEST_F(TwoLamps, EpsilonOneIsTheSensorEnvelopeAndNoLightsFallBackToIt) {
   PiecewiseQuadraticDistribution d = makeCmisDistribution(sensor, lights, 1.0);
   LightSet none;

@@ -8,6 +8,7 @@
 #include "core/ior_value.h"
 #include "core/scene_parser.h"
 #include "spectral/data_directory.h"
+#include "spectral/input_error.h"
 #include "support/temp_folder.h"
 
 namespace phosphor {
@@ -187,6 +188,40 @@ TEST_F(SceneParser, MissingIorMeansTheDefaultGlass) {
       R"({"camera": {}, "materials": {"g": {"type": "dielectric"}}, "shapes": [{"type": "sphere", "material": "g"}]})",
       "glass.json", dir_.path(), catalog());
   EXPECT_DOUBLE_EQ(std::get<double>(std::get<DielectricDesc>(s.materials[0].model).ior), 1.5);
+}
+
+}  // namespace
+}  // namespace phosphor
+
+namespace phosphor {
+namespace {
+
+TEST_F(SceneParser, ASensorListAddsExtraChannels) {
+  SceneDescription s = parseSceneText(
+      R"({"camera": {"sensor": ["CIE1931-2", "alpha-opic", "V'"]},
+          "shapes": [{"type": "sphere", "emission": {"spectrum": "D65", "scale": 1}}]})",
+      "multi.json", dir_.path(), catalog());
+  ASSERT_EQ(s.sensor.size(), 9u);
+  EXPECT_EQ(s.sensor.channels()[1].name, "Y");
+  EXPECT_EQ(s.sensor.channels()[7].name, "melanopic");
+  EXPECT_EQ(s.sensor.channels()[8].name, "scotopic");
+  EXPECT_DOUBLE_EQ(s.sensor.channels()[1].scale, 683.002);
+  EXPECT_DOUBLE_EQ(s.sensor.channels()[7].scale, 1.0);
+  EXPECT_DOUBLE_EQ(s.sensor.channels()[8].scale, 1700.06);
+}
+
+TEST_F(SceneParser, ASensorListWithClashingChannelsIsAnError) {
+  try {
+    parseSceneText(R"({"camera": {
+  "sensor": ["CIE1931-2", "CIE1964-10"]},
+  "shapes": [{"type": "sphere", "emission": {"spectrum": "D65", "scale": 1}}]})",
+                   "clash.json", dir_.path(), catalog());
+    FAIL();
+  } catch (const InputError& e) {
+    std::string what = e.what();
+    EXPECT_EQ(what.rfind("clash.json:2: ", 0), 0u) << what;
+    EXPECT_NE(what.find("appears twice"), std::string::npos) << what;
+  }
 }
 
 }  // namespace
