@@ -107,6 +107,13 @@ ExrImage exrImageFromFilm(const Film& film, const ExrColorOptions& o) {
   }
   img.metadata = {{"oiio:ColorSpace", o.colorspace}, {"phosphor:colorspace", o.colorspace},
                   {"phosphor:ocioConfig", configPath(o).string()}};
+  for (const std::string& c : img.channels)
+    if (c.rfind("S0.", 0) == 0) {
+      // Fichet, Pacanowski and Wilkie 2021: the layout's version and units.
+      img.metadata.push_back({"spectralLayoutVersion", "1.0"});
+      img.metadata.push_back({"emissiveUnits", "W.m^-2.sr^-1"});
+      break;
+    }
   return img;
 }
 

@@ -21,7 +21,8 @@
 
 namespace phosphor {
 
-inline constexpr std::size_t kMaxSensorChannels = 16;
+// Colour and extra channels, plus up to a few hundred spectral bins.
+inline constexpr std::size_t kMaxSensorChannels = 512;
 
 // s_c(λ_j) / p(λ_j) for every channel and lane of one path, evaluated once
 // per path.

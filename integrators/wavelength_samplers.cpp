@@ -13,10 +13,12 @@ PiecewiseQuadraticDistribution makeCmisDistribution(const Sensor& sensor, const 
   const double lo = sensor.minLambda(), hi = sensor.maxLambda();
   // ∫ [Σ_l Φ_l] S = Σ_l factor_l Σ_c ∫ T_l s_c / ∫ s_c, exactly.
   double lightMass = 0.0;
+  double sensorMass = 0.0;  // ∫ S = Σ_c w_c
+  for (const SensorChannel& c : sensor.channels()) sensorMass += c.pdfWeight;
   for (std::size_t l = 0; l < lights.size(); ++l)
     for (const SensorChannel& c : sensor.channels())
-      lightMass += lights.powerFactorOf(l) * integrateProduct(lights.emissionTable(l), c.response) / c.integral;
-  const double sensorMass = double(sensor.size());  // ∫ S = Σ_c 1
+      lightMass += c.pdfWeight * lights.powerFactorOf(l) * integrateProduct(lights.emissionTable(l), c.response) /
+                   c.integral;
   double wLight = lightMass > 0.0 ? (1.0 - epsilon) / lightMass : 0.0;
   double wSensor = lightMass > 0.0 ? epsilon / sensorMass : 1.0 / sensorMass;
 

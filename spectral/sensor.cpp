@@ -1,6 +1,7 @@
 #include "sensor.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <stdexcept>
 
 #include "spectrum_integral.h"
@@ -29,7 +30,8 @@ int Sensor::find(const std::string& channel) const {
 
 double Sensor::envelope(double lambda) const {
   double s = 0.0;
-  for (const SensorChannel& c : channels_) s += c.response.eval(lambda) / c.integral;
+  for (const SensorChannel& c : channels_)
+    s += c.pdfWeight * c.response.eval(lambda) / c.integral;
   return s;
 }
 
@@ -87,6 +89,30 @@ Sensor combineSensors(const std::vector<Sensor>& sensors) {
   Sensor combined(name, std::move(channels));
   combined.setUnits(1.0, units);
   return combined;
+}
+
+}  // namespace phosphor
+
+namespace phosphor {
+
+Sensor withSpectralBins(const Sensor& sensor, int bins, double lo, double hi) {
+  if (bins < 1 || !(lo < hi) || !(lo > 0.0))
+    throw std::invalid_argument("spectral bins need a count of at least 1 and a range 0 < lo < hi");
+  std::vector<SensorChannel> channels = sensor.channels();
+  for (SensorChannel& c : channels) c.scale *= sensor.scale();  // the bins carry no K_m
+  double width = (hi - lo) / bins;
+  for (int b = 0; b < bins; ++b) {
+    double a = lo + b * width, z = lo + (b + 1) * width;
+    char centre[64];
+    std::snprintf(centre, sizeof centre, "%.6f", 0.5 * (a + z));
+    std::string name = std::string("S0.") + centre + "nm";
+    std::replace(name.begin() + 3, name.end(), '.', ',');  // the layout's decimal comma
+    SensorChannel c{name, SpectrumTable({a, z}, {1.0 / width, 1.0 / width}, name), 1.0, 1.0, 1.0 / bins};
+    channels.push_back(std::move(c));
+  }
+  Sensor out(sensor.name() + "+spectral", std::move(channels));
+  out.setUnits(1.0, sensor.units() + "; S0.*: W.m^-2.sr^-1.nm^-1 (mean over the bin)");
+  return out;
 }
 
 }  // namespace phosphor

@@ -16,6 +16,7 @@ struct SensorChannel {
   SpectrumTable response;
   double integral = 0.0;  // ∫ s_c dλ, exact
   double scale = 1.0;     // this channel's unit factor, times Sensor::scale()
+  double pdfWeight = 1.0; // its weight in the envelope S(λ); all spectral bins together weigh 1
 };
 
 class Sensor {
@@ -31,8 +32,10 @@ class Sensor {
   // Index of the named channel, or -1.
   int find(const std::string& channel) const;
 
-  // S(λ) = Σ_c s_c(λ) / ∫ s_c: the envelope the wavelength pdf follows
-  // (DESIGN.md §2). Piecewise linear on breakpoints().
+  // S(λ) = Σ_c w_c s_c(λ) / ∫ s_c: the envelope the wavelength pdf follows
+  // (DESIGN.md §2), w_c = 1 for every channel but spectral bins, which share
+  // one unit of weight so that they cover their range without drowning the
+  // colour channels. Piecewise linear on breakpoints().
   double envelope(double lambda) const;
   // Sorted union of every channel's wavelengths.
   std::vector<double> breakpoints() const;
@@ -64,6 +67,15 @@ class Sensor {
 // "photopic", "V'" is "scotopic"). The envelope, and so the cmis pdf, covers
 // all of them. Throws std::invalid_argument when two channels share a name.
 Sensor combineSensors(const std::vector<Sensor>& sensors);
+
+// Adds `bins` channels that measure the mean spectral radiance over equal
+// bins of [lo, hi] nm (a box response 1/Δ on each: the bin's density, in
+// W·m⁻²·sr⁻¹·nm⁻¹), named in the spectral EXR layout of Fichet, Pacanowski
+// and Wilkie (JCGT 10(3), 2021): "S0.<centre>nm" with a decimal comma, for
+// example "S0.550,000000nm". Together they weigh as one channel in the
+// envelope, so the cmis pdf samples every bin. Throws std::invalid_argument for
+// bins < 1 or lo ≥ hi.
+Sensor withSpectralBins(const Sensor& sensor, int bins, double lo, double hi);
 
 // Builds channels from tables, computing each integral; channel names are
 // given in the same order as the tables.

@@ -73,11 +73,12 @@ gtest_discover_tests(phosphor_stat_tests PROPERTIES LABELS stat DISCOVERY_TIMEOU
 # Render tests: whole images against closed forms and each other (z-tests).
 add_executable(phosphor_render_tests
   render/closed_form_render_test.cpp
+  render/spectral_exr_test.cpp
   render/wavelength_sampler_comparison_test.cpp
 )
 target_include_directories(phosphor_render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(phosphor_render_tests PRIVATE phosphor_integrators phosphor_test_support
-  GTest::gtest_main)
+  GTest::gtest_main OpenEXR::OpenEXR)
 gtest_discover_tests(phosphor_render_tests PROPERTIES LABELS render DISCOVERY_TIMEOUT 60)
 
 # The command line, end to end: the README's first command at 1 spp, and a

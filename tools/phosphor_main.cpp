@@ -37,6 +37,9 @@ int main(int argc, char** argv) {
   renderCmd->add_option("--compression", render.compression, "EXR compression: zip, piz, dwaa or none")
       ->capture_default_str();
   renderCmd->add_flag("--half", render.half, "Half-float EXR pixels (default float)");
+  renderCmd->add_option("--spectral-bins", render.spectralBins, "Also write N spectral channels (JCGT 2021 layout)");
+  renderCmd->add_option("--spectral-range", render.spectralRange, "Range of the spectral bins, LO:HI nm")
+      ->capture_default_str();
   renderCmd->add_option("--display", render.display, "OCIO display of the preview (default sRGB)");
   renderCmd->add_option("--view", render.view, "OCIO view of the preview (default 'ACES 1.0 - SDR Video')");
   renderCmd->add_option("--exposure", render.exposure, "Preview exposure in stops (default: automatic)");

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
 #include <ctime>
 #include <memory>
 #include <stdexcept>
@@ -93,6 +94,17 @@ int runRender(const RenderCommandOptions& o) {
   options.exposure = desc.camera.exposure;
   options.showProgress = !o.quiet && stderrIsTerminal();
 
+  if (o.spectralBins != 0) {
+    double lo = 0, hi = 0;
+    if (std::sscanf(o.spectralRange.c_str(), "%lf:%lf", &lo, &hi) != 2 || !(lo < hi))
+      throw std::runtime_error("--spectral-range takes LO:HI in nm, for example 380:780");
+    if (o.spectralBins < 1 || o.spectralBins > 400) throw std::runtime_error("--spectral-bins must be 1 to 400");
+    // Within the colour sensor's range, where every sampler looks.
+    if (lo < desc.sensor.minLambda() || hi > desc.sensor.maxLambda())
+      throw std::runtime_error(fmt::format("--spectral-range {}:{} must lie within the sensor's {}:{} nm", lo, hi,
+                                           desc.sensor.minLambda(), desc.sensor.maxLambda()));
+    desc.sensor = withSpectralBins(desc.sensor, o.spectralBins, lo, hi);
+  }
   Scene scene(desc);
   if (scene.droppedTriangles() > 0)
     fmt::print(stderr, "phosphor: warning: dropped {} degenerate triangles\n", scene.droppedTriangles());

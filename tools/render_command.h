@@ -26,6 +26,8 @@ struct RenderCommandOptions {
   std::optional<double> exposure;  // stops; none: automatic
   std::string compression = "zip";
   bool half = false;
+  int spectralBins = 0;
+  std::string spectralRange = "360:830";
   bool quiet = false;
 };
 
