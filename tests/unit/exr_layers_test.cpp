@@ -67,3 +67,31 @@ TEST(ExrLayers, UnknownColourSpaceListsTheValidOnes) {
 
 }  // namespace
 }  // namespace phosphor
+
+#include <OpenColorIO/OpenColorIO.h>
+
+#include "spectral/data_directory.h"
+
+namespace phosphor {
+namespace {
+
+// The config's conversions round-trip: CIE-XYZ-D65 → each scene-linear
+// space → CIE-XYZ-D65 returns the colour to 1e-5 relative.
+TEST(ExrLayers, ConversionsRoundTrip) {
+  namespace OCIO = OCIO_NAMESPACE;
+  auto config = OCIO::Config::CreateFromFile((dataDirectory() / "ocio" / "config.ocio").c_str());
+  const float colours[4][3] = {{0.95f, 1.0f, 1.09f}, {0.2f, 0.1f, 0.05f}, {12.0f, 30.0f, 4.0f}, {0.01f, 0.02f, 0.3f}};
+  for (const char* space : {"ACEScg", "ACES2065-1", "Linear Rec.709 (sRGB)"}) {
+    auto there = config->getProcessor("CIE-XYZ-D65", space)->getDefaultCPUProcessor();
+    auto back = config->getProcessor(space, "CIE-XYZ-D65")->getDefaultCPUProcessor();
+    for (const auto& c : colours) {
+      float v[3] = {c[0], c[1], c[2]};
+      there->applyRGB(v);
+      back->applyRGB(v);
+      for (int k = 0; k < 3; ++k) EXPECT_NEAR(v[k], c[k], 1e-5f * std::max(1.0f, c[k])) << space;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace phosphor
