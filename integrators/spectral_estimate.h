@@ -24,13 +24,14 @@ namespace phosphor {
 // Colour and extra channels, plus up to a few hundred spectral bins.
 inline constexpr std::size_t kMaxSensorChannels = 512;
 
-// s_c(λ_j) / p(λ_j) for every channel and lane of one path, evaluated once
-// per path.
+// s_c(λ_j) / p(λ_j) for every channel and lane of one path. One instance
+// per thread, refilled per path by set(): it holds room for hundreds of
+// spectral bins, which must not be built (or zeroed) per sample.
 struct SensorLaneWeights {
   std::array<LaneSpectrum, kMaxSensorChannels> weight;
   std::size_t channels = 0;
 
-  SensorLaneWeights(const Sensor& sensor, const WavelengthSample& lambda, double exposure) {
+  void set(const Sensor& sensor, const WavelengthSample& lambda, double exposure) {
     channels = sensor.size();
     for (std::size_t c = 0; c < channels; ++c)
       for (int j = 0; j < kLanes; ++j) {

@@ -5,6 +5,7 @@
 #include <oneapi/tbb/parallel_for.h>
 
 #include <algorithm>
+#include <memory>
 
 #include "core/embree_scene.h"
 #include "integrators/path/path_tracer.h"
@@ -18,6 +19,7 @@ constexpr int kTileSize = 16;
 struct ThreadState {
   PathScratch scratch;
   PathStats stats;
+  std::unique_ptr<SensorLaneWeights> weights = std::make_unique<SensorLaneWeights>();  // 16 KB: off the stack
 };
 
 }  // namespace
@@ -61,7 +63,8 @@ RenderOutcome renderPathTraced(const Scene& scene, const WavelengthDistribution&
             WavelengthSample lambda = wavelengths.sampleTuple(sampler.next1D());
             CameraRay ray = scene.camera().generateRay(x + pixel.x, y + pixel.y, lens);
             LaneSpectrum r = tracer.trace(ray, lambda, sampler, ts.scratch, ts.stats);
-            SensorLaneWeights(scene.sensor(), lambda, options.exposure).apply(r, values);
+            ts.weights->set(scene.sensor(), lambda, options.exposure);
+            ts.weights->apply(r, values);
             film.add(x, y, values);
           }
       }

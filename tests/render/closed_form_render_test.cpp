@@ -39,15 +39,7 @@ TEST_P(FurnaceWithGlass, KeepsTheFurnaceRadiance) {
   const double albedo = 0.5, scale = 0.01;
   SceneDescription d = emptyScene(16, Vec3(0.0f, 0.0f, -0.8f), Vec3(0.0f, 0.0f, 1.0f), 60.0f);
   d.materials.push_back(diffuse("grey", SpectrumTable::constant(albedo, 300, 900, "albedo")));
-  MaterialDesc glass;
-  glass.name = "bk7";
-  SellmeierIor bk7;
-  bk7.b = {1.03961212, 0.231792344, 1.01046945};
-  bk7.c = {0.00600069867, 0.0200179144, 103.560653};
-  DielectricDesc dielectric;
-  dielectric.ior = bk7;
-  glass.model = dielectric;
-  d.materials.push_back(glass);
+  d.materials.push_back(bk7Glass("bk7", 0.0f));
   ShapeDesc sphere;
   sphere.geometry = SphereShape{1.0f};
   sphere.material = 0;
@@ -89,16 +81,7 @@ INSTANTIATE_TEST_SUITE_P(BothDispersionModes, FurnaceWithGlass,
 TEST(Dispersion, RoughDispersiveGlassTerminatedAgreesWithMis) {
   SceneDescription d = furnaceScene(catalog().loadSpectrum("FL11"), 0.5, 0.01);
   d.camera.width = d.camera.height = 32;
-  MaterialDesc glass;
-  glass.name = "rough-bk7";
-  SellmeierIor bk7;
-  bk7.b = {1.03961212, 0.231792344, 1.01046945};
-  bk7.c = {0.00600069867, 0.0200179144, 103.560653};
-  DielectricDesc dielectric;
-  dielectric.ior = bk7;
-  dielectric.roughness = 0.3f;
-  glass.model = dielectric;
-  d.materials.push_back(glass);
+  d.materials.push_back(bk7Glass("rough-bk7", 0.3f));
   ShapeDesc ball;
   ball.geometry = SphereShape{0.5f};
   ball.material = 1;

@@ -7,6 +7,7 @@
 
 #include <atomic>
 #include <cstdlib>
+#include <memory>
 #include <new>
 
 #include "integrators/path/path_tracer.h"
@@ -75,6 +76,7 @@ TEST(HotPath, TracingAndAccumulatingAllocatesNothing) {
   Film film(32, 32, {"X", "Y", "Z"});
   PixelSampler sampler(3);
   double values[kMaxSensorChannels];
+  auto weights = std::make_unique<SensorLaneWeights>();
 
   long before = allocations.load();
   ::operator delete(::operator new(4));  // the counter counts (a call, which cannot be elided)
@@ -89,7 +91,8 @@ TEST(HotPath, TracingAndAccumulatingAllocatesNothing) {
         WavelengthSample lambda = hero.sampleTuple(sampler.next1D());
         CameraRay ray = scene.camera().generateRay(x + pixel.x, y + pixel.y, lens);
         LaneSpectrum r = tracer.trace(ray, lambda, sampler, scratch, stats);
-        SensorLaneWeights(scene.sensor(), lambda, 1.0).apply(r, values);
+        weights->set(scene.sensor(), lambda, 1.0);
+        weights->apply(r, values);
         film.add(x, y, values);
       }
   EXPECT_EQ(allocations.load() - before, 0) << "allocations in " << stats.paths << " paths";

@@ -48,6 +48,21 @@ inline EmissionDesc emission(SpectrumTable s, EmissionUnit unit, double amount) 
   return e;
 }
 
+// Schott N-BK7 by its Sellmeier coefficients (Schott data sheet), smooth
+// or rough: dispersive glass.
+inline MaterialDesc bk7Glass(const std::string& name, float roughness) {
+  MaterialDesc glass;
+  glass.name = name;
+  SellmeierIor bk7;
+  bk7.b = {1.03961212, 0.231792344, 1.01046945};
+  bk7.c = {0.00600069867, 0.0200179144, 103.560653};
+  DielectricDesc dielectric;
+  dielectric.ior = bk7;
+  dielectric.roughness = roughness;
+  glass.model = dielectric;
+  return glass;
+}
+
 // The furnace: a closed unit sphere, seen from inside (its inside is the
 // front), emitting `scale` × `spectrum` radiance and reflecting diffusely
 // with `albedo`. Radiance is L_e / (1 − a) everywhere inside.
