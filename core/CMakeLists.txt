@@ -31,6 +31,7 @@ add_library(phosphor_core STATIC
   embree_scene.cpp
   exr_layers.cpp
   exr_output.cpp
+  falsecolor_preview.cpp
   film.cpp
   lights.cpp
   materials/conductor.cpp
@@ -42,6 +43,7 @@ add_library(phosphor_core STATIC
   materials/microfacet.cpp
   materials/parameter_checks.cpp
   materials/texture.cpp
+  png_output.cpp
   render_progress.cpp
   sampler.cpp
   scene.cpp

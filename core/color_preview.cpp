@@ -1,14 +1,13 @@
 #include "color_preview.h"
 
 #include <OpenColorIO/OpenColorIO.h>
-#include <OpenImageIO/imageio.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <stdexcept>
 
+#include "core/png_output.h"
 #include "spectral/data_directory.h"
 
 namespace OCIO = OCIO_NAMESPACE;
@@ -103,22 +102,7 @@ std::vector<float> previewPixels(const Film& film, const PreviewOptions& o) {
 }
 
 void writePreviewPng(const std::filesystem::path& path, const Film& film, const PreviewOptions& o) {
-  std::vector<float> rgb = previewPixels(film, o);
-  std::filesystem::path tmp = path;
-  tmp += ".tmp-" + std::to_string(::getpid()) + ".png";
-  OIIO::ImageSpec spec(film.width(), film.height(), 3, OIIO::TypeDesc::UINT8);
-  spec.attribute("Software", "Phosphor");
-  auto out = OIIO::ImageOutput::create("png");
-  if (!out || !out->open(tmp.string(), spec) || !out->write_image(OIIO::TypeDesc::FLOAT, rgb.data()) ||
-      !out->close()) {
-    std::string why = out ? out->geterror() : OIIO::geterror();
-    std::error_code ec;
-    std::filesystem::remove(tmp, ec);
-    throw std::runtime_error(path.string() + ": cannot write the preview: " + why);
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw std::runtime_error(path.string() + ": cannot move the preview into place: " + ec.message());
+  writePng8(path, film.width(), film.height(), previewPixels(film, o));
 }
 
 }  // namespace phosphor

@@ -16,6 +16,7 @@ add_executable(phosphor_unit_tests
   unit/emission_scale_test.cpp
   unit/exr_layers_test.cpp
   unit/exr_output_test.cpp
+  unit/falsecolor_preview_test.cpp
   unit/fresnel_test.cpp
   unit/ior_test.cpp
   unit/material_test.cpp
@@ -89,6 +90,15 @@ add_test(NAME cli.render_default_scene
 add_test(NAME cli.render_with_a_preview
   COMMAND phosphor render ${CMAKE_SOURCE_DIR}/data/scenes/cornell-fl11.json --spp 1 -q --resolution 64 64
           -o ${CMAKE_CURRENT_BINARY_DIR}/cli_preview.exr --preview ${CMAKE_CURRENT_BINARY_DIR}/cli_preview.png)
+add_test(NAME cli.render_with_a_falsecolor_preview
+  COMMAND phosphor render ${CMAKE_SOURCE_DIR}/data/scenes/cornell-fl11.json --spp 1 -q --resolution 64 64
+          -o ${CMAKE_CURRENT_BINARY_DIR}/cli_falsecolor.exr --falsecolor ${CMAKE_CURRENT_BINARY_DIR}/cli_falsecolor.png
+          --falsecolor-range 1:100000)
+add_test(NAME cli.rejects_an_unknown_falsecolor_map_before_rendering
+  COMMAND phosphor render ${CMAKE_SOURCE_DIR}/data/scenes/cornell-fl11.json -o unused.exr
+          --falsecolor unused.png --falsecolor-map jet)
+set_tests_properties(cli.rejects_an_unknown_falsecolor_map_before_rendering PROPERTIES
+  PASS_REGULAR_EXPRESSION "unknown false colour map 'jet' \\(maps: turbo")
 add_test(NAME cli.rejects_an_unknown_view_before_rendering
   COMMAND phosphor render ${CMAKE_SOURCE_DIR}/data/scenes/cornell-fl11.json -o unused.png --view Filmic)
 set_tests_properties(cli.rejects_an_unknown_view_before_rendering PROPERTIES
@@ -106,6 +116,7 @@ set_tests_properties(cli.rejects_an_unwritable_output_before_rendering PROPERTIE
   PASS_REGULAR_EXPRESSION "does not exist or is not writable")
 set_tests_properties(cli.render_default_scene cli.render_line_lamps cli.rejects_zero_spp
   cli.render_with_a_preview cli.rejects_an_unknown_view_before_rendering
+  cli.render_with_a_falsecolor_preview cli.rejects_an_unknown_falsecolor_map_before_rendering
   cli.rejects_an_unwritable_output_before_rendering PROPERTIES LABELS render)
 
 # Counts allocations on the hot path (replaces global operator new, so it is

@@ -43,6 +43,10 @@ int main(int argc, char** argv) {
   renderCmd->add_option("--display", render.display, "OCIO display of the preview (default sRGB)");
   renderCmd->add_option("--view", render.view, "OCIO view of the preview (default 'ACES 1.0 - SDR Video')");
   renderCmd->add_option("--exposure", render.exposure, "Preview exposure in stops (default: automatic)");
+  renderCmd->add_option("--falsecolor", render.falsecolor, "Also write a false-colour luminance PNG (log cd/m^2, with legend)");
+  renderCmd->add_option("--falsecolor-range", render.falsecolorRange, "Luminance range of the false colour, LO:HI cd/m^2 (default: from the image)");
+  renderCmd->add_option("--falsecolor-map", render.falsecolorMap, "Colour map: turbo, viridis, inferno, magma or plasma")
+      ->capture_default_str();
   renderCmd->add_option("--spp", render.spp, "Samples per pixel (default: the scene's)");
   renderCmd->add_option("--time", render.seconds, "Time budget in seconds (with --spp: whichever ends first)");
   renderCmd->add_option("--threads", render.threads, "Worker threads (default: all cores)");

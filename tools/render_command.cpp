@@ -13,6 +13,7 @@
 
 #include "core/color_preview.h"
 #include "core/exr_output.h"
+#include "core/falsecolor_preview.h"
 #include "core/render_progress.h"
 #include "core/scene.h"
 #include "core/scene_parser.h"
@@ -48,7 +49,7 @@ int runRender(const RenderCommandOptions& o) {
   // Fail before rendering, not after, when an image could not be written.
   bool pngOnly = std::filesystem::path(o.output).extension() == ".png";
   std::string previewPath = pngOnly ? o.output : o.preview;
-  for (const std::string& out : {o.output, o.preview}) {
+  for (const std::string& out : {o.output, o.preview, o.falsecolor}) {
     if (out.empty()) continue;
     std::filesystem::path dir = std::filesystem::absolute(out).parent_path();
     if (!std::filesystem::is_directory(dir) || ::access(dir.c_str(), W_OK) != 0)
@@ -64,6 +65,17 @@ int runRender(const RenderCommandOptions& o) {
   if (o.ocioConfig) exrColor.config = *o.ocioConfig;
   if (o.colorspace) exrColor.colorspace = *o.colorspace;
   if (!pngOnly) validateExrColorOptions(exrColor);
+  FalseColorOptions falsecolor;
+  falsecolor.map = o.falsecolorMap;
+  if (!o.falsecolorRange.empty()) {
+    double lo = 0, hi = 0;
+    char tail = 0;
+    if (std::sscanf(o.falsecolorRange.c_str(), "%lf:%lf%c", &lo, &hi, &tail) != 2)
+      throw std::runtime_error("--falsecolor-range takes LO:HI in cd/m^2, for example 0.1:1000");
+    falsecolor.minLuminance = lo;
+    falsecolor.maxLuminance = hi;
+  }
+  if (!o.falsecolor.empty()) validateFalseColorOptions(falsecolor);
   ExrStorage storage{o.compression, o.half};
   validateExrStorage(storage);
 
@@ -140,7 +152,13 @@ int runRender(const RenderCommandOptions& o) {
       {"phosphor:date", nowUtc()},
   };
   if (!pngOnly) writeExr(o.output, exrImageFromFilm(out.film, exrColor), meta, storage);
+  // The EXR first: a preview that fails must not cost the render.
   if (!previewPath.empty()) writePreviewPng(previewPath, out.film, preview);
+  if (!o.falsecolor.empty()) {
+    falsecolor.luminanceScale = 1.0 / desc.camera.exposure;
+    std::string warning = writeFalseColorPng(o.falsecolor, out.film, falsecolor);
+    if (!warning.empty()) fmt::print(stderr, "phosphor: warning: {}: {}\n", o.falsecolor, warning);
+  }
 
   double rate = out.seconds > 0 ? out.paths / out.seconds : 0.0;
   fmt::print(stderr, "phosphor: {}x{}, {} spp in {:.2f} s, {:.3f} Msamples/s, {:.3f} Mrays/s{}{} -> {}\n",
@@ -148,7 +166,8 @@ int runRender(const RenderCommandOptions& o) {
              out.seconds > 0 ? out.rays / out.seconds * 1e-6 : 0.0,
              out.nonFinite ? fmt::format(", {} non-finite samples discarded", out.nonFinite) : "",
              out.interrupted ? ", interrupted" : "",
-             pngOnly || o.preview.empty() ? o.output : o.output + " and " + o.preview);
+             (pngOnly || o.preview.empty() ? o.output : o.output + " and " + o.preview) +
+                 (o.falsecolor.empty() ? "" : " and " + o.falsecolor));
   return out.interrupted ? 130 : 0;
 }
 

@@ -24,6 +24,9 @@ struct RenderCommandOptions {
   std::string preview;             // PNG beside the EXR (or -o itself ends in .png)
   std::optional<std::string> ocioConfig, display, view, colorspace;
   std::optional<double> exposure;  // stops; none: automatic
+  std::string falsecolor;          // false-colour luminance PNG
+  std::string falsecolorRange;     // LO:HI cd/m², empty: from the image
+  std::string falsecolorMap = "turbo";
   std::string compression = "zip";
   bool half = false;
   int spectralBins = 0;

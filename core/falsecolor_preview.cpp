@@ -1,0 +1,188 @@
+#include "falsecolor_preview.h"
+
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <stdexcept>
+
+#include "core/png_output.h"
+
+namespace phosphor {
+namespace {
+
+constexpr std::array<const char*, 5> kMaps = {"turbo", "viridis", "inferno", "magma", "plasma"};
+constexpr double kMaxDecades = 6.0;
+constexpr const char* kFont = "DejaVuSans";  // fonts-dejavu-core; OIIO searches /usr/share/fonts
+
+std::string mapNames() {
+  std::string out;
+  for (const char* m : kMaps) out += std::string(out.empty() ? "" : ", ") + m;
+  return out;
+}
+
+int luminanceChannel(const Film& film) {
+  const auto& c = film.channels();
+  auto it = std::find(c.begin(), c.end(), "Y");
+  if (it == c.end()) throw std::runtime_error("a false-colour preview needs the luminance channel Y (a CIE observer sensor)");
+  return int(it - c.begin());
+}
+
+// Position of a luminance on the log scale, in [0, 1]; NaN stays NaN.
+float scalePosition(double cdPerM2, const LuminanceRange& r) {
+  if (std::isnan(cdPerM2)) return NAN;
+  if (!(cdPerM2 > r.lo)) return 0.0f;
+  double t = std::log10(cdPerM2 / r.lo) / std::log10(r.hi / r.lo);
+  return float(std::min(t, 1.0));
+}
+
+// Colours positions through the OIIO map; NaN positions become black.
+OIIO::ImageBuf colourise(const std::vector<float>& t, int width, int height, const std::string& map) {
+  OIIO::ImageBuf positions(OIIO::ImageSpec(width, height, 1, OIIO::TypeDesc::FLOAT));
+  std::vector<float> finite(t);
+  for (float& v : finite)
+    if (std::isnan(v)) v = 0.0f;
+  positions.set_pixels(OIIO::ROI(0, width, 0, height, 0, 1, 0, 1), OIIO::TypeDesc::FLOAT, finite.data());
+  OIIO::ImageBuf rgb = OIIO::ImageBufAlgo::color_map(positions, 0, map);
+  if (rgb.has_error()) throw std::runtime_error("false colour map '" + map + "': " + rgb.geterror());
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x)
+      if (std::isnan(t[std::size_t(y) * width + x])) {
+        const float black[3] = {0, 0, 0};
+        rgb.setpixel(x, y, black);
+      }
+  return rgb;
+}
+
+std::vector<double> tickValues(const LuminanceRange& r) {
+  std::vector<double> ticks;
+  for (int k = int(std::ceil(std::log10(r.lo) - 1e-9)); k <= int(std::floor(std::log10(r.hi) + 1e-9)); ++k)
+    ticks.push_back(std::pow(10.0, k));
+  if (ticks.size() < 2) ticks = {r.lo, r.hi};
+  return ticks;
+}
+
+void fillRect(OIIO::ImageBuf& canvas, int x0, int x1, int y0, int y1, const float* colour) {
+  OIIO::ImageBufAlgo::fill(canvas, {colour, 3}, OIIO::ROI(x0, x1, y0, y1, 0, 1, 0, 3));
+}
+
+// Draws the colour bar, ticks and labels into the strip right of the image.
+// Returns false when the labels could not be drawn (no font).
+bool drawLegend(OIIO::ImageBuf& canvas, int x0, int height, int fontSize, const LuminanceRange& range,
+                const std::string& map) {
+  const int top = fontSize * 5 / 2, bottom = height - fontSize;
+  const int barX = x0 + fontSize, barW = fontSize * 6 / 5, barH = std::max(2, bottom - top);
+  std::vector<float> t(std::size_t(barW) * barH);
+  for (int y = 0; y < barH; ++y)
+    for (int x = 0; x < barW; ++x) t[std::size_t(y) * barW + x] = 1.0f - float(y) / float(barH - 1);
+  OIIO::ImageBuf bar = colourise(t, barW, barH, map);
+  OIIO::ImageBufAlgo::paste(canvas, barX, top, 0, 0, bar);
+
+  const float white[3] = {1, 1, 1};
+  bool labelled = true;
+  std::vector<double> ticks = tickValues(range);
+  for (double v : ticks) {
+    int y = top + int(std::lround((1.0 - scalePosition(v, range)) * (barH - 1)));
+    fillRect(canvas, barX + barW, barX + barW + fontSize / 3, y, y + 1, white);
+    labelled = labelled && OIIO::ImageBufAlgo::render_text(canvas, barX + barW + fontSize / 2, y,
+                                                            luminanceLabel(v), fontSize, kFont, white,
+                                                            OIIO::ImageBufAlgo::TextAlignX::Left,
+                                                            OIIO::ImageBufAlgo::TextAlignY::Center);
+  }
+  labelled = labelled && OIIO::ImageBufAlgo::render_text(canvas, x0 + fontSize / 2, fontSize * 3 / 2, "cd/m^2",
+                                                          fontSize, kFont, white);
+  return labelled;
+}
+
+}  // namespace
+
+std::string luminanceLabel(double v) {
+  if (v >= 1e-3 && v < 1e5) return fmt::format("{:g}", v);
+  return fmt::format("{:.3g}", v);
+}
+
+void validateFalseColorOptions(const FalseColorOptions& o) {
+  if (std::find(kMaps.begin(), kMaps.end(), o.map) == kMaps.end())
+    throw std::runtime_error("unknown false colour map '" + o.map + "' (maps: " + mapNames() + ")");
+  for (const std::optional<double>& b : {o.minLuminance, o.maxLuminance})
+    if (b && !(*b > 0.0 && std::isfinite(*b)))
+      throw std::runtime_error(fmt::format("the false colour range needs positive luminances, got {}", *b));
+  if (o.minLuminance && o.maxLuminance && !(*o.minLuminance < *o.maxLuminance))
+    throw std::runtime_error(fmt::format("the false colour range {}:{} cd/m^2 is empty", *o.minLuminance,
+                                         *o.maxLuminance));
+  if (!(o.luminanceScale > 0.0 && std::isfinite(o.luminanceScale)))
+    throw std::runtime_error("the false colour luminance scale must be positive (is the camera's exposure 0?)");
+}
+
+LuminanceRange falseColorRange(const Film& film, const FalseColorOptions& o) {
+  validateFalseColorOptions(o);
+  int cy = luminanceChannel(film);
+  std::vector<double> positive;
+  for (int y = 0; y < film.height(); ++y)
+    for (int x = 0; x < film.width(); ++x) {
+      double v = film.mean(x, y, cy) * o.luminanceScale;
+      if (v > 0.0 && std::isfinite(v)) positive.push_back(v);
+    }
+  double pLo = 0.01, pHi = 1.0;  // an image of no light: a nominal range
+  if (!positive.empty()) {
+    auto at = [&](double q) {
+      auto it = positive.begin() + std::ptrdiff_t(q * double(positive.size() - 1));
+      std::nth_element(positive.begin(), it, positive.end());
+      return *it;
+    };
+    pLo = at(0.01);
+    pHi = at(0.999);
+  }
+  double hi = std::pow(10.0, std::ceil(std::log10(pHi) - 1e-9));
+  double lo = std::pow(10.0, std::floor(std::log10(pLo) + 1e-9));
+  lo = std::clamp(lo, hi * std::pow(10.0, -kMaxDecades), hi / 10.0);
+  if (o.maxLuminance) hi = *o.maxLuminance;
+  if (o.minLuminance) lo = *o.minLuminance;
+  // One bound given: keep the other at least a decade away.
+  if (!(lo < hi)) {
+    if (o.maxLuminance) lo = hi / 10.0;
+    else hi = lo * 10.0;
+  }
+  return {lo, hi};
+}
+
+FalseColorImage falseColorImage(const Film& film, const FalseColorOptions& o) {
+  LuminanceRange range = falseColorRange(film, o);
+  int cy = luminanceChannel(film);
+  const int w = film.width(), h = film.height();
+  std::vector<float> t(std::size_t(w) * h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      double v = film.mean(x, y, cy) * o.luminanceScale;
+      t[std::size_t(y) * w + x] = std::isfinite(v) ? scalePosition(v, range) : NAN;
+    }
+  OIIO::ImageBuf image = colourise(t, w, h, o.map);
+
+  FalseColorImage out;
+  out.range = range;
+  out.legendX = w;
+  out.height = o.legend ? std::max(h, 200) : h;
+  const int fontSize = std::clamp(out.height / 25, 11, 20);
+  out.width = o.legend ? w + fontSize * 13 / 2 : w;
+  OIIO::ImageBuf canvas(OIIO::ImageSpec(out.width, out.height, 3, OIIO::TypeDesc::FLOAT));
+  const float background[3] = {0.12f, 0.12f, 0.12f};
+  fillRect(canvas, 0, out.width, 0, out.height, background);
+  OIIO::ImageBufAlgo::paste(canvas, 0, 0, 0, 0, image);
+  if (o.legend && !drawLegend(canvas, w, out.height, fontSize, range, o.map))
+    out.warning = "the legend's labels were not drawn: OpenImageIO found no font '" + std::string(kFont) +
+                  "' (install fonts-dejavu-core)";
+  out.rgb.resize(std::size_t(out.width) * out.height * 3);
+  canvas.get_pixels(OIIO::ROI(0, out.width, 0, out.height, 0, 1, 0, 3), OIIO::TypeDesc::FLOAT, out.rgb.data());
+  return out;
+}
+
+std::string writeFalseColorPng(const std::filesystem::path& path, const Film& film, const FalseColorOptions& o) {
+  FalseColorImage image = falseColorImage(film, o);
+  writePng8(path, image.width, image.height, image.rgb);
+  return image.warning;
+}
+
+}  // namespace phosphor

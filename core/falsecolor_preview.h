@@ -1,0 +1,58 @@
+#pragma once
+// False-colour luminance previews, as lighting designers read them: the
+// film's luminance Y in cd/m² on a logarithmic scale through a colour map,
+// with a legend strip on the right labelled in cd/m² at every decade.
+//
+// The colour map is one of OpenImageIO's (ImageBufAlgo::color_map; "turbo"
+// by default, or the perceptually uniform "viridis", "inferno", "magma",
+// "plasma"), and the labels are drawn with OpenImageIO's render_text.
+// Luminance below the range takes the map's first colour, above it the last;
+// non-finite pixels are black, so they stand out.
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/film.h"
+
+namespace phosphor {
+
+struct FalseColorOptions {
+  std::string map = "turbo";
+  std::optional<double> minLuminance, maxLuminance;  // cd/m²; none: from the image
+  double luminanceScale = 1.0;                       // film Y to cd/m² (1 / the camera's exposure)
+  bool legend = true;
+};
+
+struct LuminanceRange {
+  double lo, hi;  // cd/m², 0 < lo < hi
+};
+
+// Checks the map name and the range now, before a long render
+// (std::runtime_error listing the valid map names).
+void validateFalseColorOptions(const FalseColorOptions& options);
+
+// The range shown: the options' bounds where given; otherwise the decades
+// that bracket the image's 1st and 99.9th percentiles of positive
+// luminance, at most six decades (the top kept), one decade at least.
+LuminanceRange falseColorRange(const Film& film, const FalseColorOptions& options);
+
+struct FalseColorImage {
+  int width = 0, height = 0;
+  std::vector<float> rgb;  // interleaved display values in [0, 1]
+  LuminanceRange range{};
+  int legendX = 0;      // first column of the legend strip
+  std::string warning;  // non-empty when the legend's labels could not be drawn
+};
+
+// The film must have a luminance channel Y (a CIE observer sensor).
+FalseColorImage falseColorImage(const Film& film, const FalseColorOptions& options);
+
+// Writes the false-colour PNG atomically; returns the image's warning.
+std::string writeFalseColorPng(const std::filesystem::path& path, const Film& film, const FalseColorOptions& options);
+
+// Legend label of a luminance: "0.01", "1", "250", "1e+05".
+std::string luminanceLabel(double cdPerM2);
+
+}  // namespace phosphor

@@ -1,0 +1,30 @@
+#include "png_output.h"
+
+#include <OpenImageIO/imageio.h>
+#include <unistd.h>
+
+#include <stdexcept>
+#include <string>
+
+namespace phosphor {
+
+void writePng8(const std::filesystem::path& path, int width, int height, const std::vector<float>& rgb) {
+  if (rgb.size() != std::size_t(width) * height * 3) throw std::logic_error("writePng8: pixel count mismatch");
+  std::filesystem::path tmp = path;
+  tmp += ".tmp-" + std::to_string(::getpid()) + ".png";
+  OIIO::ImageSpec spec(width, height, 3, OIIO::TypeDesc::UINT8);
+  spec.attribute("Software", "Phosphor");
+  auto out = OIIO::ImageOutput::create("png");
+  if (!out || !out->open(tmp.string(), spec) || !out->write_image(OIIO::TypeDesc::FLOAT, rgb.data()) ||
+      !out->close()) {
+    std::string why = out ? out->geterror() : OIIO::geterror();
+    std::error_code ec;
+    std::filesystem::remove(tmp, ec);
+    throw std::runtime_error(path.string() + ": cannot write the PNG: " + why);
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) throw std::runtime_error(path.string() + ": cannot move the PNG into place: " + ec.message());
+}
+
+}  // namespace phosphor
