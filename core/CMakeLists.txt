@@ -27,12 +27,14 @@ configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/core/phosphor_
 
 add_library(phosphor_core STATIC
   camera.cpp
+  color_difference.cpp
   color_preview.cpp
   embree_scene.cpp
   exr_layers.cpp
   exr_output.cpp
   falsecolor_preview.cpp
   film.cpp
+  image_metrics.cpp
   lights.cpp
   materials/conductor.cpp
   materials/dielectric.cpp

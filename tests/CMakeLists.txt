@@ -18,6 +18,7 @@ add_executable(phosphor_unit_tests
   unit/exr_output_test.cpp
   unit/falsecolor_preview_test.cpp
   unit/fresnel_test.cpp
+  unit/image_metrics_test.cpp
   unit/ior_test.cpp
   unit/material_test.cpp
   unit/microfacet_test.cpp
@@ -114,7 +115,22 @@ add_test(NAME cli.rejects_an_unwritable_output_before_rendering
   COMMAND phosphor render ${CMAKE_SOURCE_DIR}/data/scenes/cornell-fl11.json -o /nonexistent-folder/x.exr)
 set_tests_properties(cli.rejects_an_unwritable_output_before_rendering PROPERTIES
   PASS_REGULAR_EXPRESSION "does not exist or is not writable")
+# compare: two renders of the same size, then one with spectral bins too.
+add_test(NAME cli.render_spectral_bins
+  COMMAND phosphor render ${CMAKE_SOURCE_DIR}/data/scenes/cornell-fl11.json --spp 1 -q --resolution 64 64
+          -o ${CMAKE_CURRENT_BINARY_DIR}/cli_spectral.exr --spectral-bins 4 --spectral-range 400:700)
+set_tests_properties(cli.render_with_a_preview cli.render_with_a_falsecolor_preview cli.render_spectral_bins
+  PROPERTIES FIXTURES_SETUP cli_renders)
+add_test(NAME cli.compare_two_renders
+  COMMAND phosphor compare ${CMAKE_CURRENT_BINARY_DIR}/cli_preview.exr ${CMAKE_CURRENT_BINARY_DIR}/cli_falsecolor.exr)
+set_tests_properties(cli.compare_two_renders PROPERTIES FIXTURES_REQUIRED cli_renders
+  PASS_REGULAR_EXPRESSION "mean CIEDE2000 [0-9.]+ \\(CIELAB against D65 white")
+add_test(NAME cli.compare_rejects_different_channels
+  COMMAND phosphor compare ${CMAKE_CURRENT_BINARY_DIR}/cli_spectral.exr ${CMAKE_CURRENT_BINARY_DIR}/cli_preview.exr)
+set_tests_properties(cli.compare_rejects_different_channels PROPERTIES FIXTURES_REQUIRED cli_renders
+  PASS_REGULAR_EXPRESSION "the images have different channels: .*cli_spectral.exr has S0.437,500000nm")
 set_tests_properties(cli.render_default_scene cli.render_line_lamps cli.rejects_zero_spp
+  cli.render_spectral_bins cli.compare_two_renders cli.compare_rejects_different_channels
   cli.render_with_a_preview cli.rejects_an_unknown_view_before_rendering
   cli.render_with_a_falsecolor_preview cli.rejects_an_unknown_falsecolor_map_before_rendering
   cli.rejects_an_unwritable_output_before_rendering PROPERTIES LABELS render)

@@ -9,21 +9,15 @@
 #include <stdexcept>
 #include <vector>
 
+#include "core/image_metrics.h"
+
 namespace phosphor {
 namespace {
 
-struct Image {
-  std::string path;
-  int width = 0, height = 0;
-  std::vector<std::string> channels;
-  std::vector<float> pixels;  // interleaved
-};
-
-Image readImage(const std::string& path) {
+FloatImage readImage(const std::string& path) {
   auto in = OIIO::ImageInput::open(path);
   if (!in) throw std::runtime_error(path + ": cannot open the image: " + OIIO::geterror());
-  Image img;
-  img.path = path;
+  FloatImage img;
   const OIIO::ImageSpec& spec = in->spec();
   img.width = spec.width;
   img.height = spec.height;
@@ -34,68 +28,80 @@ Image readImage(const std::string& path) {
   return img;
 }
 
-int channelIndex(const Image& img, const std::string& name) {
-  auto it = std::find(img.channels.begin(), img.channels.end(), name);
-  return it == img.channels.end() ? -1 : int(it - img.channels.begin());
+std::vector<std::string> missingFrom(const FloatImage& img, const std::vector<std::string>& names) {
+  std::vector<std::string> missing;
+  for (const std::string& n : names)
+    if (img.channel(n) < 0) missing.push_back(n);
+  return missing;
 }
 
-struct Metrics {
-  double relMse = 0, mse = 0, smape = 0, mape = 0;
-  long nonFinite = 0;
-};
-
-Metrics metrics(const Image& a, const Image& r, int ca, int cr) {
-  Metrics m;
-  std::size_t n = std::size_t(a.width) * a.height, na = a.channels.size(), nr = r.channels.size();
-  for (std::size_t p = 0; p < n; ++p) {
-    double i = a.pixels[p * na + ca], ref = r.pixels[p * nr + cr];
-    if (!std::isfinite(i) || !std::isfinite(ref)) {
-      ++m.nonFinite;
-      continue;
-    }
-    double d = i - ref;
-    m.relMse += d * d / (ref * ref + 0.01);
-    m.mse += d * d;
-    m.smape += std::abs(d) / (std::abs(i) + std::abs(ref) + 0.01);
-    m.mape += std::abs(d) / (std::abs(ref) + 0.01);
+void requireSameShape(const FloatImage& a, const FloatImage& r, const CompareOptions& o) {
+  if (a.width != r.width || a.height != r.height)
+    throw std::runtime_error(fmt::format("{} is {}x{} but {} is {}x{}", o.image, a.width, a.height, o.reference,
+                                         r.width, r.height));
+  std::vector<std::string> notInReference = missingFrom(r, a.channels), notInImage = missingFrom(a, r.channels);
+  if (!notInReference.empty() || !notInImage.empty()) {
+    std::string why;
+    if (!notInReference.empty())
+      why += fmt::format("{} has {} that {} lacks", o.image, fmt::join(notInReference, ", "), o.reference);
+    if (!notInImage.empty())
+      why += fmt::format("{}{} has {} that {} lacks", why.empty() ? "" : "; ", o.reference,
+                         fmt::join(notInImage, ", "), o.image);
+    throw std::runtime_error("the images have different channels: " + why);
   }
-  double count = double(n - m.nonFinite);
-  if (count > 0) m.relMse /= count, m.mse /= count, m.smape /= count, m.mape /= count;
-  return m;
+  if (a.channel(o.channel) < 0)
+    throw std::runtime_error(fmt::format("no channel '{}' to take as luminance (channels: {})", o.channel,
+                                         fmt::join(a.channels, ", ")));
+}
+
+std::string jsonMetrics(const ChannelErrors& m) {
+  return fmt::format("\"relMSE\": {:.9g}, \"MSE\": {:.9g}, \"SMAPE\": {:.9g}, \"MAPE\": {:.9g}, \"nonFinite\": {}",
+                     m.relMse, m.mse, m.smape, m.mape, m.nonFinite);
 }
 
 }  // namespace
 
-int runCompare(const std::string& imagePath, const std::string& referencePath, const std::string& channel,
-               bool json) {
-  Image image = readImage(imagePath), reference = readImage(referencePath);
-  if (image.width != reference.width || image.height != reference.height)
-    throw std::runtime_error(fmt::format("{} is {}x{} but {} is {}x{}", imagePath, image.width, image.height,
-                                         referencePath, reference.width, reference.height));
-  std::vector<std::string> shared;
-  for (const std::string& c : image.channels)
-    if (channelIndex(reference, c) >= 0) shared.push_back(c);
-  if (shared.empty()) throw std::runtime_error(imagePath + " and " + referencePath + " share no channel");
-  if (channelIndex(image, channel) < 0 || channelIndex(reference, channel) < 0)
-    throw std::runtime_error("channel '" + channel + "' is not in both images (shared: " +
-                             fmt::format("{}", fmt::join(shared, ", ")) + ")");
+int runCompare(const CompareOptions& o) {
+  if (o.whiteLuminance && !(*o.whiteLuminance > 0.0 && std::isfinite(*o.whiteLuminance)))
+    throw std::runtime_error("--white must be a positive luminance");
+  FloatImage image = readImage(o.image), reference = readImage(o.reference);
+  requireSameShape(image, reference, o);
 
-  Metrics lum = metrics(image, reference, channelIndex(image, channel), channelIndex(reference, channel));
-  if (json) fmt::print("{{\n  \"image\": \"{}\",\n  \"reference\": \"{}\",\n  \"channels\": {{\n", imagePath, referencePath);
-  else fmt::print("{:<10} {:>12} {:>12} {:>10} {:>10} {:>10}\n", "channel", "relMSE", "MSE", "SMAPE", "MAPE", "nonfinite");
-  for (std::size_t k = 0; k < shared.size(); ++k) {
-    Metrics m = metrics(image, reference, channelIndex(image, shared[k]), channelIndex(reference, shared[k]));
-    if (json)
-      fmt::print("    \"{}\": {{\"relMSE\": {:.9g}, \"MSE\": {:.9g}, \"SMAPE\": {:.9g}, \"MAPE\": {:.9g}, \"nonFinite\": {}}}{}\n",
-                 shared[k], m.relMse, m.mse, m.smape, m.mape, m.nonFinite, k + 1 < shared.size() ? "," : "");
+  auto errorsOf = [&](const std::string& name) {
+    return channelErrors(image, image.channel(name), reference, reference.channel(name));
+  };
+  ChannelErrors lum = errorsOf(o.channel);
+  std::optional<ColourErrors> colour = colourErrors(image, reference, o.whiteLuminance);
+
+  if (o.json) {
+    fmt::print("{{\n  \"image\": \"{}\",\n  \"reference\": \"{}\",\n  \"width\": {},\n  \"height\": {},\n",
+               o.image, o.reference, image.width, image.height);
+    fmt::print("  \"luminance\": {{\"channel\": \"{}\", {}}},\n", o.channel, jsonMetrics(lum));
+    if (colour)
+      fmt::print("  \"CIEDE2000\": {{\"mean\": {:.9g}, \"whiteLuminance\": {:.9g}, \"nonFinite\": {}}},\n",
+                 colour->meanDeltaE2000, colour->whiteLuminance, colour->nonFinite);
     else
-      fmt::print("{:<10} {:>12.6g} {:>12.6g} {:>10.5f} {:>10.5f} {:>10}\n", shared[k], m.relMse, m.mse, m.smape,
-                 m.mape, m.nonFinite);
+      fmt::print("  \"CIEDE2000\": null,\n");
+    fmt::print("  \"channels\": {{\n");
+    for (std::size_t k = 0; k < image.channels.size(); ++k)
+      fmt::print("    \"{}\": {{{}}}{}\n", image.channels[k], jsonMetrics(errorsOf(image.channels[k])),
+                 k + 1 < image.channels.size() ? "," : "");
+    fmt::print("  }}\n}}\n");
+    return 0;
   }
-  if (json)
-    fmt::print("  }},\n  \"luminance\": {{\"channel\": \"{}\", \"relMSE\": {:.9g}, \"MSE\": {:.9g}, \"SMAPE\": {:.9g}, "
-               "\"MAPE\": {:.9g}, \"nonFinite\": {}}}\n}}\n",
-               channel, lum.relMse, lum.mse, lum.smape, lum.mape, lum.nonFinite);
+  fmt::print("{:<16} {:>12} {:>12} {:>10} {:>10} {:>10}\n", "channel", "relMSE", "MSE", "SMAPE", "MAPE",
+             "nonfinite");
+  auto row = [](const std::string& name, const ChannelErrors& m) {
+    fmt::print("{:<16} {:>12.6g} {:>12.6g} {:>10.5f} {:>10.5f} {:>10}\n", name, m.relMse, m.mse, m.smape, m.mape,
+               m.nonFinite);
+  };
+  row("luminance (" + o.channel + ")", lum);
+  for (const std::string& c : image.channels) row(c, errorsOf(c));
+  if (colour)
+    fmt::print("mean CIEDE2000 {:.4f} (CIELAB against D65 white of Y = {:.6g}; {} non-finite pixels)\n",
+               colour->meanDeltaE2000, colour->whiteLuminance, colour->nonFinite);
+  else
+    fmt::print("mean CIEDE2000: n/a (the images have no XYZ layers)\n");
   return 0;
 }
 

@@ -1,20 +1,23 @@
 #pragma once
-// `phosphor compare IMAGE.exr REFERENCE.exr [--json]`: error metrics of an
-// image against a reference, on luminance (the Y channel, or the channel
-// named by --channel) and on every channel the two share:
-//
-//   relMSE = mean((I − R)² / (R² + 0.01))   relative MSE, as in the CMIS paper
-//   MSE    = mean((I − R)²)
-//   SMAPE  = mean(|I − R| / (|I| + |R| + 0.01))   (in [0, 1])
-//   MAPE   = mean(|I − R| / (|R| + 0.01))
-//
-// plus the count of non-finite pixels. Images of different size, or without
-// a shared channel, are an error naming both files.
+// `phosphor compare IMAGE.exr REFERENCE.exr [--channel Y] [--white Y_w] [--json]`:
+// the error metrics of core/image_metrics.h on luminance (the Y channel, or
+// the one named by --channel) and on every channel, the mean CIEDE2000 of
+// the colour when both have XYZ, and the count of non-finite pixels.
+// Images of different size or different channels are an error naming both
+// files and what differs.
 
+#include <optional>
 #include <string>
 
 namespace phosphor {
 
-int runCompare(const std::string& image, const std::string& reference, const std::string& channel, bool json);
+struct CompareOptions {
+  std::string image, reference;
+  std::string channel = "Y";
+  std::optional<double> whiteLuminance;
+  bool json = false;
+};
+
+int runCompare(const CompareOptions& options);
 
 }  // namespace phosphor

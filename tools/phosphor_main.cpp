@@ -59,18 +59,19 @@ int main(int argc, char** argv) {
   renderCmd->add_option("--cmis-epsilon", render.cmisEpsilon, "Defensive fraction of the cmis pdf (default 0.05)");
   renderCmd->add_flag("-q,--quiet", render.quiet, "No progress line");
 
-  std::string image, reference, channel = "Y";
-  bool json = false;
+  phosphor::CompareOptions compare;
   CLI::App* compareCmd = app.add_subcommand("compare", "Error metrics of an EXR against a reference EXR");
-  compareCmd->add_option("image", image, "The image")->required();
-  compareCmd->add_option("reference", reference, "The reference")->required();
-  compareCmd->add_option("--channel", channel, "Luminance channel")->capture_default_str();
-  compareCmd->add_flag("--json", json, "JSON instead of a table");
+  compareCmd->add_option("image", compare.image, "The image")->required();
+  compareCmd->add_option("reference", compare.reference, "The reference")->required();
+  compareCmd->add_option("--channel", compare.channel, "Luminance channel")->capture_default_str();
+  compareCmd->add_option("--white", compare.whiteLuminance,
+                         "Luminance of CIELAB white for CIEDE2000 (default: the reference's 99th percentile)");
+  compareCmd->add_flag("--json", compare.json, "JSON instead of a table");
 
   try {
     app.parse(argc, argv);
     if (*renderCmd) return phosphor::runRender(render);
-    if (*compareCmd) return phosphor::runCompare(image, reference, channel, json);
+    if (*compareCmd) return phosphor::runCompare(compare);
     if (*spectra) return phosphor::listSpectra(kind);
     if (*info) return phosphor::describeSpectrum(spectrum, observer);
     fmt::print("{}", app.help());
