@@ -20,13 +20,14 @@ for arg in "$@"; do
   esac
 done
 
-# fonts-dejavu-core: the false-colour legend's labels (OpenImageIO render_text).
+# fonts-dejavu-core: the false-colour legend's labels (OpenImageIO render_text);
+# python3-matplotlib: tools/bench.py's plots.
 packages=(
   cmake ninja-build g++ pkg-config
   libembree-dev libopenexr-dev libimath-dev libopencolorio-dev libopenimageio-dev
   libglm-dev libtbb-dev libfmt-dev nlohmann-json3-dev libcli11-dev libtinyobjloader-dev
   libgtest-dev libgmock-dev opencolorio-tools openimageio-tools
-  fonts-dejavu-core
+  fonts-dejavu-core python3 python3-matplotlib
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -141,3 +141,15 @@ add_executable(phosphor_hot_path_tests render/hot_path_allocation_test.cpp)
 target_include_directories(phosphor_hot_path_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(phosphor_hot_path_tests PRIVATE phosphor_integrators phosphor_test_support GTest::gtest_main)
 gtest_discover_tests(phosphor_hot_path_tests PROPERTIES LABELS render DISCOVERY_TIMEOUT 60)
+
+# The benchmark's quick mode: its outputs exist and are finite (the numbers
+# themselves are the README's, not a test's).
+add_test(NAME bench.quick
+  COMMAND ${CMAKE_SOURCE_DIR}/tools/bench.py --quick --phosphor $<TARGET_FILE:phosphor>
+          --out ${CMAKE_CURRENT_BINARY_DIR}/bench-quick --cache ${CMAKE_CURRENT_BINARY_DIR}/bench-cache)
+add_test(NAME bench.quick_outputs
+  COMMAND ${CMAKE_SOURCE_DIR}/tools/check_bench_outputs.py ${CMAKE_CURRENT_BINARY_DIR}/bench-quick
+          cornell-fl11 line-lamps)
+set_tests_properties(bench.quick PROPERTIES FIXTURES_SETUP bench_quick)
+set_tests_properties(bench.quick_outputs PROPERTIES FIXTURES_REQUIRED bench_quick)
+set_tests_properties(bench.quick bench.quick_outputs PROPERTIES LABELS bench)
