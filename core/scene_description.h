@@ -133,7 +133,8 @@ struct RenderSettingsDesc {
   int spp = 64;
   int maxDepth = 16;
   unsigned seed = 0;
-  std::string integrator = "path";
+  std::string integrator = "path";  // or "reuse"
+  int reuseBlock = 2;                // pixels per side of a path-reuse block
   std::string wavelengths = "cmis";
   std::string dispersion = "mis";  // or "terminate"
 };

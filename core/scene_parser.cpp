@@ -116,7 +116,8 @@ RenderSettingsDesc parseRender(const ParamSet& r) {
     if (v != std::floor(v)) seed->failKind("an integer");
     s.seed = static_cast<unsigned>(v);
   }
-  s.integrator = r.getChoice("integrator", s.integrator, {"path"});
+  s.integrator = r.getChoice("integrator", s.integrator, {"path", "reuse"});
+  s.reuseBlock = getIntIn(r, "reuse_block", s.reuseBlock, closedInterval(1, 8));
   s.wavelengths = r.getChoice("wavelengths", s.wavelengths, {"hero", "visible", "cmis"});
   s.dispersion = r.getChoice("dispersion", s.dispersion, {"mis", "terminate"});
   return s;

@@ -1,9 +1,12 @@
-# phosphor_integrators: the spectral path tracer (integrators/path/) and,
-# later, the path-reuse integrator (DESIGN.md §§3-4). The wavelength sampler
+# phosphor_integrators: the spectral path tracer (integrators/path/) and
+# the path-reuse integrator (integrators/reuse/) (DESIGN.md §§3-4). The wavelength sampler
 # is a parameter of the tracer, so hero and continuous MIS share one path.
 add_library(phosphor_integrators STATIC
   path/path_integrator.cpp
   path/path_tracer.cpp
+  reuse/reuse_block.cpp
+  reuse/reuse_integrator.cpp
+  reuse/reuse_vertices.cpp
   wavelength_samplers.cpp
 )
 target_include_directories(phosphor_integrators PUBLIC ${CMAKE_SOURCE_DIR})

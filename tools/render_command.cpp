@@ -19,6 +19,7 @@
 #include "core/scene_parser.h"
 #include "core/version.h"
 #include "integrators/path/path_integrator.h"
+#include "integrators/reuse/reuse_integrator.h"
 #include "integrators/wavelength_samplers.h"
 
 namespace phosphor {
@@ -82,6 +83,7 @@ int runRender(const RenderCommandOptions& o) {
   SceneDescription desc = parseSceneFile(o.scene);
   RenderSettingsDesc& r = desc.render;
   if (o.integrator) r.integrator = *o.integrator;
+  if (o.reuseBlock) r.reuseBlock = *o.reuseBlock;
   if (o.wavelengths) r.wavelengths = *o.wavelengths;
   if (o.dispersion) r.dispersion = *o.dispersion;
   if (o.seed) r.seed = *o.seed;
@@ -93,8 +95,9 @@ int runRender(const RenderCommandOptions& o) {
     desc.camera.height = o.resolution[1];
     desc.camera.crop = {0, 0, 0, 0};
   }
-  if (r.integrator != "path")
-    throw std::runtime_error("unknown integrator '" + r.integrator + "' (available: path)");
+  if (r.integrator != "path" && r.integrator != "reuse")
+    throw std::runtime_error("unknown integrator '" + r.integrator + "' (available: path, reuse)");
+  if (r.reuseBlock < 1 || r.reuseBlock > 8) throw std::runtime_error("--reuse-block must be 1 to 8 pixels");
 
   PathRenderOptions options;
   options.path.maxDepth = r.maxDepth;
@@ -130,12 +133,15 @@ int runRender(const RenderCommandOptions& o) {
   if (o.threads)
     threadLimit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, *o.threads);
   installInterruptHandlers();
-  RenderOutcome out = renderPathTraced(scene, wavelengths, options);
+  RenderOutcome out = r.integrator == "reuse"
+                          ? renderWithReuse(scene, wavelengths, options, ReuseSettings{r.reuseBlock})
+                          : renderPathTraced(scene, wavelengths, options);
 
   ImageMetadata meta = {
       {"phosphor:version", version()},
       {"phosphor:scene", std::filesystem::absolute(o.scene).string()},
       {"phosphor:integrator", r.integrator},
+      {"phosphor:reuseBlock", r.integrator == "reuse" ? std::to_string(r.reuseBlock) : "n/a"},
       {"phosphor:wavelengths", r.wavelengths},
       {"phosphor:cmisEpsilon", r.wavelengths == "cmis" ? fmt::format("{}", epsilon) : "n/a"},
       {"phosphor:dispersion", r.dispersion},

@@ -16,6 +16,7 @@ struct RenderCommandOptions {
   std::optional<int> threads;
   std::optional<std::uint32_t> seed;
   std::optional<std::string> integrator;
+  std::optional<int> reuseBlock;
   std::optional<std::string> wavelengths;
   std::optional<int> maxDepth;
   std::optional<std::string> dispersion;

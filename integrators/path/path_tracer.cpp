@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <variant>
 
 #include "core/frame.h"
 
@@ -37,13 +38,33 @@ namespace phosphor {
 // whose material disperses (smooth or rough), the mainstream alternative, so
 // the two can be compared.
 
-LaneSpectrum PathTracer::trace(const CameraRay& cameraRay, const WavelengthSample& lambda,
-                               PixelSampler& sampler, PathScratch& scratch, PathStats& stats) const {
+LaneSpectrum PathTracer::trace(const CameraRay& ray, const WavelengthSample& lambda, PixelSampler& sampler,
+                               PathScratch& scratch, PathStats& stats) const {
+  return traceImpl(ray, lambda, sampler, scratch, stats, nullptr);
+}
+
+LaneSpectrum PathTracer::traceForReuse(const CameraRay& ray, const WavelengthSample& lambda,
+                                       PixelSampler& sampler, PathScratch& scratch, PathStats& stats,
+                                       ReuseVertices& vertices) const {
+  vertices = ReuseVertices{};
+  return traceImpl(ray, lambda, sampler, scratch, stats, &vertices);
+}
+
+// Path reuse splits the path at its secondary vertex y (DESIGN.md §4): from
+// a diffuse y on, contributions go to the suffix instead of the pixel, and
+// the suffix restarts the MIS bookkeeping with beta = pi = 1, because the
+// prefix's pdf (cosine sampling at a diffuse x) is the same on every lane
+// and reuse replaces its throughput by the balance heuristic over the
+// neighbours' primary vertices.
+LaneSpectrum PathTracer::traceImpl(const CameraRay& cameraRay, const WavelengthSample& lambda,
+                                   PixelSampler& sampler, PathScratch& scratch, PathStats& stats,
+                                   ReuseVertices* reuse) const {
   const LightSet& lights = scene_.lights();
   lights.evaluate(lambda, scratch.powers);
   const LanePowers& powers = scratch.powers;
 
   LaneSpectrum beta(1.0), pi(1.0), piBefore(0.0), radiance(0.0);
+  LaneSpectrum* sink = &radiance;  // where contributions go: the pixel, or the reuse suffix
   bool lastDelta = true;  // the camera vertex: no light-sampling technique competes
   Vec3 origin = cameraRay.origin, direction = cameraRay.direction;
   ++stats.paths;
@@ -69,7 +90,7 @@ LaneSpectrum PathTracer::trace(const CameraRay& cameraRay, const WavelengthSampl
         LaneSpectrum denominator = pi;
         if (!lastDelta) denominator += piBefore * lights.pdfOfHit(hit->light, hit->distance, cosLight, powers);
         double sum = denominator.sum();
-        if (sum > 0.0) radiance += beta * le * (1.0 / sum);
+        if (sum > 0.0) *sink += beta * le * (1.0 / sum);
       }
     }
     if (depth >= settings_.maxDepth || hit->material < 0) break;
@@ -77,6 +98,31 @@ LaneSpectrum PathTracer::trace(const CameraRay& cameraRay, const WavelengthSampl
     const Material& material = scene_.materials()[hit->material];
     Frame frame = Frame::fromNormal(hit->shadingNormal);
     Vec3 wo = frame.toLocal(-direction);
+    if (reuse && depth <= 1 && std::holds_alternative<DiffuseMaterial>(material.model())) {
+      if (depth == 0 && (wo.z > 0.0f || material.twoSided())) {
+        reuse->primary = true;
+        reuse->x = hit->position;
+        reuse->xShadingNormal = hit->shadingNormal;
+        reuse->xGeometricNormal = hit->geometricNormal;
+        reuse->xWo = -direction;
+        reuse->xUv = hit->uv;
+        reuse->xMaterial = hit->material;
+      } else if (depth == 1 && reuse->primary) {
+        reuse->y = hit->position;
+        reuse->yShadingNormal = hit->shadingNormal;
+        reuse->yGeometricNormal = hit->geometricNormal;
+        reuse->secondary = true;
+        // Offered only where x's own technique covers it (float rounding at
+        // grazing angles aside, always): otherwise the path goes on as usual.
+        if (reuseTechniquePdf(*reuse, *reuse) > 0.0) {
+          beta = pi = LaneSpectrum(1.0);
+          piBefore = LaneSpectrum(0.0);
+          sink = &reuse->suffix;
+        } else {
+          reuse->secondary = false;
+        }
+      }
+    }
     ShadingPoint sp{hit->uv};
     const Vec3& ng = hit->geometricNormal;
     float offset = spawnOffset(hit->position);
@@ -115,7 +161,7 @@ LaneSpectrum PathTracer::trace(const CameraRay& cameraRay, const WavelengthSampl
               LaneSpectrum pTechniques = ls->selection * ls->pdfSolidAngle;
               if (!ls->delta) pTechniques += material.pdf(sp, wo, wi, lambda);
               double sum = (pi * pTechniques).sum();
-              if (sum > 0.0) radiance += beta * f * ls->emitted * (1.0 / sum);
+              if (sum > 0.0) *sink += beta * f * ls->emitted * (1.0 / sum);
             }
           }
         }
@@ -152,6 +198,10 @@ LaneSpectrum PathTracer::trace(const CameraRay& cameraRay, const WavelengthSampl
     direction = glm::normalize(wiWorld);
   }
 
+  if (reuse && !reuse->suffix.isFinite()) {
+    ++stats.nonFinite;
+    reuse->suffix = LaneSpectrum(0.0);
+  }
   if (!radiance.isFinite()) {
     ++stats.nonFinite;
     return LaneSpectrum(0.0);

@@ -26,6 +26,7 @@
 #include "core/sampler.h"
 #include "core/scene.h"
 #include "integrators/path/path_settings.h"
+#include "integrators/reuse/reuse_vertices.h"
 
 namespace phosphor {
 
@@ -49,7 +50,20 @@ class PathTracer {
   LaneSpectrum trace(const CameraRay& ray, const WavelengthSample& lambda, PixelSampler& sampler,
                      PathScratch& scratch, PathStats& stats) const;
 
+  // The same path for path reuse (integrators/reuse/): when the primary
+  // vertex x is diffuse it is recorded as a technique, and when its BSDF
+  // sample reaches a diffuse secondary vertex y, the radiance reflected at
+  // y goes to `vertices.suffix` (with the suffix's pdfs only: DESIGN.md §4)
+  // instead of the returned value, which keeps everything else: emission
+  // seen directly, next-event estimation at x, emission hit at y, and the
+  // whole path through a y that is not diffuse.
+  LaneSpectrum traceForReuse(const CameraRay& ray, const WavelengthSample& lambda, PixelSampler& sampler,
+                             PathScratch& scratch, PathStats& stats, ReuseVertices& vertices) const;
+
  private:
+  LaneSpectrum traceImpl(const CameraRay& ray, const WavelengthSample& lambda, PixelSampler& sampler,
+                         PathScratch& scratch, PathStats& stats, ReuseVertices* reuse) const;
+
   const Scene& scene_;
   PathSettings settings_;
 };

@@ -133,8 +133,9 @@ const std::vector<ErrorCase> kCases = {
      "key 'wavelengths' must be one of: hero, visible, cmis (found 'uniform')"},
     {"UnknownDispersion", 'r', R"("dispersion": "ignore")", 6,
      "key 'dispersion' must be one of: mis, terminate (found 'ignore')"},
+    {"ReuseBlockTooLarge", 'r', R"("reuse_block": 9)", 6, "reuse_block"},
     {"UnknownRenderKey", 'r', R"("sp": 4)", 6,
-     "unknown key 'sp' in render (expected one of: spp, max_depth, seed, integrator, wavelengths, dispersion)"},
+     "unknown key 'sp' in render (expected one of: spp, max_depth, seed, integrator, reuse_block, wavelengths, dispersion)"},
 
     // ---- materials
     {"UnknownMaterialType", 'm', material(R"("type": "plastic")"), 3,
