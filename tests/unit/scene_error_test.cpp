@@ -128,7 +128,7 @@ const std::vector<ErrorCase> kCases = {
     {"MaxDepthZero", 'r', R"("max_depth": 0)", 6, "key 'max_depth' must be at least 1, found 0"},
     {"NegativeSeed", 'r', R"("seed": -1)", 6, "key 'seed' must be in [0, 4294967295], found -1"},
     {"UnknownIntegrator", 'r', R"("integrator": "bdpt")", 6,
-     "key 'integrator' must be one of: path (found 'bdpt')"},
+     "key 'integrator' must be one of: path, reuse (found 'bdpt')"},
     {"UnknownWavelengthSampler", 'r', R"("wavelengths": "uniform")", 6,
      "key 'wavelengths' must be one of: hero, visible, cmis (found 'uniform')"},
     {"UnknownDispersion", 'r', R"("dispersion": "ignore")", 6,
