@@ -33,11 +33,13 @@ SUMMARY = re.compile(r"(\d+)x(\d+), (\d+) spp in ([0-9.]+) s, ([0-9.]+) Msamples
 
 # Full mode: the scenes the README reports, at a resolution where the
 # reference converges in about a minute and a half on 2 cores.
-FULL = dict(scenes=["cornell-fl11", "cornell-d65", "line-lamps", "cornell-led"], resolution=(128, 128),
+FULL = dict(scenes=["cornell-fl11", "cornell-d65", "line-lamps", "cornell-glossy"], resolution=(128, 128),
             reference_spp=8192, seconds=[0.5, 1, 2, 4, 8], spp=[1, 4, 16, 64, 256])
 QUICK = dict(scenes=["cornell-fl11", "line-lamps"], resolution=(32, 32), reference_spp=1024,
              seconds=[0.1, 0.4], spp=[1, 4])
-TECHNIQUES = ["hero", "visible", "cmis"]
+# Each technique is an integrator and a wavelength sampler.
+TECHNIQUES = {"hero": ["--wavelengths", "hero"], "visible": ["--wavelengths", "visible"],
+              "cmis": ["--wavelengths", "cmis"], "reuse": ["--integrator", "reuse", "--wavelengths", "cmis"]}
 METRICS = ["relMSE", "MSE", "SMAPE", "MAPE"]
 
 
@@ -85,7 +87,7 @@ def content_hash(phosphor, scene, settings):
 
 def render(phosphor, scene, out, resolution, technique, seed, spp=None, seconds=None, threads=None):
     cmd = [phosphor, "render", str(scene), "-o", str(out), "-q", "--resolution", str(resolution[0]),
-           str(resolution[1]), "--wavelengths", technique, "--seed", str(seed)]
+           str(resolution[1]), "--seed", str(seed)] + TECHNIQUES[technique]
     if spp is not None:
         cmd += ["--spp", str(spp)]
     if seconds is not None:
@@ -180,6 +182,28 @@ def equal_time_table(rows, scenes, techniques):
     return "\n".join(lines) + "\n"
 
 
+def reuse_table(rows, scenes):
+    """Markdown: path reuse against the path tracer with the same sampler
+    (cmis) at equal time: relMSE·t, and SMAPE and MSE at the same budget."""
+    lines = ["| scene | budget (s) | relMSE·t reuse / cmis | SMAPE reuse / cmis | MSE reuse / cmis | "
+             "µs per sample: cmis | reuse |",
+             "| --- | --- | --- | --- | --- | --- | --- |"]
+    for scene in scenes:
+        budgets = sorted({r["budget_value"] for r in rows if r["scene"] == scene and r["budget"] == "time"})
+        for b in budgets:
+            by = {r["technique"]: r for r in rows
+                  if r["scene"] == scene and r["budget"] == "time" and r["budget_value"] == b}
+            if "cmis" not in by or "reuse" not in by:
+                continue
+            c, u = by["cmis"], by["reuse"]
+            ratio = lambda k: f"{u[k] / c[k]:.3g}" if c[k] > 0 else "n/a"
+            eff = (u["relMSE"] * u["seconds"]) / (c["relMSE"] * c["seconds"]) if c["relMSE"] > 0 else float("nan")
+            cost = lambda r: f"{1.0 / r['msamples_per_s']:.3g}" if r["msamples_per_s"] > 0 else "n/a"
+            lines.append(f"| {scene} | {b:g} | {eff:.3g} | {ratio('SMAPE')} | {ratio('MSE')} | {cost(c)} | "
+                         f"{cost(u)} |")
+    return "\n".join(lines) + "\n"
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--quick", action="store_true", help="a small run (a minute or two on 2 cores)")
@@ -189,7 +213,8 @@ def main():
                     help="reference cache (default ~/.cache/phosphor/bench)")
     ap.add_argument("--phosphor", default=str(ROOT / "build" / "bin" / "phosphor"), help="the phosphor binary")
     ap.add_argument("--scenes", nargs="+", help="scene names or files (default: the mode's list)")
-    ap.add_argument("--techniques", nargs="+", default=TECHNIQUES, help="wavelength samplers (default all)")
+    ap.add_argument("--techniques", nargs="+", default=list(TECHNIQUES),
+                    help=f"techniques (default all: {', '.join(TECHNIQUES)}); reuse is path reuse with cmis")
     ap.add_argument("--seconds", nargs="+", type=float, help="time budgets (default: the mode's ladder)")
     ap.add_argument("--spp", nargs="+", type=int, help="sample counts (default: the mode's ladder)")
     ap.add_argument("--resolution", nargs=2, type=int, help="width and height (default: the mode's)")
@@ -238,6 +263,8 @@ def main():
     names = [s.stem for s in scenes]
     plot(rows, names, args.techniques, args.out, log)
     table = equal_time_table(rows, names, args.techniques)
+    if "reuse" in args.techniques and "cmis" in args.techniques:
+        table += "\nPath reuse against the path tracer, both with cmis:\n\n" + reuse_table(rows, names)
     machine = f"{os.cpu_count()} cores, resolution {config['resolution'][0]}x{config['resolution'][1]}, " \
               f"reference {config['reference_spp']} spp cmis"
     (args.out / "equal_time.md").write_text(f"Equal-time relMSE·t ratios against hero ({machine}).\n\n" + table)

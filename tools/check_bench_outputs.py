@@ -21,7 +21,7 @@ def main():
     for scene in scenes:
         mine = [r for r in rows if r["scene"] == scene]
         techniques = {r["technique"] for r in mine}
-        if techniques != {"hero", "visible", "cmis"}:
+        if techniques != {"hero", "visible", "cmis", "reuse"}:
             problems.append(f"{scene}: techniques {sorted(techniques)}")
         if {r["budget"] for r in mine} != {"time", "spp"}:
             problems.append(f"{scene}: missing a ladder")

@@ -65,6 +65,8 @@ LaneSpectrum PathTracer::traceImpl(const CameraRay& cameraRay, const WavelengthS
 
   LaneSpectrum beta(1.0), pi(1.0), piBefore(0.0), radiance(0.0);
   LaneSpectrum* sink = &radiance;  // where contributions go: the pixel, or the reuse suffix
+  // The prefix's beta and pi, which a reuse suffix leaves out of its own.
+  LaneSpectrum prefixBeta(1.0), prefixPi(1.0);
   bool lastDelta = true;  // the camera vertex: no light-sampling technique competes
   Vec3 origin = cameraRay.origin, direction = cameraRay.direction;
   ++stats.paths;
@@ -115,6 +117,11 @@ LaneSpectrum PathTracer::traceImpl(const CameraRay& cameraRay, const WavelengthS
         // Offered only where x's own technique covers it (float rounding at
         // grazing angles aside, always): otherwise the path goes on as usual.
         if (reuseTechniquePdf(*reuse, *reuse) > 0.0) {
+          // Roulette keeps deciding on the whole path's throughput, as it
+          // would without reuse (any survival probability is unbiased; this
+          // one keeps the path lengths, and so the cost, of the path tracer).
+          prefixBeta = beta;
+          prefixPi = pi;
           beta = pi = LaneSpectrum(1.0);
           piBefore = LaneSpectrum(0.0);
           sink = &reuse->suffix;
@@ -189,7 +196,7 @@ LaneSpectrum PathTracer::traceImpl(const CameraRay& cameraRay, const WavelengthS
     if (depth + 1 >= settings_.russianRouletteDepth) {
       int alive = 0;
       for (int k = 0; k < kLanes; ++k) alive += pi[k] > 0.0;
-      double weight = alive * beta.max() / pi.sum();
+      double weight = alive * (prefixBeta * beta).max() / (prefixPi * pi).sum();
       double survive = std::min(0.95, weight);
       if (!(uRoulette < survive)) break;
       beta *= 1.0 / survive;

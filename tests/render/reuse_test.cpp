@@ -209,6 +209,24 @@ INSTANTIATE_TEST_SUITE_P(Scenes, ReuseAgreesWithThePathTracer,
                            return n + "_" + p.param.sampler + "_block" + std::to_string(p.param.block);
                          });
 
+// With blocks of one pixel, reuse is the path tracer: the same random
+// numbers, the same tuple, the same roulette; only the arithmetic of the
+// split at y rounds differently (99 % of pixels within 1e-6 relative; a
+// rounding can flip a roulette decision now and then).
+TEST(ReuseBlockOfOne, IsThePathTracer) {
+  Scene scene(shippedScene("cornell-fl11.json", 32));
+  WavelengthDistribution w = makeWavelengthSampler("cmis", scene.sensor(), scene.lights());
+  Film reuse = renderReuse(scene, w, 1, 8, 3, 8).film;
+  Film path = renderPath(scene, w, 8, 3, 8);
+  int close = 0, total = 0;
+  for (int y = 0; y < 32; ++y)
+    for (int x = 0; x < 32; ++x, ++total) {
+      double a = reuse.mean(x, y, 1), b = path.mean(x, y, 1);
+      close += std::abs(a - b) <= 1e-6 * std::max(std::abs(b), 1e-3);
+    }
+  EXPECT_GT(close, total * 99 / 100) << close << " of " << total << " pixels agree to 1e-6";
+}
+
 TEST(ReuseDeterminism, SameSeedSameFilmForAnyThreadCount) {
   Scene scene(shippedScene("cornell-fl11.json", 40));
   WavelengthDistribution w = makeWavelengthSampler("cmis", scene.sensor(), scene.lights());
