@@ -74,10 +74,11 @@ TriangleMesh sphere(float r) {
   auto at = [](int i, int j) { return static_cast<std::uint32_t>(i * (kSphereSegments + 1) + j); };
   for (int i = 0; i < kSphereRings; ++i)
     for (int j = 0; j < kSphereSegments; ++j) {
-      // Counter-clockwise seen from outside; the poles' zero-area triangles
-      // are dropped as degenerate below.
-      m.indices.insert(m.indices.end(), {at(i, j), at(i + 1, j), at(i + 1, j + 1)});
-      m.indices.insert(m.indices.end(), {at(i, j), at(i + 1, j + 1), at(i, j + 1)});
+      // Counter-clockwise seen from outside. At the poles one triangle of
+      // each quad has zero area; it is not emitted, so that the degenerate-
+      // triangle warning speaks only of the user's meshes.
+      if (i + 1 < kSphereRings) m.indices.insert(m.indices.end(), {at(i, j), at(i + 1, j), at(i + 1, j + 1)});
+      if (i > 0) m.indices.insert(m.indices.end(), {at(i, j), at(i + 1, j + 1), at(i, j + 1)});
     }
   return m;
 }

@@ -51,7 +51,7 @@ TEST(ShapeBuilder, ClosedShapesWindOutward) {
   expectOutward(buildShape(shape(BoxShape{{1, 2, 3}})).mesh, Vec3(0));
   BuiltShape s = buildShape(shape(SphereShape{1}));
   expectOutward(s.mesh, Vec3(0));
-  EXPECT_GT(s.droppedTriangles, 0u);  // the poles' zero-area triangles
+  EXPECT_EQ(s.droppedTriangles, 0u);  // the poles emit no zero-area triangles
 }
 
 TEST(ShapeBuilder, TransformsPositionsAndNormalsAndFlips) {
