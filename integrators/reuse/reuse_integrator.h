@@ -18,7 +18,7 @@
 //   direction, and the suffix was sampled for the old one: coverage would
 //   not hold. Skipping it is unbiased, because the integral splits into
 //   diffuse and non-diffuse y, each estimated by its own technique set.
-// - Memory: a block's records (sizeof(ReuseVertices) = 160 bytes per
+// - Memory: a block's records (sizeof(ReuseVertices) = 136 bytes per
 //   pixel) and its B² × B² visibility matrix live in per-thread scratch;
 //   nothing per image beyond the film.
 // - Cost: B² − 1 shadow rays per pixel (the connections, which are also
