@@ -5,6 +5,8 @@
 add_library(phosphor_scene STATIC
   emission_value.cpp
   ior_value.cpp
+  irradiance_sensor_parser.cpp
+  irradiance_sensors.cpp
   name_suggestions.cpp
   param_json.cpp
   param_range.cpp

@@ -12,19 +12,15 @@
 #include <variant>
 #include <vector>
 
+#include "core/irradiance_sensors.h"
 #include "core/math.h"
+#include "core/source_location.h"
 #include "spectral/sensor.h"
 #include "spectral/srgb_basis.h"
 #include "spectral/spectrum_table.h"
 
 namespace phosphor {
 
-// Where a description came from, for error messages after parsing
-// ("scene.json:42: light has zero area").
-struct SourceLocation {
-  std::string file;
-  int line = 0;
-};
 
 // ---- Index of refraction -------------------------------------------------
 
@@ -148,6 +144,7 @@ struct SceneDescription {
   std::vector<ShapeDesc> shapes;
   std::vector<PointLightDesc> pointLights;
   std::vector<SpotLightDesc> spotLights;
+  IrradianceSensorsDesc sensors;  // lighting-study sensors, if any
 };
 
 }  // namespace phosphor

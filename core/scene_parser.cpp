@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/irradiance_sensor_parser.h"
 #include "core/name_suggestions.h"
 #include "core/param_range.h"
 #include "core/param_set.h"
@@ -126,7 +127,7 @@ RenderSettingsDesc parseRender(const ParamSet& r) {
 SceneDescription parseScene(const ParamDocument& doc, const std::filesystem::path& file,
                             const std::filesystem::path& baseDir, const SpectrumCatalog& catalog) {
   ParamSet root = doc.rootObject();
-  root.checkKeys({"camera", "render", "materials", "shapes", "lights"});
+  root.checkKeys({"camera", "render", "materials", "shapes", "lights", "sensors"});
   SpectrumResolver spectra(catalog, baseDir);
   SceneDescription scene;
   scene.file = file;
@@ -151,6 +152,7 @@ SceneDescription parseScene(const ParamDocument& doc, const std::filesystem::pat
   if (std::optional<ParamValue> lights = root.find("lights"))
     for (std::size_t i = 0; i < lights->size(); ++i)
       parseLight(lights->at(i).asObject(), spectra, scene);
+  if (std::optional<ParamSet> sensors = root.getObject("sensors")) scene.sensors = parseIrradianceSensors(*sensors);
 
   root.finish();
   return scene;

@@ -3,6 +3,7 @@
 # the built-in data catalogue, blackbodies and RGB upsampling for input colours.
 # Depends on nothing but the standard library.
 add_library(phosphor_spectral STATIC
+  alpha_opic.cpp
   blackbody.cpp
   colorimetry.cpp
   data_directory.cpp

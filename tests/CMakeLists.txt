@@ -42,6 +42,7 @@ gtest_discover_tests(phosphor_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOU
 # OCIO: each ctest entry starts in milliseconds instead of 0.15 s.
 add_executable(phosphor_scene_tests
   unit/blackbody_test.cpp
+  unit/irradiance_sensors_test.cpp
   unit/param_set_test.cpp
   unit/rgb_upsampling_test.cpp
   unit/scene_error_test.cpp
