@@ -73,7 +73,7 @@ const std::vector<ErrorCase> kCases = {
     {"NotAnObject", 't', "\n[1, 2]\n", 2, "the document must be a JSON object"},
     {"EmptyFile", 't', "\n\n", 0, "the file is empty"},
     {"UnknownTopLevelKey", 't', "{\n\"camera\": {},\n\"lihgts\": [],\n\"shapes\": []}", 3,
-     "unknown key 'lihgts' in the top level (expected one of: camera, render, materials, shapes, lights)"},
+     "unknown key 'lihgts' in the top level (expected one of: camera, render, materials, shapes, lights, sensors)"},
     {"MissingCamera", 't', "{\n\"shapes\": []\n}", 1, "missing required key 'camera' in the top level"},
     {"CameraNotAnObject", 't', "{\n\"camera\": [1],\n\"shapes\": []\n}", 2,
      "key 'camera' must be an object, found an array"},
