@@ -28,6 +28,7 @@ target_link_libraries(phosphor_scene
 configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/core/phosphor_version.h @ONLY)
 
 add_library(phosphor_core STATIC
+  atomic_file.cpp
   camera.cpp
   color_difference.cpp
   color_preview.cpp
@@ -58,4 +59,4 @@ target_include_directories(phosphor_core PUBLIC
   ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(phosphor_core
   PUBLIC phosphor_scene phosphor_spectral phosphor_warnings glm::glm TBB::tbb
-  PRIVATE embree tinyobjloader::tinyobjloader PkgConfig::OIIO PkgConfig::OCIO OpenEXR::OpenEXR Imath::Imath)
+  PRIVATE embree tinyobjloader::tinyobjloader PkgConfig::OIIO PkgConfig::OCIO OpenEXR::OpenEXR Imath::Imath fmt::fmt)

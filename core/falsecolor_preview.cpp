@@ -72,7 +72,7 @@ void fillRect(OIIO::ImageBuf& canvas, int x0, int x1, int y0, int y1, const floa
 // Draws the colour bar, ticks and labels into the strip right of the image.
 // Returns false when the labels could not be drawn (no font).
 bool drawLegend(OIIO::ImageBuf& canvas, int x0, int height, int fontSize, const LuminanceRange& range,
-                const std::string& map) {
+                const std::string& map, const std::string& units) {
   const int top = fontSize * 5 / 2, bottom = height - fontSize;
   const int barX = x0 + fontSize, barW = fontSize * 6 / 5, barH = std::max(2, bottom - top);
   std::vector<float> t(std::size_t(barW) * barH);
@@ -92,7 +92,7 @@ bool drawLegend(OIIO::ImageBuf& canvas, int x0, int height, int fontSize, const 
                                                             OIIO::ImageBufAlgo::TextAlignX::Left,
                                                             OIIO::ImageBufAlgo::TextAlignY::Center);
   }
-  labelled = labelled && OIIO::ImageBufAlgo::render_text(canvas, x0 + fontSize / 2, fontSize * 3 / 2, "cd/m^2",
+  labelled = labelled && OIIO::ImageBufAlgo::render_text(canvas, x0 + fontSize / 2, fontSize * 3 / 2, units,
                                                           fontSize, kFont, white);
   return labelled;
 }
@@ -171,7 +171,7 @@ FalseColorImage falseColorImage(const Film& film, const FalseColorOptions& o) {
   const float background[3] = {0.12f, 0.12f, 0.12f};
   fillRect(canvas, 0, out.width, 0, out.height, background);
   OIIO::ImageBufAlgo::paste(canvas, 0, 0, 0, 0, image);
-  if (o.legend && !drawLegend(canvas, w, out.height, fontSize, range, o.map))
+  if (o.legend && !drawLegend(canvas, w, out.height, fontSize, range, o.map, o.units))
     out.warning = "the legend's labels were not drawn: OpenImageIO found no font '" + std::string(kFont) +
                   "' (install fonts-dejavu-core)";
   out.rgb.resize(std::size_t(out.width) * out.height * 3);

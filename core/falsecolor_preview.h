@@ -23,6 +23,7 @@ struct FalseColorOptions {
   std::optional<double> minLuminance, maxLuminance;  // cd/m²; none: from the image
   double luminanceScale = 1.0;                       // film Y to cd/m² (1 / the camera's exposure)
   bool legend = true;
+  std::string units = "cd/m^2";  // the legend's title (a sensor grid's is "lx")
 };
 
 struct LuminanceRange {

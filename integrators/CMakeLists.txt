@@ -4,10 +4,12 @@
 add_library(phosphor_integrators STATIC
   path/path_integrator.cpp
   path/path_tracer.cpp
+  irradiance/irradiance_measurement.cpp
+  irradiance/irradiance_report.cpp
   reuse/reuse_block.cpp
   reuse/reuse_integrator.cpp
   reuse/reuse_vertices.cpp
   wavelength_samplers.cpp
 )
 target_include_directories(phosphor_integrators PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(phosphor_integrators PUBLIC phosphor_core TBB::tbb)
+target_link_libraries(phosphor_integrators PUBLIC phosphor_core TBB::tbb PRIVATE fmt::fmt)

@@ -38,6 +38,32 @@ namespace phosphor {
 // whose material disperses (smooth or rough), the mainstream alternative, so
 // the two can be compared.
 
+namespace {
+
+constexpr int kSensorReceiver = -2;  // SurfaceHit::material of traceFromSensor's start
+
+Material whiteReceiver() {
+  MaterialDesc d;
+  d.name = "sensor receiver";
+  d.model = DiffuseDesc{SpectrumTable::constant(1.0, 100.0, 10000.0, "white"), std::nullopt};
+  return makeMaterial(d);
+}
+
+}  // namespace
+
+PathTracer::PathTracer(const Scene& scene, const PathSettings& settings)
+    : scene_(scene), settings_(settings), sensorReceiver_(whiteReceiver()) {}
+
+LaneSpectrum PathTracer::traceFromSensor(const Vec3& position, const Vec3& normal, const WavelengthSample& lambda,
+                                         PixelSampler& sampler, PathScratch& scratch, PathStats& stats) const {
+  SurfaceHit start;
+  start.position = position;
+  start.geometricNormal = start.shadingNormal = normal;
+  start.material = kSensorReceiver;
+  // A "camera ray" arriving along −normal: wo is the normal.
+  return traceImpl(CameraRay{position + normal, -normal}, lambda, sampler, scratch, stats, nullptr, &start);
+}
+
 LaneSpectrum PathTracer::trace(const CameraRay& ray, const WavelengthSample& lambda, PixelSampler& sampler,
                                PathScratch& scratch, PathStats& stats) const {
   return traceImpl(ray, lambda, sampler, scratch, stats, nullptr);
@@ -58,7 +84,7 @@ LaneSpectrum PathTracer::traceForReuse(const CameraRay& ray, const WavelengthSam
 // neighbours' primary vertices.
 LaneSpectrum PathTracer::traceImpl(const CameraRay& cameraRay, const WavelengthSample& lambda,
                                    PixelSampler& sampler, PathScratch& scratch, PathStats& stats,
-                                   ReuseVertices* reuse) const {
+                                   ReuseVertices* reuse, const SurfaceHit* start) const {
   const LightSet& lights = scene_.lights();
   lights.evaluate(lambda, scratch.powers);
   const LanePowers& powers = scratch.powers;
@@ -80,8 +106,13 @@ LaneSpectrum PathTracer::traceImpl(const CameraRay& cameraRay, const WavelengthS
     double uLight = uChoices.x, uLobe = uChoices.y;
     double uRoulette = sampler.next1D();
 
-    ++stats.rays;
-    std::optional<SurfaceHit> hit = scene_.intersect(origin, direction);
+    std::optional<SurfaceHit> hit;
+    if (depth == 0 && start) {
+      hit = *start;
+    } else {
+      ++stats.rays;
+      hit = scene_.intersect(origin, direction);
+    }
     if (!hit) break;
 
     // Emission reached by the camera ray or a BSDF sample.
@@ -95,9 +126,10 @@ LaneSpectrum PathTracer::traceImpl(const CameraRay& cameraRay, const WavelengthS
         if (sum > 0.0) *sink += beta * le * (1.0 / sum);
       }
     }
-    if (depth >= settings_.maxDepth || hit->material < 0) break;
+    if (depth >= settings_.maxDepth || (hit->material < 0 && hit->material != kSensorReceiver)) break;
 
-    const Material& material = scene_.materials()[hit->material];
+    const Material& material =
+        hit->material == kSensorReceiver ? sensorReceiver_ : scene_.materials()[hit->material];
     Frame frame = Frame::fromNormal(hit->shadingNormal);
     Vec3 wo = frame.toLocal(-direction);
     if (reuse && depth <= 1 && std::holds_alternative<DiffuseMaterial>(material.model())) {

@@ -41,7 +41,7 @@ struct PathStats {
 
 class PathTracer {
  public:
-  PathTracer(const Scene& scene, const PathSettings& settings) : scene_(scene), settings_(settings) {}
+  PathTracer(const Scene& scene, const PathSettings& settings);
 
   PathScratch makeScratch() const { return {scene_.lights().makeScratch()}; }
 
@@ -60,12 +60,21 @@ class PathTracer {
   LaneSpectrum traceForReuse(const CameraRay& ray, const WavelengthSample& lambda, PixelSampler& sampler,
                              PathScratch& scratch, PathStats& stats, ReuseVertices& vertices) const;
 
+  // The outgoing radiance L_o, along the normal, of a virtual white
+  // Lambertian receiver at `position` (irradiance sensors: E = π L_o). The
+  // path starts at the receiver as at a surface the camera ray hit: next-
+  // event estimation and BSDF sampling under MIS, every lane.
+  LaneSpectrum traceFromSensor(const Vec3& position, const Vec3& normal, const WavelengthSample& lambda,
+                               PixelSampler& sampler, PathScratch& scratch, PathStats& stats) const;
+
  private:
   LaneSpectrum traceImpl(const CameraRay& ray, const WavelengthSample& lambda, PixelSampler& sampler,
-                         PathScratch& scratch, PathStats& stats, ReuseVertices* reuse) const;
+                         PathScratch& scratch, PathStats& stats, ReuseVertices* reuse,
+                         const SurfaceHit* start = nullptr) const;
 
   const Scene& scene_;
   PathSettings settings_;
+  Material sensorReceiver_;  // white Lambertian, for traceFromSensor
 };
 
 }  // namespace phosphor

@@ -1,0 +1,122 @@
+#include "irradiance_measurement.h"
+
+#include <oneapi/tbb/blocked_range.h>
+#include <oneapi/tbb/enumerable_thread_specific.h>
+#include <oneapi/tbb/parallel_for.h>
+
+#include <chrono>
+#include <memory>
+#include <stdexcept>
+
+#include "core/embree_scene.h"
+#include "core/sampling.h"
+#include "integrators/path/path_tracer.h"
+#include "integrators/spectral_estimate.h"
+#include "integrators/wavelength_samplers.h"
+#include "spectral/alpha_opic.h"
+#include "spectral/data_directory.h"
+
+namespace phosphor {
+namespace {
+
+constexpr int kSensorRow = -7;  // the sampler's pixel row for sensors: no camera pixel has it
+
+struct ThreadState {
+  PathScratch scratch;
+  PathStats stats;
+  std::unique_ptr<SensorLaneWeights> weights = std::make_unique<SensorLaneWeights>();
+};
+
+std::vector<IrradianceReading> layOut(const IrradianceSensorsDesc& s, std::vector<IrradianceGrid>& grids) {
+  std::vector<IrradianceReading> readings;
+  for (const IrradiancePointDesc& p : s.points) {
+    IrradianceReading r;
+    r.sensor = p.name;
+    r.position = p.position;
+    r.normal = p.normal;
+    readings.push_back(r);
+  }
+  for (const IrradianceGridDesc& g : s.grids) {
+    grids.push_back({g.name, g.rows, g.columns, readings.size()});
+    std::vector<Vec3> points = g.points();
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      IrradianceReading r;
+      r.sensor = g.name;
+      r.row = int(i) / g.columns;
+      r.column = int(i) % g.columns;
+      r.position = points[i];
+      r.normal = g.normal;
+      readings.push_back(r);
+    }
+  }
+  return readings;
+}
+
+}  // namespace
+
+IrradianceResults measureIrradiance(const Scene& scene, const SceneDescription& desc, const IrradianceOptions& o) {
+  const IrradianceSensorsDesc& sensors = desc.sensors;
+  if (sensors.empty()) throw std::runtime_error(desc.file.string() + ": the scene has no sensors");
+  auto start = std::chrono::steady_clock::now();
+  SpectrumCatalog catalog = SpectrumCatalog::load(dataDirectory());
+  Sensor lighting = lightingSensor(catalog);
+  if (sensors.spectralBins > 0)
+    lighting = withSpectralBins(lighting, sensors.spectralBins, sensors.spectralLo, sensors.spectralHi);
+  if (lighting.size() > kMaxSensorChannels) throw std::runtime_error("too many sensor channels");
+
+  IrradianceResults res;
+  res.daylightEfficacy = alphaOpicDaylightEfficacy(lighting, catalog);
+  res.photopicChannel = lighting.find("photopic");
+  for (int a = 0; a < 5; ++a) res.alphaOpicChannel[a] = lighting.find(kAlphaOpicChannels[a]);
+  for (const SensorChannel& c : lighting.channels()) {
+    bool bin = c.name.rfind("S0.", 0) == 0;
+    res.channels.push_back(c.name == "photopic" ? "illuminance" : c.name);
+    res.units.push_back(c.name == "photopic" ? "lx" : bin ? "W/m^2/nm" : "W/m^2");
+  }
+  res.readings = layOut(sensors, res.grids);
+  res.spp = o.sppOverride > 0 ? o.sppOverride : sensors.spp;
+  res.wavelengths = o.wavelengths;
+
+  WavelengthDistribution wavelengths = makeWavelengthSampler(o.wavelengths, lighting, scene.lights(), o.cmisEpsilon);
+  PathTracer tracer(scene, o.path);
+  tbb::enumerable_thread_specific<ThreadState> threads([&] {
+    ThreadState t;
+    t.scratch = tracer.makeScratch();
+    return t;
+  });
+  const std::size_t channels = lighting.size();
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, res.readings.size(), 1),
+                    [&](const tbb::blocked_range<std::size_t>& range) {
+    enableFlushToZero();
+    ThreadState& ts = threads.local();
+    PixelSampler sampler(o.seed);
+    double values[kMaxSensorChannels];
+    std::vector<double> mean(channels), m2(channels);
+    for (std::size_t i = range.begin(); i != range.end(); ++i) {
+      IrradianceReading& r = res.readings[i];
+      std::fill(mean.begin(), mean.end(), 0.0);
+      std::fill(m2.begin(), m2.end(), 0.0);
+      for (int s = 0; s < res.spp; ++s) {
+        sampler.start(int(i), kSensorRow, static_cast<std::uint32_t>(s));
+        WavelengthSample lambda = wavelengths.sampleTuple(sampler.next1D());
+        LaneSpectrum l = tracer.traceFromSensor(r.position, r.normal, lambda, sampler, ts.scratch, ts.stats);
+        ts.weights->set(lighting, lambda, kPiD);  // E = π L_o of the white receiver
+        ts.weights->apply(l, values);
+        for (std::size_t c = 0; c < channels; ++c) {  // Welford
+          double d = values[c] - mean[c];
+          mean[c] += d / double(s + 1);
+          m2[c] += d * (values[c] - mean[c]);
+        }
+      }
+      r.samples = std::uint64_t(res.spp);
+      r.mean = mean;
+      r.standardError.resize(channels);
+      for (std::size_t c = 0; c < channels; ++c)
+        r.standardError[c] = res.spp > 1 ? std::sqrt(m2[c] / double(res.spp - 1) / double(res.spp)) : 0.0;
+    }
+  });
+  res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return res;
+}
+
+}  // namespace phosphor

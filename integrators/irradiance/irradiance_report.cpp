@@ -1,0 +1,118 @@
+#include "irradiance_report.h"
+
+#include <fmt/core.h>
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/atomic_file.h"
+#include "core/falsecolor_preview.h"
+#include "spectral/alpha_opic.h"
+
+namespace phosphor {
+namespace {
+
+double valueOf(const IrradianceResults& res, const IrradianceReading& r, int alpha) {
+  return alpha < 0 ? r.mean[res.photopicChannel] : res.edi(r, alpha);
+}
+
+std::string jsonString(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string summaryJson(const GridSummary& g) {
+  return fmt::format("{{\"min\": {:.9g}, \"average\": {:.9g}, \"max\": {:.9g}, \"U0\": {:.9g}}}", g.minimum,
+                     g.average, g.maximum, g.uniformity);
+}
+
+}  // namespace
+
+GridSummary summarizeGrid(const IrradianceResults& res, const IrradianceGrid& grid, int alpha) {
+  GridSummary s;
+  s.minimum = std::numeric_limits<double>::infinity();
+  s.maximum = -s.minimum;
+  std::size_t n = std::size_t(grid.rows) * grid.columns;
+  for (std::size_t i = grid.first; i < grid.first + n; ++i) {
+    double v = valueOf(res, res.readings[i], alpha);
+    s.minimum = std::min(s.minimum, v);
+    s.maximum = std::max(s.maximum, v);
+    s.average += v / double(n);
+  }
+  s.uniformity = s.average > 0.0 ? s.minimum / s.average : 0.0;
+  return s;
+}
+
+void writeIrradianceCsv(const std::filesystem::path& path, const IrradianceResults& res) {
+  std::string text = "sensor,row,column,x,y,z,nx,ny,nz,samples";
+  for (std::size_t c = 0; c < res.channels.size(); ++c)
+    text += fmt::format(",{0} ({1}),{0} standard error", res.channels[c], res.units[c]);
+  for (const char* a : kAlphaOpicChannels) text += fmt::format(",{0} EDI (lx),{0} EDI standard error", a);
+  text += "\n";
+  for (const IrradianceReading& r : res.readings) {
+    text += fmt::format("{},{},{},{:.9g},{:.9g},{:.9g},{:.6g},{:.6g},{:.6g},{}", r.sensor, r.row, r.column,
+                        r.position.x, r.position.y, r.position.z, r.normal.x, r.normal.y, r.normal.z, r.samples);
+    for (std::size_t c = 0; c < res.channels.size(); ++c)
+      text += fmt::format(",{:.9g},{:.9g}", r.mean[c], r.standardError[c]);
+    for (int a = 0; a < 5; ++a) text += fmt::format(",{:.9g},{:.9g}", res.edi(r, a), res.ediError(r, a));
+    text += "\n";
+  }
+  writeTextAtomically(path, text);
+}
+
+void writeIrradianceJson(const std::filesystem::path& path, const IrradianceResults& res) {
+  std::string t = "{\n";
+  t += fmt::format("  \"spp\": {},\n  \"seconds\": {:.3f},\n  \"wavelengths\": {},\n", res.spp, res.seconds,
+                   jsonString(res.wavelengths));
+  t += "  \"alphaOpicDaylightEfficacy_W_per_lm\": {";
+  for (int a = 0; a < 5; ++a) t += fmt::format("{}{}: {:.9g}", a ? ", " : "", jsonString(kAlphaOpicChannels[a]), res.daylightEfficacy[a]);
+  t += "},\n  \"grids\": [\n";
+  for (std::size_t g = 0; g < res.grids.size(); ++g) {
+    const IrradianceGrid& grid = res.grids[g];
+    t += fmt::format("    {{\"name\": {}, \"rows\": {}, \"columns\": {}, \"illuminance_lx\": {}, "
+                     "\"melanopic_edi_lx\": {}}}{}\n",
+                     jsonString(grid.name), grid.rows, grid.columns, summaryJson(summarizeGrid(res, grid)),
+                     summaryJson(summarizeGrid(res, grid, 4)), g + 1 < res.grids.size() ? "," : "");
+  }
+  t += "  ],\n  \"readings\": [\n";
+  for (std::size_t i = 0; i < res.readings.size(); ++i) {
+    const IrradianceReading& r = res.readings[i];
+    t += fmt::format("    {{\"sensor\": {}, \"row\": {}, \"column\": {}, \"position\": [{:.9g}, {:.9g}, {:.9g}], "
+                     "\"normal\": [{:.6g}, {:.6g}, {:.6g}], \"samples\": {}, \"values\": {{",
+                     jsonString(r.sensor), r.row, r.column, r.position.x, r.position.y, r.position.z, r.normal.x,
+                     r.normal.y, r.normal.z, r.samples);
+    for (std::size_t c = 0; c < res.channels.size(); ++c)
+      t += fmt::format("{}{}: {{\"mean\": {:.9g}, \"standardError\": {:.9g}, \"units\": {}}}", c ? ", " : "",
+                       jsonString(res.channels[c]), r.mean[c], r.standardError[c], jsonString(res.units[c]));
+    for (int a = 0; a < 5; ++a)
+      t += fmt::format(", {}: {{\"mean\": {:.9g}, \"standardError\": {:.9g}, \"units\": \"lx\"}}",
+                       jsonString(std::string(kAlphaOpicChannels[a]) + "_edi"), res.edi(r, a), res.ediError(r, a));
+    t += fmt::format("}}}}{}\n", i + 1 < res.readings.size() ? "," : "");
+  }
+  t += "  ]\n}\n";
+  writeTextAtomically(path, t);
+}
+
+void writeGridFalseColor(const std::filesystem::path& path, const IrradianceResults& res, const IrradianceGrid& grid,
+                         int cell) {
+  // Row 0 at the bottom, as a plan view of the grid reads.
+  Film film(grid.columns * cell, grid.rows * cell, {"Y"});
+  for (int y = 0; y < film.height(); ++y)
+    for (int x = 0; x < film.width(); ++x) {
+      int row = grid.rows - 1 - y / cell, column = x / cell;
+      double v = res.readings[grid.first + std::size_t(row) * grid.columns + column].mean[res.photopicChannel];
+      film.add(x, y, &v);
+    }
+  FalseColorOptions o;
+  o.units = "lx";
+  std::string warning = writeFalseColorPng(path, film, o);
+  if (!warning.empty()) fmt::print(stderr, "phosphor: warning: {}: {}\n", path.string(), warning);
+}
+
+}  // namespace phosphor
