@@ -118,6 +118,15 @@ add_test(NAME cli.rejects_an_unwritable_output_before_rendering
   COMMAND phosphor render ${CMAKE_SOURCE_DIR}/data/scenes/cornell-fl11.json -o /nonexistent-folder/x.exr)
 set_tests_properties(cli.rejects_an_unwritable_output_before_rendering PROPERTIES
   PASS_REGULAR_EXPRESSION "does not exist or is not writable")
+add_test(NAME cli.measure_the_office_desk
+  COMMAND phosphor measure ${CMAKE_SOURCE_DIR}/data/scenes/office-desk.json --spp 16
+          -o ${CMAKE_CURRENT_BINARY_DIR}/cli_office_desk.json)
+set_tests_properties(cli.measure_the_office_desk PROPERTIES
+  PASS_REGULAR_EXPRESSION "grid 'desk' \\(16x8\\): illuminance min [0-9.]+ avg [0-9.]+ max")
+add_test(NAME cli.measure_rejects_a_scene_without_sensors
+  COMMAND phosphor measure ${CMAKE_SOURCE_DIR}/data/scenes/cornell-fl11.json -o unused.json)
+set_tests_properties(cli.measure_rejects_a_scene_without_sensors PROPERTIES
+  PASS_REGULAR_EXPRESSION "the scene has no \"sensors\" block")
 # compare: two renders of the same size, then one with spectral bins too.
 add_test(NAME cli.render_spectral_bins
   COMMAND phosphor render ${CMAKE_SOURCE_DIR}/data/scenes/cornell-fl11.json --spp 1 -q --resolution 64 64
@@ -134,6 +143,7 @@ set_tests_properties(cli.compare_rejects_different_channels PROPERTIES FIXTURES_
   PASS_REGULAR_EXPRESSION "the images have different channels: .*cli_spectral.exr has S0.437,500000nm")
 set_tests_properties(cli.render_default_scene cli.render_line_lamps cli.rejects_zero_spp
   cli.render_spectral_bins cli.compare_two_renders cli.compare_rejects_different_channels
+  cli.measure_the_office_desk cli.measure_rejects_a_scene_without_sensors
   cli.render_with_a_preview cli.rejects_an_unknown_view_before_rendering
   cli.render_with_a_falsecolor_preview cli.rejects_an_unknown_falsecolor_map_before_rendering
   cli.rejects_an_unwritable_output_before_rendering PROPERTIES LABELS render)

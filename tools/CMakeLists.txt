@@ -1,6 +1,7 @@
 # The command-line program.
 add_executable(phosphor
   compare_command.cpp
+  measure_command.cpp
   phosphor_main.cpp
   render_command.cpp
   spectrum_commands.cpp

@@ -8,6 +8,7 @@
 
 #include "core/version.h"
 #include "compare_command.h"
+#include "measure_command.h"
 #include "render_command.h"
 #include "spectrum_commands.h"
 
@@ -60,6 +61,18 @@ int main(int argc, char** argv) {
   renderCmd->add_option("--cmis-epsilon", render.cmisEpsilon, "Defensive fraction of the cmis pdf (default 0.05)");
   renderCmd->add_flag("-q,--quiet", render.quiet, "No progress line");
 
+  phosphor::MeasureCommandOptions measure;
+  CLI::App* measureCmd = app.add_subcommand("measure", "Measure the scene's irradiance sensors (lighting studies)");
+  measureCmd->add_option("scene", measure.scene, "Scene file with a \"sensors\" block")->required();
+  measureCmd->add_option("-o,--output", measure.output, "Results JSON (the CSV and grid PNGs go beside it)")
+      ->required();
+  measureCmd->add_option("--spp", measure.spp, "Samples per sensor point (default: the scene's sensors.spp)");
+  measureCmd->add_option("--threads", measure.threads, "Worker threads (default: all cores)");
+  measureCmd->add_option("--seed", measure.seed, "Seed of the sampler");
+  measureCmd->add_option("--wavelengths", measure.wavelengths, "Wavelength sampler: hero, visible or cmis");
+  measureCmd->add_option("--max-depth", measure.maxDepth, "Maximum number of bounces");
+  measureCmd->add_flag("-q,--quiet", measure.quiet, "No summary lines");
+
   phosphor::CompareOptions compare;
   CLI::App* compareCmd = app.add_subcommand("compare", "Error metrics of an EXR against a reference EXR");
   compareCmd->add_option("image", compare.image, "The image")->required();
@@ -73,6 +86,7 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
     if (*renderCmd) return phosphor::runRender(render);
     if (*compareCmd) return phosphor::runCompare(compare);
+    if (*measureCmd) return phosphor::runMeasure(measure);
     if (*spectra) return phosphor::listSpectra(kind);
     if (*info) return phosphor::describeSpectrum(spectrum, observer);
     fmt::print("{}", app.help());

@@ -1,0 +1,63 @@
+#include "measure_command.h"
+
+#include <fmt/core.h>
+#include <oneapi/tbb/global_control.h>
+
+#include <filesystem>
+#include <memory>
+#include <stdexcept>
+
+#include "core/scene.h"
+#include "core/scene_parser.h"
+#include "integrators/irradiance/irradiance_measurement.h"
+#include "integrators/irradiance/irradiance_report.h"
+
+namespace phosphor {
+
+void writeIrradianceReports(const std::string& output, const IrradianceResults& res, bool quiet) {
+  std::filesystem::path json = output, stem = json;
+  stem.replace_extension();
+  writeIrradianceJson(json, res);
+  writeIrradianceCsv(stem.string() + ".csv", res);
+  for (const IrradianceGrid& g : res.grids) writeGridFalseColor(stem.string() + "-" + g.name + ".png", res, g);
+  if (quiet) return;
+  for (const IrradianceGrid& g : res.grids) {
+    GridSummary e = summarizeGrid(res, g), m = summarizeGrid(res, g, 4);
+    fmt::print(stderr, "phosphor: grid '{}' ({}x{}): illuminance min {:.4g} avg {:.4g} max {:.4g} lx, U0 {:.3f}; "
+               "melanopic EDI avg {:.4g} lx\n", g.name, g.columns, g.rows, e.minimum, e.average, e.maximum,
+               e.uniformity, m.average);
+  }
+  for (const IrradianceReading& r : res.readings)
+    if (r.row == 0 && r.column == 0 && std::none_of(res.grids.begin(), res.grids.end(),
+                                                    [&](const IrradianceGrid& g) { return g.name == r.sensor; }))
+      fmt::print(stderr, "phosphor: point '{}': {:.4g} ± {:.2g} lx, melanopic EDI {:.4g} ± {:.2g} lx\n", r.sensor,
+                 r.mean[res.photopicChannel], r.standardError[res.photopicChannel], res.edi(r, 4),
+                 res.ediError(r, 4));
+}
+
+int runMeasure(const MeasureCommandOptions& o) {
+  if (o.output.empty() || std::filesystem::path(o.output).extension() != ".json")
+    throw std::runtime_error("-o must name a .json file (the CSV and grid images go beside it)");
+  if (o.spp && *o.spp < 1) throw std::runtime_error("--spp must be at least 1, got " + std::to_string(*o.spp));
+  if (o.threads && *o.threads < 1) throw std::runtime_error("--threads must be at least 1");
+  std::filesystem::path dir = std::filesystem::absolute(o.output).parent_path();
+  if (!std::filesystem::is_directory(dir))
+    throw std::runtime_error(o.output + ": the folder " + dir.string() + " does not exist");
+  SceneDescription desc = parseSceneFile(o.scene);
+  if (desc.sensors.empty()) throw std::runtime_error(o.scene + ": the scene has no \"sensors\" block");
+  Scene scene(desc);
+  IrradianceOptions options;
+  options.path.maxDepth = o.maxDepth.value_or(desc.render.maxDepth);
+  options.wavelengths = o.wavelengths.value_or(desc.render.wavelengths);
+  options.seed = o.seed.value_or(desc.render.seed);
+  options.sppOverride = o.spp.value_or(0);
+  std::unique_ptr<tbb::global_control> limit;
+  if (o.threads) limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, *o.threads);
+  IrradianceResults res = measureIrradiance(scene, desc, options);
+  writeIrradianceReports(o.output, res, o.quiet);
+  fmt::print(stderr, "phosphor: {} sensor points, {} spp in {:.2f} s -> {}\n", res.readings.size(), res.spp,
+             res.seconds, o.output);
+  return 0;
+}
+
+}  // namespace phosphor
