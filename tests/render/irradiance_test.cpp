@@ -15,6 +15,7 @@
 #include "render/render_test_scenes.h"
 #include "spectral/alpha_opic.h"
 #include "spectral/spectrum_integral.h"
+#include "support/alpha_opic_fixtures.h"
 #include "support/temp_folder.h"
 
 namespace phosphor::test {
@@ -88,6 +89,35 @@ TEST(IrradianceSensors, MelanopicEdiOfD65IsTheIlluminance) {
       // bounded by the two standard errors.
       double bound = kZTestSigmas * (r.standardError[res.photopicChannel] + res.ediError(r, a));
       EXPECT_NEAR(res.edi(r, a), ev, bound) << kAlphaOpicChannels[a];
+    }
+  }
+}
+
+// Rendered: a surface lit by illuminant A or FL12 reads luxpy's α-opic
+// EDI / illuminance ratios (within the noise of the ratio, and for FL12 the
+// fixture's 0.4 % table difference).
+TEST(IrradianceSensors, AlphaOpicEdiOfAAndFl12MatchLuxpy) {
+  struct Case {
+    const char* illuminant;
+    const std::array<double, 5>& expected;
+    double tableTolerance;
+  };
+  for (const Case& c : {Case{"A", kLuxpyDerA, 3e-4}, Case{"FL12", kLuxpyDerF12, 5e-3}}) {
+    SceneDescription d = pointOverGrid(catalog().loadSpectrum(c.illuminant), 100.0, 1.5f);
+    d.sensors.grids.clear();
+    d.sensors.points.push_back({"under", {}, Vec3(0, 0.001f, 0), Vec3(0, 1, 0)});
+    d.sensors.spp = 4096;
+    Scene scene(d);
+    IrradianceResults res = measureIrradiance(scene, d, IrradianceOptions{});
+    const IrradianceReading& r = res.readings[0];
+    double ev = r.mean[res.photopicChannel], evError = r.standardError[res.photopicChannel];
+    for (int a = 0; a < 5; ++a) {
+      double ratio = res.edi(r, a) / ev;
+      // First-order error of a ratio of two estimates (conservatively as if
+      // independent; they share samples and are positively correlated).
+      double ratioError = ratio * (res.ediError(r, a) / res.edi(r, a) + evError / ev);
+      EXPECT_NEAR(ratio, c.expected[a], kZTestSigmas * ratioError + c.tableTolerance * c.expected[a])
+          << c.illuminant << " " << kAlphaOpicChannels[a];
     }
   }
 }

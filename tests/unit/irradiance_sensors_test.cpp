@@ -11,7 +11,10 @@
 #include "core/scene_parser.h"
 #include "spectral/alpha_opic.h"
 #include "spectral/data_directory.h"
+#include "spectral/colorimetry.h"
 #include "spectral/input_error.h"
+#include "spectral/spectrum_integral.h"
+#include "support/alpha_opic_fixtures.h"
 
 namespace phosphor {
 namespace {
@@ -93,6 +96,28 @@ TEST(AlphaOpic, DaylightEfficaciesOfD65MatchCieS026) {
   const double table4[5] = {0.8173e-3, 1.4558e-3, 1.6289e-3, 1.4497e-3, 1.3262e-3};
   for (int a = 0; a < 5; ++a) EXPECT_NEAR(k[a], table4[a], 0.6e-7) << kAlphaOpicChannels[a];
   EXPECT_EQ(lighting.channels()[0].name, "photopic");
+}
+
+// α-opic EDI over illuminance of A and FL12 from the shipped tables, by
+// exact integration, against luxpy's (an independent CIE S 026
+// implementation with its own tables; see the fixture's note on F12).
+TEST(AlphaOpic, DaylightEfficacyRatiosMatchLuxpy) {
+  SpectrumCatalog catalog = SpectrumCatalog::load(dataDirectory());
+  Sensor lighting = lightingSensor(catalog);
+  std::array<double, 5> k = alphaOpicDaylightEfficacy(lighting, catalog);
+  struct Case {
+    const char* illuminant;
+    const std::array<double, 5>& expected;
+    double tolerance;  // relative
+  };
+  for (const Case& c : {Case{"A", test::kLuxpyDerA, 3e-4}, Case{"FL12", test::kLuxpyDerF12, 5e-3}}) {
+    SpectrumTable s = catalog.loadSpectrum(c.illuminant);
+    double ev = kKm * integrateProduct(s, lighting.channels()[lighting.find("photopic")].response);
+    for (int a = 0; a < 5; ++a) {
+      double der = integrateProduct(s, lighting.channels()[lighting.find(kAlphaOpicChannels[a])].response) / ev / k[a];
+      EXPECT_NEAR(der, c.expected[a], c.tolerance * c.expected[a]) << c.illuminant << " " << kAlphaOpicChannels[a];
+    }
+  }
 }
 
 }  // namespace
