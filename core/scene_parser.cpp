@@ -173,10 +173,14 @@ SceneDescription parseSceneText(std::string_view text, const std::string& origin
 }
 
 SceneDescription parseSceneFile(const std::filesystem::path& path) {
+  return parseSceneFile(path, std::filesystem::absolute(path).lexically_normal().parent_path());
+}
+
+SceneDescription parseSceneFile(const std::filesystem::path& path, const std::filesystem::path& baseDir) {
   ParamDocument doc = ParamDocument::read(path);  // messages name the path as given
   std::filesystem::path absolute = std::filesystem::absolute(path).lexically_normal();
   SpectrumCatalog catalog = SpectrumCatalog::load(dataDirectory());
-  return parseScene(doc, absolute, absolute.parent_path(), catalog);
+  return parseScene(doc, absolute, baseDir, catalog);
 }
 
 }  // namespace phosphor

@@ -20,6 +20,10 @@ namespace phosphor {
 
 // Built-in spectra and sensors come from the catalogue in dataDirectory().
 SceneDescription parseSceneFile(const std::filesystem::path& path);
+// The same, with relative paths resolved against `baseDir` instead of the
+// file's folder (a batch job's scene, written beside its outputs, refers to
+// files beside the base scene).
+SceneDescription parseSceneFile(const std::filesystem::path& path, const std::filesystem::path& baseDir);
 
 // `origin` names the text in messages and becomes SceneDescription::file;
 // relative paths resolve against `baseDir`.

@@ -166,3 +166,24 @@ add_test(NAME bench.quick_outputs
 set_tests_properties(bench.quick PROPERTIES FIXTURES_SETUP bench_quick)
 set_tests_properties(bench.quick_outputs PROPERTIES FIXTURES_REQUIRED bench_quick)
 set_tests_properties(bench.quick bench.quick_outputs PROPERTIES LABELS bench)
+
+# Batches: a sweep interrupted and resumed equals one run straight through;
+# manifest errors are one clear line.
+add_test(NAME cli.batch_resumes_to_the_same_report
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/batch/resume_test.sh $<TARGET_FILE:phosphor>
+          ${CMAKE_CURRENT_SOURCE_DIR}/batch/small.json ${CMAKE_CURRENT_BINARY_DIR}/batch-resume)
+foreach(bad unknown-key missing-spd empty-sweep unknown-parameter)
+  add_test(NAME cli.batch_rejects_${bad}
+    COMMAND phosphor batch ${CMAKE_CURRENT_SOURCE_DIR}/batch/bad-${bad}.json
+            --output ${CMAKE_CURRENT_BINARY_DIR}/batch-bad)
+  set_tests_properties(cli.batch_rejects_${bad} PROPERTIES LABELS render)
+endforeach()
+set_tests_properties(cli.batch_rejects_unknown-key PROPERTIES
+  PASS_REGULAR_EXPRESSION "bad-unknown-key.json:1: unknown key 'sensor' in the top level")
+set_tests_properties(cli.batch_rejects_missing-spd PROPERTIES
+  PASS_REGULAR_EXPRESSION "job 1 \\(lamp = no-such-lamp.csv\\): .*no-such-lamp.csv: no such file")
+set_tests_properties(cli.batch_rejects_empty-sweep PROPERTIES
+  PASS_REGULAR_EXPRESSION "bad-empty-sweep.json:3: parameter 'lamp' has no values")
+set_tests_properties(cli.batch_rejects_unknown-parameter PROPERTIES
+  PASS_REGULAR_EXPRESSION "bad-unknown-parameter.json:2: the base scene has no 'shapes\\[7\\].emision.spectrum'")
+set_tests_properties(cli.batch_resumes_to_the_same_report PROPERTIES LABELS render)

@@ -1,5 +1,7 @@
 # The command-line program.
 add_executable(phosphor
+  batch_command.cpp
+  batch_manifest.cpp
   compare_command.cpp
   measure_command.cpp
   phosphor_main.cpp
@@ -7,5 +9,6 @@ add_executable(phosphor
   spectrum_commands.cpp
 )
 target_link_libraries(phosphor PRIVATE phosphor_integrators phosphor_core CLI11::CLI11 fmt::fmt
+  nlohmann_json::nlohmann_json
   PkgConfig::OIIO)
 install(TARGETS phosphor RUNTIME DESTINATION bin)

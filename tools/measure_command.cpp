@@ -43,7 +43,8 @@ int runMeasure(const MeasureCommandOptions& o) {
   std::filesystem::path dir = std::filesystem::absolute(o.output).parent_path();
   if (!std::filesystem::is_directory(dir))
     throw std::runtime_error(o.output + ": the folder " + dir.string() + " does not exist");
-  SceneDescription desc = parseSceneFile(o.scene);
+  SceneDescription desc =
+      o.sceneBaseDir.empty() ? parseSceneFile(o.scene) : parseSceneFile(o.scene, o.sceneBaseDir);
   if (desc.sensors.empty()) throw std::runtime_error(o.scene + ": the scene has no \"sensors\" block");
   Scene scene(desc);
   IrradianceOptions options;

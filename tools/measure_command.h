@@ -15,6 +15,7 @@ namespace phosphor {
 
 struct MeasureCommandOptions {
   std::string scene, output;
+  std::string sceneBaseDir;  // relative paths in the scene resolve here (default: its folder)
   std::optional<int> spp, threads, maxDepth;
   std::optional<std::uint32_t> seed;
   std::optional<std::string> wavelengths;

@@ -7,6 +7,7 @@
 #include <exception>
 
 #include "core/version.h"
+#include "batch_command.h"
 #include "compare_command.h"
 #include "measure_command.h"
 #include "render_command.h"
@@ -73,6 +74,17 @@ int main(int argc, char** argv) {
   measureCmd->add_option("--max-depth", measure.maxDepth, "Maximum number of bounces");
   measureCmd->add_flag("-q,--quiet", measure.quiet, "No summary lines");
 
+  phosphor::BatchCommandOptions batch;
+  CLI::App* batchCmd = app.add_subcommand("batch", "Run a sweep of jobs from a manifest (images, sensors, report)");
+  batchCmd->add_option("manifest", batch.manifest, "Batch manifest (JSON)")->required();
+  batchCmd->add_option("--output", batch.output, "Output folder")->required();
+  batchCmd->add_option("--job", batch.job, "Run only this job (a Slurm array index)");
+  batchCmd->add_option("--threads", batch.threads, "Worker threads per job (default: all cores)");
+  batchCmd->add_flag("--report-only", batch.reportOnly, "Only rebuild the report from finished jobs");
+  batchCmd->add_flag("--slurm", batch.slurm, "Write a Slurm array script instead of running");
+  batchCmd->add_flag("--submit", batch.submit, "With --slurm: submit it with sbatch");
+  batchCmd->add_flag("-q,--quiet", batch.quiet, "No progress lines");
+
   phosphor::CompareOptions compare;
   CLI::App* compareCmd = app.add_subcommand("compare", "Error metrics of an EXR against a reference EXR");
   compareCmd->add_option("image", compare.image, "The image")->required();
@@ -87,6 +99,7 @@ int main(int argc, char** argv) {
     if (*renderCmd) return phosphor::runRender(render);
     if (*compareCmd) return phosphor::runCompare(compare);
     if (*measureCmd) return phosphor::runMeasure(measure);
+    if (*batchCmd) return phosphor::runBatch(batch);
     if (*spectra) return phosphor::listSpectra(kind);
     if (*info) return phosphor::describeSpectrum(spectrum, observer);
     fmt::print("{}", app.help());

@@ -80,7 +80,8 @@ int runRender(const RenderCommandOptions& o) {
   ExrStorage storage{o.compression, o.half};
   validateExrStorage(storage);
 
-  SceneDescription desc = parseSceneFile(o.scene);
+  SceneDescription desc =
+      o.sceneBaseDir.empty() ? parseSceneFile(o.scene) : parseSceneFile(o.scene, o.sceneBaseDir);
   RenderSettingsDesc& r = desc.render;
   if (o.integrator) r.integrator = *o.integrator;
   if (o.reuseBlock) r.reuseBlock = *o.reuseBlock;

@@ -10,6 +10,7 @@ namespace phosphor {
 
 struct RenderCommandOptions {
   std::string scene;
+  std::string sceneBaseDir;  // relative paths in the scene resolve here (default: its folder)
   std::string output;
   std::optional<int> spp;
   std::optional<double> seconds;

@@ -1,0 +1,30 @@
+#pragma once
+// `phosphor batch MANIFEST --output DIR`: a lighting-study sweep (see
+// batch_manifest.h). Every job's scene is checked before anything renders;
+// then each job renders into DIR/<job>/ (image.exr, preview.png,
+// falsecolor.png, sensors.json/.csv, sensors-<grid>.png) and, last, writes
+// DIR/<job>/complete.json. A job with a complete.json whose outputs exist
+// is skipped, so an interrupted batch resumes where it stopped and loses
+// nothing. The report (DIR/report.csv, DIR/report.html: previews and false
+// colour side by side with every job's sensor summaries) is rebuilt from
+// the jobs' files, so a resumed batch writes the same report.
+//
+// --job K runs job K only (a Slurm array task) and writes no report;
+// --report-only writes the report from finished jobs; --slurm writes
+// DIR/batch.sbatch (an array over the jobs, then the report) and, with
+// --submit, submits it with sbatch.
+
+#include <optional>
+#include <string>
+
+namespace phosphor {
+
+struct BatchCommandOptions {
+  std::string manifest, output;
+  std::optional<int> job, threads;
+  bool reportOnly = false, slurm = false, submit = false, quiet = false;
+};
+
+int runBatch(const BatchCommandOptions& options);
+
+}  // namespace phosphor

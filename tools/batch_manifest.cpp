@@ -1,0 +1,146 @@
+#include "batch_manifest.h"
+
+#include <fmt/core.h>
+
+#include <cctype>
+#include <fstream>
+#include <sstream>
+
+#include "core/param_range.h"
+#include "core/param_set.h"
+#include "spectral/input_error.h"
+
+namespace phosphor {
+namespace {
+
+// "shapes[7].emission.spectrum" → "/shapes/7/emission/spectrum".
+nlohmann::json::json_pointer pointerOf(const std::string& key) {
+  std::string p;
+  std::string part;
+  auto flush = [&] {
+    if (!part.empty()) p += "/" + part;
+    part.clear();
+  };
+  for (char c : key) {
+    if (c == '.' || c == '[') flush();
+    else if (c == ']') flush();
+    else part += c;
+  }
+  flush();
+  return nlohmann::json::json_pointer(p);
+}
+
+std::string slug(const nlohmann::json& v) {
+  std::string text = v.is_string() ? v.get<std::string>() : v.dump();
+  if (v.is_string()) {
+    std::filesystem::path p(text);
+    if (p.has_extension() && p.extension() == ".csv") text = p.stem().string();
+  }
+  std::string out;
+  for (char c : text) {
+    char k = (std::isalnum(static_cast<unsigned char>(c)) || c == '.') ? c : '-';
+    if (k == '-' && !out.empty() && out.back() == '-') continue;  // one dash for a run
+    out += k;
+  }
+  return out.substr(0, 40);
+}
+
+std::string label(const nlohmann::json& v) { return v.is_string() ? v.get<std::string>() : v.dump(); }
+
+}  // namespace
+
+BatchManifest readBatchManifest(const std::filesystem::path& path) {
+  ParamDocument doc = ParamDocument::read(path);
+  ParamSet root = doc.rootObject();
+  BatchManifest m;
+  m.file = std::filesystem::absolute(path);
+  std::filesystem::path dir = m.file.parent_path();
+
+  ParamValue sceneValue = root.require("scene");
+  m.baseScene = (dir / sceneValue.asString()).lexically_normal();
+  if (!std::filesystem::exists(m.baseScene)) sceneValue.fail("the base scene '" + m.baseScene.string() + "' does not exist");
+  {
+    std::ifstream in(m.baseScene);
+    std::stringstream text;
+    text << in.rdbuf();
+    try {
+      m.base = nlohmann::json::parse(text.str(), nullptr, true, true);
+    } catch (const nlohmann::json::exception& e) {
+      sceneValue.fail("the base scene is not valid JSON: " + std::string(e.what()));
+    }
+  }
+  if (std::optional<ParamSet> render = root.getObject("render")) {
+    m.renderSpp = getIntIn(*render, "spp", 64, atLeast(1));
+    if (std::optional<ParamValue> res = render->find("resolution")) {
+      std::vector<int> wh = res->asInts(2);
+      if (wh[0] < 1 || wh[1] < 1) res->fail("key 'resolution' must be two positive sizes");
+      m.width = wh[0];
+      m.height = wh[1];
+    }
+    render->finish();
+  }
+  if (std::optional<ParamSet> sensors = root.getObject("sensors")) {
+    m.sensorSpp = getIntIn(*sensors, "spp", 1024, atLeast(1));
+    sensors->finish();
+  }
+  if (m.renderSpp == 0 && m.sensorSpp == 0 && !m.base.contains("sensors"))
+    root.fail("the manifest asks for neither images (\"render\") nor sensors, and the base scene has none");
+
+  // Parameters, with their values also read by nlohmann (any JSON value).
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  nlohmann::json raw = nlohmann::json::parse(text.str(), nullptr, true, true);
+  ParamValue vary = root.require("vary");
+  if (vary.size() == 0) vary.fail("key 'vary' is empty: a batch needs at least one parameter");
+  for (std::size_t i = 0; i < vary.size(); ++i) {
+    ParamSet p = vary.at(i).asObject();
+    BatchParameter bp;
+    bp.name = p.requireString("name");
+    ParamValue key = p.require("key");
+    bp.key = key.asString();
+    if (!m.base.contains(pointerOf(bp.key)))
+      key.fail("the base scene has no '" + bp.key + "' (" + m.baseScene.filename().string() + ")");
+    ParamValue values = p.require("values");
+    if (values.size() == 0) values.fail("parameter '" + bp.name + "' has no values (an empty sweep)");
+    for (const nlohmann::json& v : raw["vary"][i]["values"]) {
+      nlohmann::json value = v;
+      if (v.is_string() && std::filesystem::exists(dir / v.get<std::string>()))
+        value = (dir / v.get<std::string>()).lexically_normal().string();
+      bp.values.push_back(value);
+      bp.labels.push_back(label(v));  // as the manifest wrote it
+    }
+    p.finish();
+    m.parameters.push_back(std::move(bp));
+  }
+  root.finish();
+  return m;
+}
+
+std::vector<BatchJob> BatchManifest::jobs() const {
+  std::size_t count = 1;
+  for (const BatchParameter& p : parameters) count *= p.values.size();
+  std::vector<BatchJob> out;
+  for (std::size_t j = 0; j < count; ++j) {
+    BatchJob job;
+    job.index = int(j);
+    job.scene = base;
+    job.name = fmt::format("{:03}", j);
+    std::size_t rest = j;
+    std::vector<std::size_t> pick(parameters.size());
+    for (std::size_t k = parameters.size(); k-- > 0;) {  // the last parameter varies fastest
+      pick[k] = rest % parameters[k].values.size();
+      rest /= parameters[k].values.size();
+    }
+    for (std::size_t k = 0; k < parameters.size(); ++k) {
+      const nlohmann::json& v = parameters[k].values[pick[k]];
+      job.scene[pointerOf(parameters[k].key)] = v;
+      job.name += "_" + parameters[k].name + "-" + slug(nlohmann::json(parameters[k].labels[pick[k]]));
+      job.valueLabels.push_back(parameters[k].labels[pick[k]]);
+    }
+    out.push_back(std::move(job));
+  }
+  return out;
+}
+
+}  // namespace phosphor

@@ -1,0 +1,58 @@
+#pragma once
+// A batch manifest: a base scene, the parameters to vary, and the budgets.
+//
+//   {
+//     "scene": "office-desk.json",                  // relative to the manifest
+//     "render": {"spp": 64, "resolution": [320, 240]},  // per job; omit for no image
+//     "sensors": {"spp": 1024},                     // per job; the scene's sensors, if any
+//     "vary": [
+//       {"name": "lamp", "key": "shapes[7].emission.spectrum",
+//        "values": ["LED-B3", "FL11", "lamps/my-lamp.csv"]},
+//       {"name": "flux", "key": "shapes[7].emission.flux_lm", "values": [2400, 3600]}
+//     ]
+//   }
+//
+// The jobs are every combination of the values (the first parameter
+// varying slowest), named "<index>_<name>-<value>_..." so that names are
+// stable and sort in job order. A value that names an existing file
+// relative to the manifest is made absolute, so that a job's scene (written
+// to its own folder) still finds it. Errors name the manifest's file, line
+// and key: an unknown key, a parameter whose key is not in the base scene,
+// an empty list of values.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace phosphor {
+
+struct BatchParameter {
+  std::string name, key;  // key: "shapes[7].emission.spectrum"
+  std::vector<nlohmann::json> values;  // file names made absolute
+  std::vector<std::string> labels;     // the values as the manifest wrote them
+};
+
+struct BatchJob {
+  int index = 0;
+  std::string name;                     // its folder under the output
+  std::vector<std::string> valueLabels;  // per parameter, as shown in reports
+  nlohmann::json scene;                 // the base scene with this job's values
+};
+
+struct BatchManifest {
+  std::filesystem::path file, baseScene;
+  nlohmann::json base;
+  std::vector<BatchParameter> parameters;
+  int renderSpp = 0;  // 0: no image
+  int width = 0, height = 0;  // 0: the scene's resolution
+  int sensorSpp = 0;  // 0: the scene's sensors.spp
+
+  std::vector<BatchJob> jobs() const;
+};
+
+// Throws InputError (file:line) for a malformed manifest.
+BatchManifest readBatchManifest(const std::filesystem::path& path);
+
+}  // namespace phosphor
