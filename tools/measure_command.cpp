@@ -52,6 +52,7 @@ int runMeasure(const MeasureCommandOptions& o) {
   options.wavelengths = o.wavelengths.value_or(desc.render.wavelengths);
   options.seed = o.seed.value_or(desc.render.seed);
   options.sppOverride = o.spp.value_or(0);
+  options.firstSample = o.firstSample;
   std::unique_ptr<tbb::global_control> limit;
   if (o.threads) limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, *o.threads);
   IrradianceResults res = measureIrradiance(scene, desc, options);

@@ -17,6 +17,7 @@ struct MeasureCommandOptions {
   std::string scene, output;
   std::string sceneBaseDir;  // relative paths in the scene resolve here (default: its folder)
   std::optional<int> spp, threads, maxDepth;
+  std::uint32_t firstSample = 0;
   std::optional<std::uint32_t> seed;
   std::optional<std::string> wavelengths;
   bool quiet = false;

@@ -50,6 +50,8 @@ int main(int argc, char** argv) {
   renderCmd->add_option("--falsecolor-map", render.falsecolorMap, "Colour map: turbo, viridis, inferno, magma or plasma")
       ->capture_default_str();
   renderCmd->add_option("--spp", render.spp, "Samples per pixel (default: the scene's)");
+  renderCmd->add_option("--first-sample", render.firstSample,
+                         "Sample index of the first pass, for a part of a split render (see merge)");
   renderCmd->add_option("--time", render.seconds, "Time budget in seconds (with --spp: whichever ends first)");
   renderCmd->add_option("--threads", render.threads, "Worker threads (default: all cores)");
   renderCmd->add_option("--seed", render.seed, "Seed of the sampler");
@@ -69,6 +71,7 @@ int main(int argc, char** argv) {
       ->required();
   measureCmd->add_option("--spp", measure.spp, "Samples per sensor point (default: the scene's sensors.spp)");
   measureCmd->add_option("--threads", measure.threads, "Worker threads (default: all cores)");
+  measureCmd->add_option("--first-sample", measure.firstSample, "Index of the first sample, for a part (see merge)");
   measureCmd->add_option("--seed", measure.seed, "Seed of the sampler");
   measureCmd->add_option("--wavelengths", measure.wavelengths, "Wavelength sampler: hero, visible or cmis");
   measureCmd->add_option("--max-depth", measure.maxDepth, "Maximum number of bounces");

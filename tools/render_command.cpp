@@ -107,6 +107,9 @@ int runRender(const RenderCommandOptions& o) {
   options.budget.samplesPerPixel = o.spp ? *o.spp : (o.seconds ? 1 << 30 : r.spp);
   options.budget.seconds = o.seconds.value_or(0.0);
   options.seed = r.seed;
+  options.budget.firstSample = o.firstSample;
+  if (o.firstSample > 0 && o.seconds)
+    throw std::runtime_error("--first-sample splits a render by samples: give --spp, not --time");
   options.exposure = desc.camera.exposure;
   options.showProgress = !o.quiet && stderrIsTerminal();
 
@@ -148,6 +151,7 @@ int runRender(const RenderCommandOptions& o) {
       {"phosphor:dispersion", r.dispersion},
       {"phosphor:seed", std::to_string(r.seed)},
       {"phosphor:spp", std::to_string(out.passes)},
+      {"phosphor:firstSample", std::to_string(o.firstSample)},
       {"phosphor:sppMin", std::to_string(out.film.minCount())},
       {"phosphor:sppMax", std::to_string(out.film.maxCount())},
       {"phosphor:maxDepth", std::to_string(r.maxDepth)},

@@ -13,6 +13,7 @@ struct RenderCommandOptions {
   std::string sceneBaseDir;  // relative paths in the scene resolve here (default: its folder)
   std::string output;
   std::optional<int> spp;
+  std::uint32_t firstSample = 0;  // a part of a split render (phosphor merge)
   std::optional<double> seconds;
   std::optional<int> threads;
   std::optional<std::uint32_t> seed;

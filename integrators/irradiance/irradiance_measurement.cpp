@@ -76,6 +76,8 @@ IrradianceResults measureIrradiance(const Scene& scene, const SceneDescription& 
   res.readings = layOut(sensors, res.grids);
   res.spp = o.sppOverride > 0 ? o.sppOverride : sensors.spp;
   res.wavelengths = o.wavelengths;
+  res.firstSample = o.firstSample;
+  res.seed = o.seed;
 
   WavelengthDistribution wavelengths = makeWavelengthSampler(o.wavelengths, lighting, scene.lights(), o.cmisEpsilon);
   PathTracer tracer(scene, o.path);
@@ -97,7 +99,7 @@ IrradianceResults measureIrradiance(const Scene& scene, const SceneDescription& 
       std::fill(mean.begin(), mean.end(), 0.0);
       std::fill(m2.begin(), m2.end(), 0.0);
       for (int s = 0; s < res.spp; ++s) {
-        sampler.start(int(i), kSensorRow, static_cast<std::uint32_t>(s));
+        sampler.start(int(i), kSensorRow, o.firstSample + static_cast<std::uint32_t>(s));
         WavelengthSample lambda = wavelengths.sampleTuple(sampler.next1D());
         LaneSpectrum l = tracer.traceFromSensor(r.position, r.normal, lambda, sampler, ts.scratch, ts.stats);
         ts.weights->set(lighting, lambda, kPiD);  // E = π L_o of the white receiver

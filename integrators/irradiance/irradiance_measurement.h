@@ -27,6 +27,7 @@ struct IrradianceOptions {
   double cmisEpsilon = 0.05;
   std::uint32_t seed = 0;
   int sppOverride = 0;  // 0: the scene's sensors.spp
+  std::uint32_t firstSample = 0;  // samples firstSample … firstSample + spp − 1 (a part of a split run)
 };
 
 // Throws std::runtime_error when the scene has no sensors.

@@ -68,8 +68,9 @@ void writeIrradianceCsv(const std::filesystem::path& path, const IrradianceResul
 
 void writeIrradianceJson(const std::filesystem::path& path, const IrradianceResults& res) {
   std::string t = "{\n";
-  t += fmt::format("  \"spp\": {},\n  \"seconds\": {:.3f},\n  \"wavelengths\": {},\n", res.spp, res.seconds,
-                   jsonString(res.wavelengths));
+  t += fmt::format("  \"spp\": {},\n  \"firstSample\": {},\n  \"seed\": {},\n  \"seconds\": {:.3f},\n"
+                   "  \"wavelengths\": {},\n",
+                   res.spp, res.firstSample, res.seed, res.seconds, jsonString(res.wavelengths));
   t += "  \"alphaOpicDaylightEfficacy_W_per_lm\": {";
   for (int a = 0; a < 5; ++a) t += fmt::format("{}{}: {:.9g}", a ? ", " : "", jsonString(kAlphaOpicChannels[a]), res.daylightEfficacy[a]);
   t += "},\n  \"grids\": [\n";

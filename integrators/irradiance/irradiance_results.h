@@ -35,6 +35,7 @@ struct IrradianceResults {
   std::vector<IrradianceReading> readings;
   std::vector<IrradianceGrid> grids;
   int spp = 0;
+  std::uint32_t firstSample = 0, seed = 0;
   double seconds = 0.0;
   std::string wavelengths;
 

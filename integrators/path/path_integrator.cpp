@@ -9,6 +9,7 @@
 
 #include "core/embree_scene.h"
 #include "integrators/path/path_tracer.h"
+#include "integrators/render_passes.h"
 #include "integrators/spectral_estimate.h"
 
 namespace phosphor {
@@ -39,14 +40,12 @@ RenderOutcome renderPathTraced(const Scene& scene, const WavelengthDistribution&
   tbb::enumerable_thread_specific<ThreadState> threads([&] { return ThreadState{tracer.makeScratch(), {}}; });
   int tilesX = (x1 - x0 + kTileSize - 1) / kTileSize, tilesY = (y1 - y0 + kTileSize - 1) / kTileSize;
   int tiles = tilesX * tilesY;
-  RenderProgress progress(options.showProgress);
   const std::uint64_t pixelsPerPass = std::uint64_t(x1 - x0) * (y1 - y0);
   std::atomic<bool>& interrupt = interruptRequested();
   Film& film = outcome.film;
 
-  for (int pass = 0; pass < options.budget.samplesPerPixel; ++pass) {
-    if (interrupt.load()) break;
-    if (options.budget.seconds > 0.0 && pass > 0 && progress.elapsedSeconds() >= options.budget.seconds) break;
+  runPasses(options.budget, options.showProgress, pixelsPerPass, outcome, [&](int pass) {
+    const auto sample = static_cast<std::uint32_t>(options.budget.firstSample + std::uint32_t(pass));
     tbb::parallel_for(tbb::blocked_range<int>(0, tiles, 1), [&](const tbb::blocked_range<int>& range) {
       enableFlushToZero();
       ThreadState& ts = threads.local();
@@ -57,7 +56,7 @@ RenderOutcome renderPathTraced(const Scene& scene, const WavelengthDistribution&
         int tx = x0 + (tile % tilesX) * kTileSize, ty = y0 + (tile / tilesX) * kTileSize;
         for (int y = ty; y < std::min(ty + kTileSize, y1); ++y)
           for (int x = tx; x < std::min(tx + kTileSize, x1); ++x) {
-            sampler.start(x, y, static_cast<std::uint32_t>(pass));
+            sampler.start(x, y, sample);
             Vec2 pixel = sampler.next2D();
             Vec2 lens = sampler.next2D();
             WavelengthSample lambda = wavelengths.sampleTuple(sampler.next1D());
@@ -69,21 +68,12 @@ RenderOutcome renderPathTraced(const Scene& scene, const WavelengthDistribution&
           }
       }
     });
-    if (interrupt.load()) break;  // this pass did not reach every tile
-    outcome.passes = pass + 1;
-    double fraction = double(pass + 1) / options.budget.samplesPerPixel;
-    if (options.budget.seconds > 0.0)
-      fraction = std::max(fraction, std::min(1.0, progress.elapsedSeconds() / options.budget.seconds));
-    progress.update(fraction, (pass + 1) * pixelsPerPass);
-  }
-  progress.finish();
+  });
   for (const ThreadState& ts : threads) {
     outcome.paths += ts.stats.paths;
     outcome.rays += ts.stats.rays;
     outcome.nonFinite += ts.stats.nonFinite;
   }
-  outcome.seconds = progress.elapsedSeconds();
-  outcome.interrupted = interrupt.load();
   return outcome;
 }
 

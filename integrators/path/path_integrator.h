@@ -24,6 +24,10 @@ namespace phosphor {
 struct RenderBudget {
   int samplesPerPixel = 64;
   double seconds = 0.0;  // 0: no time limit
+  // Sample index of the first pass: a render split into parts with
+  // disjoint sample ranges and the same seed merges (phosphor merge) into
+  // the render of the whole range.
+  std::uint32_t firstSample = 0;
 };
 
 struct RenderOutcome {

@@ -59,7 +59,8 @@ RenderOutcome renderWithReuse(const Scene& scene, const WavelengthDistribution& 
 
   runPasses(options.budget, options.showProgress, std::uint64_t(x1 - x0) * (y1 - y0), outcome, [&](int pass) {
     // The block grid's offset this pass, in [0, b)².
-    std::uint32_t h = PixelSampler::hash(options.seed ^ PixelSampler::hash(0x9e3779b9u + std::uint32_t(pass)));
+    const auto sample = static_cast<std::uint32_t>(options.budget.firstSample + std::uint32_t(pass));
+    std::uint32_t h = PixelSampler::hash(options.seed ^ PixelSampler::hash(0x9e3779b9u + sample));
     int ox = b > 1 ? int(h % std::uint32_t(b)) : 0, oy = b > 1 ? int((h >> 16) % std::uint32_t(b)) : 0;
     int bx0 = x0 - ox, by0 = y0 - oy;
     int blocksX = (x1 - bx0 + b - 1) / b, blocksY = (y1 - by0 + b - 1) / b;
@@ -79,7 +80,7 @@ RenderOutcome renderWithReuse(const Scene& scene, const WavelengthDistribution& 
             WavelengthSample lambda{};
             for (int y = std::max(y0, by0 + by * b); y < std::min(y1, by0 + (by + 1) * b); ++y)
               for (int x = std::max(x0, bx0 + bx * b); x < std::min(x1, bx0 + (bx + 1) * b); ++x) {
-                sampler.start(x, y, static_cast<std::uint32_t>(pass));
+                sampler.start(x, y, sample);
                 Vec2 pixel = sampler.next2D();
                 Vec2 lens = sampler.next2D();
                 double uLambda = sampler.next1D();  // drawn by every pixel: the dimensions stay aligned
