@@ -23,7 +23,7 @@ class PixelSampler {
   // Starts sample `index` of a pixel; the dimension counter restarts at 0.
   void start(int x, int y, std::uint32_t index) {
     pixelKey_ = hash(seed_ ^ hash(static_cast<std::uint32_t>(x) ^ hash(static_cast<std::uint32_t>(y))));
-    index_ = index;
+    reversedIndex_ = reverseBits(index);
     pair_ = 0;
   }
 
@@ -33,11 +33,20 @@ class PixelSampler {
   double next1D();
 
   static std::uint32_t hash(std::uint32_t x);
+  static std::uint32_t reverseBits(std::uint32_t x) {
+    x = __builtin_bswap32(x);  // the byte swap does the first two of five swap stages
+    x = ((x & 0x0f0f0f0fu) << 4) | ((x & 0xf0f0f0f0u) >> 4);
+    x = ((x & 0x33333333u) << 2) | ((x & 0xccccccccu) >> 2);
+    return ((x & 0x55555555u) << 1) | ((x & 0xaaaaaaaau) >> 1);
+  }
 
  private:
   std::uint32_t pairKey();  // the next pair's scrambling key
+  // The bit-reversed shuffled index of the current pair (see sampler.cpp).
+  std::uint32_t reversedShuffle(std::uint32_t key) const;
   std::uint32_t seed_;
-  std::uint32_t pixelKey_ = 0, index_ = 0, pair_ = 0;
+  // The sample index enters every scramble bit-reversed: reversed once here.
+  std::uint32_t pixelKey_ = 0, reversedIndex_ = 0, pair_ = 0;
 };
 
 }  // namespace phosphor
