@@ -49,14 +49,6 @@ LaneSpectrum PathTracer::trace(const CameraRay& cameraRay, const WavelengthSampl
   ++stats.paths;
 
   for (int depth = 0;; ++depth) {
-    // Draw this bounce's random numbers up front, so that every path uses
-    // the same dimensions for the same purpose (stratification).
-    Vec2 uLightPoint = sampler.next2D();
-    Vec2 uBsdf = sampler.next2D();
-    Vec2 uChoices = sampler.next2D();  // x: which light, y: which BSDF lobe
-    double uLight = uChoices.x, uLobe = uChoices.y;
-    double uRoulette = sampler.next1D();
-
     ++stats.rays;
     std::optional<SurfaceHit> hit = scene_.intersect(origin, direction);
     if (!hit) break;
@@ -73,6 +65,15 @@ LaneSpectrum PathTracer::trace(const CameraRay& cameraRay, const WavelengthSampl
       }
     }
     if (depth >= settings_.maxDepth || hit->material < 0) break;
+
+    // Draw this bounce's random numbers together, so that every path uses
+    // the same dimensions for the same purpose (stratification); not before
+    // the path is known to scatter here, since a path that escapes needs none.
+    Vec2 uLightPoint = sampler.next2D();
+    Vec2 uBsdf = sampler.next2D();
+    Vec2 uChoices = sampler.next2D();  // x: which light, y: which BSDF lobe
+    double uLight = uChoices.x, uLobe = uChoices.y;
+    double uRoulette = sampler.next1D();
 
     const Material& material = scene_.materials()[hit->material];
     Frame frame = Frame::fromNormal(hit->shadingNormal);
