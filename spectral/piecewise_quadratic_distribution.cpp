@@ -38,6 +38,23 @@ PiecewiseQuadraticDistribution::PiecewiseQuadraticDistribution(
   integral_ = cdf_.back();
   if (!(integral_ > 0.0) || !std::isfinite(integral_))
     throw std::invalid_argument("distribution has no positive finite mass");
+  buildGuide();
+}
+
+void PiecewiseQuadraticDistribution::buildGuide() {
+  // A power of two cells, so that k / size and u · size are exact.
+  std::size_t cells = 1;
+  while (cells < segment_.size() && cells < 4096) cells *= 2;
+  guide_.resize(cells + 1);
+  for (std::size_t k = 0; k <= cells; ++k) {
+    double target = (double(k) / double(cells)) * integral_;
+    guide_[k] = upperBoundIndex(target, 0, cdf_.size());
+  }
+}
+
+// The first index in [lo, hi) whose cdf_ exceeds target, or hi.
+std::size_t PiecewiseQuadraticDistribution::upperBoundIndex(double target, std::size_t lo, std::size_t hi) const {
+  return static_cast<std::size_t>(std::upper_bound(cdf_.begin() + lo, cdf_.begin() + hi, target) - cdf_.begin());
 }
 
 PiecewiseQuadraticDistribution PiecewiseQuadraticDistribution::fromTable(const SpectrumTable& a) {
@@ -65,12 +82,15 @@ std::size_t PiecewiseQuadraticDistribution::segmentIndex(double x) const {
   return std::clamp<std::size_t>(i, 1, segment_.size()) - 1;
 }
 
-double PiecewiseQuadraticDistribution::pdf(double x) const {
-  if (!(x >= x_.front() && x <= x_.back())) return 0.0;
-  std::size_t i = segmentIndex(x);
+double PiecewiseQuadraticDistribution::density(std::size_t i, double x) const {
   const Segment& s = segment_[i];
   double t = (x - x_[i]) / (x_[i + 1] - x_[i]);
   return std::max(0.0, s.c0 + t * (s.c1 + t * s.c2)) / integral_;
+}
+
+double PiecewiseQuadraticDistribution::pdf(double x) const {
+  if (!(x >= x_.front() && x <= x_.back())) return 0.0;
+  return density(segmentIndex(x), x);
 }
 
 double PiecewiseQuadraticDistribution::cdf(double x) const {
@@ -81,14 +101,32 @@ double PiecewiseQuadraticDistribution::cdf(double x) const {
   return (cdf_[i] + segmentCdf(i, t)) / integral_;
 }
 
-double PiecewiseQuadraticDistribution::sample(double u) const {
-  double target = std::clamp(u, 0.0, 1.0) * integral_;
+std::size_t PiecewiseQuadraticDistribution::sampledSegment(double u) const {
+  u = std::clamp(u, 0.0, 1.0);
+  double target = u * integral_;
   // The first breakpoint whose cumulative mass exceeds the target ends the
-  // chosen segment, which therefore has positive mass.
-  auto it = std::upper_bound(cdf_.begin(), cdf_.end(), target);
-  std::size_t i = std::clamp<std::size_t>(static_cast<std::size_t>(it - cdf_.begin()), 1,
-                                          segment_.size()) - 1;
+  // chosen segment, which therefore has positive mass. Guide cell k covers
+  // u in [k/n, (k+1)/n), whose targets round to within its entries' targets.
+  const std::size_t cells = guide_.size() - 1;
+  std::size_t k = u < 1.0 ? static_cast<std::size_t>(u * double(cells)) : cells - 1;  // u = 1, NaN: the last cell
+  std::size_t end = upperBoundIndex(target, guide_[k], std::min(guide_[k + 1] + 1, cdf_.size()));
+  std::size_t i = std::clamp<std::size_t>(end, 1, segment_.size()) - 1;
   while (i > 0 && cdf_[i + 1] <= cdf_[i]) --i;  // only reachable for u == 1
+  return i;
+}
+
+double PiecewiseQuadraticDistribution::sample(double u) const { return sampleIn(sampledSegment(u), u); }
+
+PiecewiseQuadraticDistribution::Sample PiecewiseQuadraticDistribution::sampleWithPdf(double u) const {
+  std::size_t i = sampledSegment(u);
+  double x = sampleIn(i, u);
+  // pdf(x) searches for the segment holding x: this one, unless x fell on
+  // its end (t = 1), which then belongs to the next.
+  return {x, x >= x_[i] && x < x_[i + 1] ? density(i, x) : pdf(x)};
+}
+
+double PiecewiseQuadraticDistribution::sampleIn(std::size_t i, double u) const {
+  double target = std::clamp(u, 0.0, 1.0) * integral_;
   double need = target - cdf_[i];
   double mass = cdf_[i + 1] - cdf_[i];
   // Solve segmentCdf(i, t) = need for t in [0, 1]: a monotone cubic, so

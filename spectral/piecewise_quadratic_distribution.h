@@ -35,6 +35,12 @@ class PiecewiseQuadraticDistribution {
   // Inverse CDF; u in [0, 1). Always returns a point of positive density.
   double sample(double u) const;
   double pdf(double x) const;
+  // sample(u) and pdf() there, bit for bit, reusing the sampled segment
+  // instead of searching for it again.
+  struct Sample {
+    double x, pdf;
+  };
+  Sample sampleWithPdf(double u) const;
   double cdf(double x) const;
   double minValue() const { return x_.front(); }
   double maxValue() const { return x_.back(); }
@@ -47,11 +53,23 @@ class PiecewiseQuadraticDistribution {
   struct Segment { double c0, c1, c2; };
   std::size_t segmentIndex(double x) const;
   double segmentCdf(std::size_t i, double t) const;  // unnormalised, from x_i
+  double density(std::size_t i, double x) const;     // pdf(x) for x in segment i
+  // The segment sample(u) inverts in, and the point in it.
+  std::size_t sampledSegment(double u) const;
+  double sampleIn(std::size_t i, double u) const;
+
+  // guide_[k] is the segment search's answer for u = k / guide size (and the
+  // last entry for u = 1): the answer for any u lies between the entries
+  // around it, so a search there finds exactly what one over all of cdf_
+  // would, in a few steps however many breakpoints a line lamp has.
+  void buildGuide();
+  std::size_t upperBoundIndex(double target, std::size_t lo, std::size_t hi) const;
 
   std::vector<double> x_;
   std::vector<Segment> segment_;
   std::vector<double> cdf_;  // unnormalised cumulative integral at each breakpoint
   double integral_ = 0.0;
+  std::vector<std::size_t> guide_;
 };
 
 }  // namespace phosphor

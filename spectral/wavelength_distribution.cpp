@@ -47,8 +47,14 @@ WavelengthSample WavelengthDistribution::sampleTuple(double u) const {
         for (int j = 0; j < kLanes; ++j) {
           double uj = u + static_cast<double>(j) / kLanes;
           if (uj >= 1.0) uj -= 1.0;
-          s.lambda[j] = d.sample(uj);
-          s.pdf[j] = d.pdf(s.lambda[j]);
+          if constexpr (requires { d.sampleWithPdf(uj); }) {
+            auto [lambda, pdf] = d.sampleWithPdf(uj);
+            s.lambda[j] = lambda;
+            s.pdf[j] = pdf;
+          } else {
+            s.lambda[j] = d.sample(uj);
+            s.pdf[j] = d.pdf(s.lambda[j]);
+          }
         }
         return s;
       },
