@@ -72,6 +72,7 @@ double LightSet::power(std::size_t l, double lambda) const {
 
 LanePowers LightSet::makeScratch() const {
   LanePowers p;
+  p.emission.resize(lights_.size());
   p.perLight.resize(lights_.size());
   p.heroCdf.resize(lights_.size());
   return p;
@@ -82,7 +83,8 @@ void LightSet::evaluate(const WavelengthSample& lambda, LanePowers& out) const {
   double cdf = 0.0;
   for (std::size_t l = 0; l < lights_.size(); ++l) {
     const SpectrumTable& t = tableOf(lights_[l]);
-    for (int k = 0; k < kLanes; ++k) out.perLight[l][k] = factor_[l] * t.eval(lambda.lambda[k]);
+    for (int k = 0; k < kLanes; ++k) out.emission[l][k] = t.eval(lambda.lambda[k]);
+    out.perLight[l] = factor_[l] * out.emission[l];
     out.total += out.perLight[l];
     cdf += out.perLight[l][0];
     out.heroCdf[l] = cdf;
@@ -90,7 +92,6 @@ void LightSet::evaluate(const WavelengthSample& lambda, LanePowers& out) const {
 }
 
 std::optional<LightSample> LightSet::sample(const Vec3& p, double uLight, const Vec2& uPoint,
-                                            const WavelengthSample& lambda,
                                             const LanePowers& powers) const {
   if (lights_.empty() || !(powers.total[0] > 0.0)) return std::nullopt;
   double target = uLight * powers.heroCdf.back();
@@ -125,7 +126,7 @@ std::optional<LightSample> LightSet::sample(const Vec3& p, double uLight, const 
     float c = std::abs(cosLight);
     if (c < 1e-7f) return std::nullopt;
     s.pdfSolidAngle = double(dist2) / (double(a->area) * c);
-    for (int k = 0; k < kLanes; ++k) s.emitted[k] = a->radiance.eval(lambda.lambda[k]);
+    s.emitted = powers.emission[l];
     return s;
   }
   // Point and spot lights: a delta in position.
@@ -139,15 +140,9 @@ std::optional<LightSample> LightSet::sample(const Vec3& p, double uLight, const 
   s.delta = true;
   s.pdfSolidAngle = 1.0;
   float scale = 1.0f / dist2;
-  const SpectrumTable* intensity = nullptr;
-  if (spot) {
-    scale *= spot->falloff(-glm::dot(spot->frame.n, s.wi));
-    intensity = &spot->intensity;
-  } else {
-    intensity = &std::get<PointLight>(light).intensity;
-  }
+  if (spot) scale *= spot->falloff(-glm::dot(spot->frame.n, s.wi));
   if (!(scale > 0.0f)) return std::nullopt;
-  for (int k = 0; k < kLanes; ++k) s.emitted[k] = scale * intensity->eval(lambda.lambda[k]);
+  s.emitted = double(scale) * powers.emission[l];
   return s;
 }
 
@@ -159,12 +154,10 @@ LaneSpectrum LightSet::pdfOfHit(int l, float distance, float cosAtLight, const L
   return safeDivide(powers.perLight[l], powers.total) * pdf;
 }
 
-LaneSpectrum LightSet::emittedRadiance(int l, float cosAtLight, const WavelengthSample& lambda) const {
+LaneSpectrum LightSet::emittedRadiance(int l, float cosAtLight, const LanePowers& powers) const {
   const auto& a = std::get<AreaLight>(lights_[l]);
-  LaneSpectrum le(0.0);
-  if (cosAtLight <= 0.0f && !a.twoSided) return le;
-  for (int k = 0; k < kLanes; ++k) le[k] = a.radiance.eval(lambda.lambda[k]);
-  return le;
+  if (cosAtLight <= 0.0f && !a.twoSided) return LaneSpectrum(0.0);
+  return powers.emission[l];
 }
 
 }  // namespace phosphor

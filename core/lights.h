@@ -5,8 +5,8 @@
 // Light selection follows DESIGN.md §3: a light is chosen with probability
 // Φ_l(λ_0) / Σ_m Φ_m(λ_0) at the hero wavelength, and the selection
 // probability of the same light at every other lane enters the MIS
-// denominator. Powers at the lane wavelengths are evaluated once per camera
-// path (LanePowers), not per vertex.
+// denominator. Emission tables at the lane wavelengths, and the powers made
+// from them, are evaluated once per camera path (LanePowers), not per vertex.
 
 #include <cstdint>
 #include <optional>
@@ -49,7 +49,8 @@ double powerFactor(const Light& light);
 
 // Per-path scratch, sized once per thread: Φ_l at the lane wavelengths.
 struct LanePowers {
-  std::vector<LaneSpectrum> perLight;
+  std::vector<LaneSpectrum> emission;  // light l's table (radiance or intensity) per lane
+  std::vector<LaneSpectrum> perLight;  // Φ_l = powerFactorOf(l) · emission[l]
   LaneSpectrum total;
   std::vector<double> heroCdf;  // cumulative Φ_l(λ_0), unnormalised
 };
@@ -84,17 +85,18 @@ class LightSet {
   LanePowers makeScratch() const;
   void evaluate(const WavelengthSample& lambda, LanePowers& out) const;
 
-  // Chooses a light at the hero and samples a point on it as seen from p.
-  // std::nullopt when the scene has no light with power at λ_0.
+  // Chooses a light at the hero and samples a point on it as seen from p,
+  // with powers evaluated at the path's wavelengths. std::nullopt when the
+  // scene has no light with power at λ_0.
   std::optional<LightSample> sample(const Vec3& p, double uLight, const Vec2& uPoint,
-                                    const WavelengthSample& lambda, const LanePowers& powers) const;
+                                    const LanePowers& powers) const;
 
   // For a BSDF-sampled ray that hit area light `l` at distance d with
   // cos θ_l at the light: P(l | λ_k) · pdf_solid_angle, per lane.
   LaneSpectrum pdfOfHit(int l, float distance, float cosAtLight, const LanePowers& powers) const;
   // Emitted radiance of area light l toward a ray arriving with cos θ_l
-  // (positive on the front face).
-  LaneSpectrum emittedRadiance(int l, float cosAtLight, const WavelengthSample& lambda) const;
+  // (positive on the front face), at the wavelengths powers were evaluated at.
+  LaneSpectrum emittedRadiance(int l, float cosAtLight, const LanePowers& powers) const;
 
  private:
   std::vector<Light> lights_;

@@ -56,7 +56,7 @@ LaneSpectrum PathTracer::trace(const CameraRay& cameraRay, const WavelengthSampl
     // Emission reached by the camera ray or a BSDF sample.
     if (hit->light >= 0) {
       float cosLight = -glm::dot(hit->geometricNormal, direction);
-      LaneSpectrum le = lights.emittedRadiance(hit->light, cosLight, lambda);
+      LaneSpectrum le = lights.emittedRadiance(hit->light, cosLight, powers);
       if (!le.isZero()) {
         LaneSpectrum denominator = pi;
         if (!lastDelta) denominator += piBefore * lights.pdfOfHit(hit->light, hit->distance, cosLight, powers);
@@ -101,7 +101,7 @@ LaneSpectrum PathTracer::trace(const CameraRay& cameraRay, const WavelengthSampl
 
     // Next-event estimation.
     if (material.hasNonDeltaLobe()) {
-      std::optional<LightSample> ls = lights.sample(hit->position, uLight, uLightPoint, lambda, powers);
+      std::optional<LightSample> ls = lights.sample(hit->position, uLight, uLightPoint, powers);
       if (ls) {
         Vec3 wi = frame.toLocal(ls->wi);
         if (sameSide(ls->wi, wi.z)) {

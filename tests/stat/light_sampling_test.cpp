@@ -52,7 +52,7 @@ TEST(LightSampling, AreaLightPointsAreUniformInArea) {
   const Vec3 p(0.3f, 0.2f, 2.0f);  // above the light, which faces +z
   test::TestRng rng(11);
   for (int i = 0; i < n; ++i) {
-    auto s = lights.sample(p, rng.uniform(), Vec2(float(rng.uniform()), float(rng.uniform())), lambda, powers);
+    auto s = lights.sample(p, rng.uniform(), Vec2(float(rng.uniform()), float(rng.uniform())), powers);
     ASSERT_TRUE(s);
     Vec3 q = p + s->wi * s->distance;
     int cx = std::clamp(int((q.x + 1.0f) / 4.0f * nx), 0, nx - 1);
@@ -85,7 +85,7 @@ TEST(LightSampling, SelectionFollowsPowerAtTheHero) {
   for (int i = 0; i < 3; ++i) expected[i] = n * p[i] / total;
   test::TestRng rng(12);
   for (int i = 0; i < n; ++i) {
-    auto s = lights.sample(Vec3(0), rng.uniform(), Vec2(0.5f), lambda, powers);
+    auto s = lights.sample(Vec3(0), rng.uniform(), Vec2(0.5f), powers);
     ASSERT_TRUE(s);
     int which = s->wi.y > 0.5f ? 1 : (s->wi.x > 0.5f ? 2 : 0);
     observed[which] += 1;
@@ -110,7 +110,7 @@ TEST(LightSampling, HitPdfMatchesTheSamplingPdf) {
   test::TestRng rng(13);
   const Vec3 p(0.1f, -0.1f, 1.5f);
   for (int i = 0; i < 1000; ++i) {
-    auto s = lights.sample(p, rng.uniform(), Vec2(float(rng.uniform()), float(rng.uniform())), lambda, powers);
+    auto s = lights.sample(p, rng.uniform(), Vec2(float(rng.uniform()), float(rng.uniform())), powers);
     if (!s || s->delta) continue;
     LaneSpectrum hit = lights.pdfOfHit(0, s->distance, -s->wi.z, powers);  // the light faces +z
     for (int k = 0; k < kLanes; ++k)
