@@ -33,12 +33,21 @@ struct SensorLaneWeights {
 
   void set(const Sensor& sensor, const WavelengthSample& lambda, double exposure) {
     channels = sensor.size();
-    for (std::size_t c = 0; c < channels; ++c)
-      for (int j = 0; j < kLanes; ++j) {
-        double k = exposure * sensor.scale() * sensor.channels()[c].scale;
-        double p = lambda.pdf[j];
-        weight[c][j] = p > 0.0 ? k * sensor.channels()[c].response.eval(lambda.lambda[j]) / p : 0.0;
+    const std::vector<SensorChannel>& ch = sensor.channels();
+    for (int j = 0; j < kLanes; ++j) {
+      double p = lambda.pdf[j];
+      if (!(p > 0.0)) {
+        for (std::size_t c = 0; c < channels; ++c) weight[c][j] = 0.0;
+        continue;
       }
+      SpectrumTable::Position at = sensor.sharedGrid() ? ch[0].response.locate(lambda.lambda[j])
+                                                       : SpectrumTable::Position{};
+      for (std::size_t c = 0; c < channels; ++c) {
+        double k = exposure * sensor.scale() * ch[c].scale;
+        double s = sensor.sharedGrid() ? ch[c].response.value(at) : ch[c].response.eval(lambda.lambda[j]);
+        weight[c][j] = k * s / p;
+      }
+    }
   }
 
   // Writes I_c for every channel into out[0 .. channels).

@@ -20,6 +20,9 @@ Sensor::Sensor(std::string name, std::vector<SensorChannel> channels)
         throw std::invalid_argument("sensor '" + name_ + "': channel '" + channels_[i].name +
                                     "' appears twice");
   }
+  sharedGrid_ = std::all_of(channels_.begin(), channels_.end(), [&](const SensorChannel& c) {
+    return std::ranges::equal(c.response.wavelengths(), channels_.front().response.wavelengths());
+  });
 }
 
 int Sensor::find(const std::string& channel) const {

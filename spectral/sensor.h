@@ -31,6 +31,9 @@ class Sensor {
   std::size_t size() const { return channels_.size(); }
   // Index of the named channel, or -1.
   int find(const std::string& channel) const;
+  // Every channel's response is sampled at the same wavelengths, so one
+  // SpectrumTable::locate serves them all.
+  bool sharedGrid() const { return sharedGrid_; }
 
   // S(λ) = Σ_c w_c s_c(λ) / ∫ s_c: the envelope the wavelength pdf follows
   // (DESIGN.md §2), w_c = 1 for every channel but spectral bins, which share
@@ -56,6 +59,7 @@ class Sensor {
  private:
   std::string name_;
   std::vector<SensorChannel> channels_;
+  bool sharedGrid_ = false;
   double scale_ = 1.0;
   std::string units_ = "W.m^-2.sr^-1 (response-weighted radiance)";
 };

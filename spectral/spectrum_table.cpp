@@ -30,9 +30,11 @@ SpectrumTable SpectrumTable::constant(double value, double lo, double hi, std::s
   return SpectrumTable({lo, hi}, {value, value}, std::move(name));
 }
 
-double SpectrumTable::eval(double lambda) const {
-  if (lambda_.empty()) return 0.0;
-  if (!(lambda >= lambda_.front() && lambda <= lambda_.back())) return 0.0;  // also NaN
+double SpectrumTable::eval(double lambda) const { return value(locate(lambda)); }
+
+SpectrumTable::Position SpectrumTable::locate(double lambda) const {
+  if (lambda_.empty()) return {};
+  if (!(lambda >= lambda_.front() && lambda <= lambda_.back())) return {};  // also NaN
   std::size_t last = lambda_.size() - 1, i;  // interval [i - 1, i]
   if (uniform_) {
     i = std::min<std::size_t>(static_cast<std::size_t>((lambda - lambda_.front()) * inverseStep_) + 1, last);
@@ -45,8 +47,7 @@ double SpectrumTable::eval(double lambda) const {
     i = std::min<std::size_t>(it - lambda_.begin(), last);
   }
   double x0 = lambda_[i - 1], x1 = lambda_[i];
-  double t = (lambda - x0) / (x1 - x0);
-  return value_[i - 1] + t * (value_[i] - value_[i - 1]);
+  return {i, (lambda - x0) / (x1 - x0)};
 }
 
 double SpectrumTable::maxValue() const { return *std::max_element(value_.begin(), value_.end()); }

@@ -27,6 +27,18 @@ class SpectrumTable {
 
   double eval(double lambda) const;
 
+  // eval() in two steps, for tables that share one wavelength grid (the
+  // CIE observer's X, Y, Z): locate λ once on any of them, then value() of
+  // each gives exactly its eval(λ).
+  struct Position {
+    std::size_t i = 0;  // interval [i - 1, i]; 0 outside the table (value 0)
+    double t = 0.0;
+  };
+  Position locate(double lambda) const;
+  double value(const Position& p) const {
+    return p.i == 0 ? 0.0 : value_[p.i - 1] + p.t * (value_[p.i] - value_[p.i - 1]);
+  }
+
   double minLambda() const { return lambda_.front(); }
   double maxLambda() const { return lambda_.back(); }
   std::size_t size() const { return lambda_.size(); }
