@@ -6,6 +6,8 @@
 // never resampled; products and integrals are computed exactly over the union
 // of breakpoints (spectrum_integral.h).
 
+#include <algorithm>
+#include <limits>
 #include <span>
 #include <string>
 #include <vector>
@@ -25,7 +27,9 @@ class SpectrumTable {
   // A flat table with the given value on [lo, hi].
   static SpectrumTable constant(double value, double lo, double hi, std::string name);
 
-  double eval(double lambda) const;
+  // Inline: called per lane at every vertex, and the loop over lanes then
+  // shares the table's checks and addresses.
+  double eval(double lambda) const { return value(locate(lambda)); }
 
   // eval() in two steps, for tables that share one wavelength grid (the
   // CIE observer's X, Y, Z): locate λ once on any of them, then value() of
@@ -34,7 +38,23 @@ class SpectrumTable {
     std::size_t i = 0;  // interval [i - 1, i]; 0 outside the table (value 0)
     double t = 0.0;
   };
-  Position locate(double lambda) const;
+  Position locate(double lambda) const {
+    if (!(lambda >= minLambdaOrNaN_ && lambda <= maxLambdaOrNaN_)) return {};  // also NaN, and an empty table
+    std::size_t last = lambda_.size() - 1, i;
+    if (uniform_) {
+      // λ − min ≥ 0 here, so the signed conversion (cheaper than unsigned) is exact.
+      auto cell = static_cast<std::size_t>(static_cast<long long>((lambda - lambda_.front()) * inverseStep_));
+      i = std::min<std::size_t>(cell + 1, last);
+      // Rounding can land one interval off; step back or forward to the one
+      // binary search would find (the first sample strictly greater).
+      if (i > 1 && lambda < lambda_[i - 1]) --i;
+      else if (i < last && lambda >= lambda_[i]) ++i;
+    } else {
+      i = std::min<std::size_t>(std::upper_bound(lambda_.begin(), lambda_.end(), lambda) - lambda_.begin(), last);
+    }
+    double x0 = lambda_[i - 1], x1 = lambda_[i];
+    return {i, (lambda - x0) / (x1 - x0)};
+  }
   double value(const Position& p) const {
     return p.i == 0 ? 0.0 : value_[p.i - 1] + p.t * (value_[p.i] - value_[p.i - 1]);
   }
@@ -60,6 +80,9 @@ class SpectrumTable {
   // interpolation are the same either way, so the value is too.
   bool uniform_ = false;
   double inverseStep_ = 0.0;
+  // The table's range for locate(); NaN for an empty table, which no λ is within.
+  double minLambdaOrNaN_ = std::numeric_limits<double>::quiet_NaN();
+  double maxLambdaOrNaN_ = std::numeric_limits<double>::quiet_NaN();
 };
 
 }  // namespace phosphor
