@@ -12,6 +12,17 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(PHOSPHOR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(PHOSPHOR_BUILD_TESTS "Build the GoogleTest suite" ON)
+# Wavelengths per camera path (spectral/wavelength_distribution.h). 1 gives a
+# monochromatic path tracer, to measure what the lanes cost; the test suite
+# is written for the default and is built only with it.
+set(PHOSPHOR_LANES 4 CACHE STRING "Wavelength lanes per camera path")
+if(NOT PHOSPHOR_LANES MATCHES "^[1-9][0-9]*$")
+  message(FATAL_ERROR "PHOSPHOR_LANES must be a positive integer, not '${PHOSPHOR_LANES}'")
+endif()
+if(PHOSPHOR_BUILD_TESTS AND NOT PHOSPHOR_LANES EQUAL 4)
+  message(STATUS "PHOSPHOR_LANES=${PHOSPHOR_LANES}: the tests assume 4 lanes and are not built")
+  set(PHOSPHOR_BUILD_TESTS OFF)
+endif()
 
 include(cmake/warnings.cmake)
 include(cmake/dependencies.cmake)

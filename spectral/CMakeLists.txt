@@ -20,4 +20,5 @@ add_library(phosphor_spectral STATIC
 target_include_directories(phosphor_spectral PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_definitions(phosphor_spectral PRIVATE
   PHOSPHOR_SOURCE_DATA_DIR="${PHOSPHOR_SOURCE_DATA_DIR}")
+target_compile_definitions(phosphor_spectral PUBLIC PHOSPHOR_LANES=${PHOSPHOR_LANES})
 target_link_libraries(phosphor_spectral PUBLIC phosphor_warnings)

@@ -12,8 +12,14 @@
 
 namespace phosphor {
 
-// Wavelengths carried by one path; lane 0 is the hero.
-inline constexpr int kLanes = 4;
+// Wavelengths carried by one path; lane 0 is the hero. Set by the CMake
+// option PHOSPHOR_LANES; 1 makes a monochromatic path tracer (one wavelength
+// per path), the baseline for what the extra lanes cost.
+#ifndef PHOSPHOR_LANES
+#define PHOSPHOR_LANES 4
+#endif
+inline constexpr int kLanes = PHOSPHOR_LANES;
+static_assert(kLanes >= 1, "PHOSPHOR_LANES must be at least 1");
 
 struct WavelengthSample {
   std::array<double, kLanes> lambda;
