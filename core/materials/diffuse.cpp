@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "core/materials/local_directions.h"
+#include "core/materials/material.h"
 #include "core/materials/parameter_checks.h"
 #include "core/sampling.h"
 
@@ -33,6 +34,26 @@ LaneSpectrum DiffuseMaterial::eval(const ShadingPoint& sp, Vec3 wo, Vec3 wi,
                                    const WavelengthSample& lambda) const {
   if (wo.z <= 0.0f || wi.z <= 0.0f) return LaneSpectrum(0.0);
   return reflectance(sp, lambda) * (static_cast<double>(wi.z) * kInvPiD);
+}
+
+VertexScattering DiffuseMaterial::scatter(const ShadingPoint& sp, Vec3 wo, const Vec3* wiLight, Vec2 u,
+                                          const WavelengthSample& lambda) const {
+  // The same expressions as eval() and sample(), sharing reflectance().
+  VertexScattering v;
+  if (wo.z <= 0.0f) return v;
+  Vec3 wi = toFloat(sampleCosineHemisphere(u.x, u.y));
+  bool lightLit = wiLight && wiLight->z > 0.0f;
+  if (!lightLit && wi.z <= 0.0f) return v;
+  LaneSpectrum r = reflectance(sp, lambda);
+  if (lightLit) v.fLight = r * (static_cast<double>(wiLight->z) * kInvPiD);
+  if (wi.z > 0.0f) {
+    BsdfSample s;
+    s.wi = wi;
+    s.f = r * (static_cast<double>(wi.z) * kInvPiD);
+    s.pdf = pdf(sp, wo, wi, lambda);
+    v.sampled = s;
+  }
+  return v;
 }
 
 LaneSpectrum DiffuseMaterial::pdf(const ShadingPoint&, Vec3 wo, Vec3 wi,

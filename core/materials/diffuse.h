@@ -15,7 +15,10 @@
 //          values eval() and pdf() return at the returned wi, exactly.
 //          std::nullopt when wo.z ≤ 0 or the sample lands on the horizon.
 //
-//   eval and sample look the texture up once per call (at sp.uv); pdf never.
+//   scatter  eval toward the light sample and sample, in one call that looks
+//          the reflectance up once: exactly eval()'s and sample()'s values.
+//
+//   eval, sample and scatter look the texture up once per call (at sp.uv); pdf never.
 //
 // The constructor throws std::invalid_argument when the reflectance has
 // values outside [0, 1], or when the texture cannot be read (texture.h).
@@ -30,6 +33,8 @@
 
 namespace phosphor {
 
+struct VertexScattering;  // material.h
+
 class DiffuseMaterial {
  public:
   // This model describes the front side only.
@@ -42,6 +47,9 @@ class DiffuseMaterial {
   std::optional<BsdfSample> sample(const ShadingPoint& sp, Vec3 wo, Vec2 u, double uLobe,
                                    const WavelengthSample& lambda) const;
   bool hasNonDeltaLobe() const { return true; }
+  // eval toward *wiLight (if given) and sample, with R(λ_j) looked up once.
+  VertexScattering scatter(const ShadingPoint& sp, Vec3 wo, const Vec3* wiLight, Vec2 u,
+                           const WavelengthSample& lambda) const;
 
   // R(λ_j) at the shading point, per lane: the table, or the texel at sp.uv
   // through the basis.

@@ -49,6 +49,28 @@ std::optional<BsdfSample> Material::sample(const ShadingPoint& sp, Vec3 wo, Vec2
       model_);
 }
 
+VertexScattering Material::scatter(const ShadingPoint& sp, Vec3 wo, const Vec3* wiLight, Vec2 u, double uLobe,
+                                   const WavelengthSample& lambda) const {
+  return std::visit(
+      [&](const auto& m) {
+        using M = std::decay_t<decltype(m)>;
+        VertexScattering v;
+        bool mirror = mirrorToFront(m, twoSided_, wo);
+        Vec3 woM = mirror ? otherSide(wo) : wo;
+        std::optional<Vec3> wiM;
+        if (wiLight) wiM = mirror ? otherSide(*wiLight) : *wiLight;
+        if constexpr (std::is_same_v<M, DiffuseMaterial>) {
+          v = m.scatter(sp, woM, wiM ? &*wiM : nullptr, u, lambda);
+        } else {
+          if (wiM) v.fLight = m.eval(sp, woM, *wiM, lambda);
+          v.sampled = m.sample(sp, woM, u, uLobe, lambda);
+        }
+        if (mirror && v.sampled) v.sampled->wi = otherSide(v.sampled->wi);
+        return v;
+      },
+      model_);
+}
+
 bool Material::isDispersive() const {
   const auto* d = std::get_if<DielectricMaterial>(&model_);
   return d && d->ior().dispersive();

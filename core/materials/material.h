@@ -27,6 +27,13 @@ namespace phosphor {
 
 using MaterialModel = std::variant<DiffuseMaterial, ConductorMaterial, DielectricMaterial>;
 
+// What a path vertex asks of its material: eval toward the sampled light
+// direction (when there is one) and a BSDF sample.
+struct VertexScattering {
+  LaneSpectrum fLight{0.0};  // eval(sp, wo, *wiLight, lambda); zero without wiLight
+  std::optional<BsdfSample> sampled;  // sample(sp, wo, u, uLobe, lambda)
+};
+
 class Material {
  public:
   Material(MaterialModel model, bool twoSided) : model_(std::move(model)), twoSided_(twoSided) {}
@@ -35,6 +42,10 @@ class Material {
   LaneSpectrum pdf(const ShadingPoint& sp, Vec3 wo, Vec3 wi, const WavelengthSample& lambda) const;
   std::optional<BsdfSample> sample(const ShadingPoint& sp, Vec3 wo, Vec2 u, double uLobe,
                                    const WavelengthSample& lambda) const;
+  // eval and sample in one call, with exactly their results: a diffuse
+  // model then evaluates its reflectance table once per vertex, not twice.
+  VertexScattering scatter(const ShadingPoint& sp, Vec3 wo, const Vec3* wiLight, Vec2 u, double uLobe,
+                           const WavelengthSample& lambda) const;
   bool hasNonDeltaLobe() const;
   // Its scattering depends on λ in direction, not only in value: a
   // dielectric whose IOR varies with λ. DispersionMode::kTerminateSecondary

@@ -99,32 +99,32 @@ LaneSpectrum PathTracer::trace(const CameraRay& cameraRay, const WavelengthSampl
       for (int k = 1; k < kLanes; ++k) beta[k] = pi[k] = piBefore[k] = 0.0;
     }
 
-    // Next-event estimation.
+    // Next-event estimation: a light sample, and the BSDF toward it
+    // evaluated in the same call that samples the BSDF (Material::scatter).
+    std::optional<LightSample> ls;
+    Vec3 wi(0.0f);
     if (material.hasNonDeltaLobe()) {
-      std::optional<LightSample> ls = lights.sample(hit->position, uLight, uLightPoint, powers);
-      if (ls) {
-        Vec3 wi = frame.toLocal(ls->wi);
-        if (sameSide(ls->wi, wi.z)) {
-          LaneSpectrum f = material.eval(sp, wo, wi, lambda);
-          if (!f.isZero()) {
-            ++stats.rays;
-            Vec3 o = spawnOrigin(ls->wi);
-            // Stop short of the light by an absolute offset at its end (a
-            // relative one would let occluders near a distant light through).
-            float tMax = ls->distance - offset - spawnOffset(hit->position + ls->wi * ls->distance);
-            if (tMax > 0.0f && !scene_.occluded(o, ls->wi, tMax)) {
-              LaneSpectrum pTechniques = ls->selection * ls->pdfSolidAngle;
-              if (!ls->delta) pTechniques += material.pdf(sp, wo, wi, lambda);
-              double sum = (pi * pTechniques).sum();
-              if (sum > 0.0) radiance += beta * f * ls->emitted * (1.0 / sum);
-            }
-          }
-        }
+      ls = lights.sample(hit->position, uLight, uLightPoint, powers);
+      if (ls) wi = frame.toLocal(ls->wi);
+      if (ls && !sameSide(ls->wi, wi.z)) ls.reset();
+    }
+    VertexScattering scattering = material.scatter(sp, wo, ls ? &wi : nullptr, uBsdf, uLobe, lambda);
+    if (ls && !scattering.fLight.isZero()) {
+      ++stats.rays;
+      Vec3 o = spawnOrigin(ls->wi);
+      // Stop short of the light by an absolute offset at its end (a
+      // relative one would let occluders near a distant light through).
+      float tMax = ls->distance - offset - spawnOffset(hit->position + ls->wi * ls->distance);
+      if (tMax > 0.0f && !scene_.occluded(o, ls->wi, tMax)) {
+        LaneSpectrum pTechniques = ls->selection * ls->pdfSolidAngle;
+        if (!ls->delta) pTechniques += material.pdf(sp, wo, wi, lambda);
+        double sum = (pi * pTechniques).sum();
+        if (sum > 0.0) radiance += beta * scattering.fLight * ls->emitted * (1.0 / sum);
       }
     }
 
     // Continue by BSDF sampling at the hero.
-    std::optional<BsdfSample> bs = material.sample(sp, wo, uBsdf, uLobe, lambda);
+    std::optional<BsdfSample>& bs = scattering.sampled;
     if (!bs) break;
     Vec3 wiWorld = frame.toWorld(bs->wi);
     if (!sameSide(wiWorld, bs->wi.z)) break;

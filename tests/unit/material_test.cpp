@@ -38,6 +38,37 @@ TEST(Material, OneSidedFrontOnlyModelsAreBlackFromBehind) {
   }
 }
 
+TEST(Material, ScatterIsEvalAndSampleExactly) {
+  // The path tracer's one call per vertex must give bit for bit what eval
+  // toward the light and sample give separately, for every model and side.
+  const WavelengthSample lambda = test::defaultLanes();
+  for (const Material& m : {test::diffuse(0.5), test::diffuse(0.5, true), test::conductor(0.3f, true),
+                            test::conductor(0.0f), test::dielectric(CauchyIor{1.5, 0.0042, 0.0}, 0.2f),
+                            test::dielectric(1.5, 0.0f)}) {
+    TestRng rng(5);
+    for (int i = 0; i < 300; ++i) {
+      Vec3 wo = test::uniformDirection(rng), wi = test::uniformDirection(rng);
+      Vec2 u = test::uniform2(rng);
+      double uLobe = rng.uniform();
+      VertexScattering v = m.scatter({}, wo, i % 3 == 0 ? nullptr : &wi, u, uLobe, lambda);
+      LaneSpectrum f = i % 3 == 0 ? LaneSpectrum(0.0) : m.eval({}, wo, wi, lambda);
+      auto s = m.sample({}, wo, u, uLobe, lambda);
+      ASSERT_EQ(v.sampled.has_value(), s.has_value());
+      for (int j = 0; j < kLanes; ++j) {
+        EXPECT_EQ(v.fLight[j], f[j]);
+        if (s) {
+          EXPECT_EQ(v.sampled->f[j], s->f[j]);
+          EXPECT_EQ(v.sampled->pdf[j], s->pdf[j]);
+        }
+      }
+      if (s) {
+        EXPECT_EQ(v.sampled->wi, s->wi);
+        EXPECT_EQ(v.sampled->delta, s->delta);
+      }
+    }
+  }
+}
+
 TEST(Material, TwoSidedModelsMirrorTheFront) {
   const WavelengthSample lambda = test::defaultLanes();
   for (const Material& m : {test::diffuse(0.5, true), test::conductor(0.3f, true)}) {
