@@ -98,14 +98,6 @@ LaneSpectrum PathTracer::traceImpl(const CameraRay& cameraRay, const WavelengthS
   ++stats.paths;
 
   for (int depth = 0;; ++depth) {
-    // Draw this bounce's random numbers up front, so that every path uses
-    // the same dimensions for the same purpose (stratification).
-    Vec2 uLightPoint = sampler.next2D();
-    Vec2 uBsdf = sampler.next2D();
-    Vec2 uChoices = sampler.next2D();  // x: which light, y: which BSDF lobe
-    double uLight = uChoices.x, uLobe = uChoices.y;
-    double uRoulette = sampler.next1D();
-
     std::optional<SurfaceHit> hit;
     if (depth == 0 && start) {
       hit = *start;
@@ -118,7 +110,7 @@ LaneSpectrum PathTracer::traceImpl(const CameraRay& cameraRay, const WavelengthS
     // Emission reached by the camera ray or a BSDF sample.
     if (hit->light >= 0) {
       float cosLight = -glm::dot(hit->geometricNormal, direction);
-      LaneSpectrum le = lights.emittedRadiance(hit->light, cosLight, lambda);
+      LaneSpectrum le = lights.emittedRadiance(hit->light, cosLight, powers);
       if (!le.isZero()) {
         LaneSpectrum denominator = pi;
         if (!lastDelta) denominator += piBefore * lights.pdfOfHit(hit->light, hit->distance, cosLight, powers);
@@ -127,6 +119,15 @@ LaneSpectrum PathTracer::traceImpl(const CameraRay& cameraRay, const WavelengthS
       }
     }
     if (depth >= settings_.maxDepth || (hit->material < 0 && hit->material != kSensorReceiver)) break;
+
+    // Draw this bounce's random numbers together, so that every path uses
+    // the same dimensions for the same purpose (stratification); not before
+    // the path is known to scatter here, since a path that escapes needs none.
+    Vec2 uLightPoint = sampler.next2D();
+    Vec2 uBsdf = sampler.next2D();
+    Vec2 uChoices = sampler.next2D();  // x: which light, y: which BSDF lobe
+    double uLight = uChoices.x, uLobe = uChoices.y;
+    double uRoulette = sampler.next1D();
 
     const Material& material =
         hit->material == kSensorReceiver ? sensorReceiver_ : scene_.materials()[hit->material];
@@ -183,32 +184,32 @@ LaneSpectrum PathTracer::traceImpl(const CameraRay& cameraRay, const WavelengthS
       for (int k = 1; k < kLanes; ++k) beta[k] = pi[k] = piBefore[k] = 0.0;
     }
 
-    // Next-event estimation.
+    // Next-event estimation: a light sample, and the BSDF toward it
+    // evaluated in the same call that samples the BSDF (Material::scatter).
+    std::optional<LightSample> ls;
+    Vec3 wi(0.0f);
     if (material.hasNonDeltaLobe()) {
-      std::optional<LightSample> ls = lights.sample(hit->position, uLight, uLightPoint, lambda, powers);
-      if (ls) {
-        Vec3 wi = frame.toLocal(ls->wi);
-        if (sameSide(ls->wi, wi.z)) {
-          LaneSpectrum f = material.eval(sp, wo, wi, lambda);
-          if (!f.isZero()) {
-            ++stats.rays;
-            Vec3 o = spawnOrigin(ls->wi);
-            // Stop short of the light by an absolute offset at its end (a
-            // relative one would let occluders near a distant light through).
-            float tMax = ls->distance - offset - spawnOffset(hit->position + ls->wi * ls->distance);
-            if (tMax > 0.0f && !scene_.occluded(o, ls->wi, tMax)) {
-              LaneSpectrum pTechniques = ls->selection * ls->pdfSolidAngle;
-              if (!ls->delta) pTechniques += material.pdf(sp, wo, wi, lambda);
-              double sum = (pi * pTechniques).sum();
-              if (sum > 0.0) *sink += beta * f * ls->emitted * (1.0 / sum);
-            }
-          }
-        }
+      ls = lights.sample(hit->position, uLight, uLightPoint, powers);
+      if (ls) wi = frame.toLocal(ls->wi);
+      if (ls && !sameSide(ls->wi, wi.z)) ls.reset();
+    }
+    VertexScattering scattering = material.scatter(sp, wo, ls ? &wi : nullptr, uBsdf, uLobe, lambda);
+    if (ls && !scattering.fLight.isZero()) {
+      ++stats.rays;
+      Vec3 o = spawnOrigin(ls->wi);
+      // Stop short of the light by an absolute offset at its end (a
+      // relative one would let occluders near a distant light through).
+      float tMax = ls->distance - offset - spawnOffset(hit->position + ls->wi * ls->distance);
+      if (tMax > 0.0f && !scene_.occluded(o, ls->wi, tMax)) {
+        LaneSpectrum pTechniques = ls->selection * ls->pdfSolidAngle;
+        if (!ls->delta) pTechniques += material.pdf(sp, wo, wi, lambda);
+        double sum = (pi * pTechniques).sum();
+        if (sum > 0.0) *sink += beta * scattering.fLight * ls->emitted * (1.0 / sum);
       }
     }
 
     // Continue by BSDF sampling at the hero.
-    std::optional<BsdfSample> bs = material.sample(sp, wo, uBsdf, uLobe, lambda);
+    std::optional<BsdfSample>& bs = scattering.sampled;
     if (!bs) break;
     Vec3 wiWorld = frame.toWorld(bs->wi);
     if (!sameSide(wiWorld, bs->wi.z)) break;
