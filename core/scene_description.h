@@ -130,7 +130,7 @@ struct RenderSettingsDesc {
   int maxDepth = 16;
   unsigned seed = 0;
   std::string integrator = "path";  // or "reuse"
-  int reuseBlock = 2;                // pixels per side of a path-reuse block
+  int reuseBlock = 3;                // pixels per side of a path-reuse block
   std::string wavelengths = "cmis";
   std::string dispersion = "mis";  // or "terminate"
 };

@@ -56,7 +56,7 @@ int main(int argc, char** argv) {
   renderCmd->add_option("--threads", render.threads, "Worker threads (default: all cores)");
   renderCmd->add_option("--seed", render.seed, "Seed of the sampler");
   renderCmd->add_option("--integrator", render.integrator, "Integrator: path or reuse");
-  renderCmd->add_option("--reuse-block", render.reuseBlock, "Pixels per side of a path-reuse block, 1 to 8 (default 2)");
+  renderCmd->add_option("--reuse-block", render.reuseBlock, "Pixels per side of a path-reuse block, 1 to 8 (default 3)");
   renderCmd->add_option("--wavelengths", render.wavelengths, "Wavelength sampler: hero, visible or cmis");
   renderCmd->add_option("--max-depth", render.maxDepth, "Maximum number of bounces");
   renderCmd->add_option("--dispersion", render.dispersion, "mis (default) or terminate");

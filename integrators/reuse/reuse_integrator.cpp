@@ -58,11 +58,8 @@ RenderOutcome renderWithReuse(const Scene& scene, const WavelengthDistribution& 
   const int blocksPerItem = std::max(1, kWorkPixels / b);
 
   runPasses(options.budget, options.showProgress, std::uint64_t(x1 - x0) * (y1 - y0), outcome, [&](int pass) {
-    // The block grid's offset this pass, in [0, b)².
     const auto sample = static_cast<std::uint32_t>(options.budget.firstSample + std::uint32_t(pass));
-    std::uint32_t h = PixelSampler::hash(options.seed ^ PixelSampler::hash(0x9e3779b9u + sample));
-    int ox = b > 1 ? int(h % std::uint32_t(b)) : 0, oy = b > 1 ? int((h >> 16) % std::uint32_t(b)) : 0;
-    int bx0 = x0 - ox, by0 = y0 - oy;
+    const int bx0 = x0, by0 = y0;  // a fixed grid: see reuse_integrator.h
     int blocksX = (x1 - bx0 + b - 1) / b, blocksY = (y1 - by0 + b - 1) / b;
     int itemsX = (blocksX + blocksPerItem - 1) / blocksPerItem, itemsY = (blocksY + blocksPerItem - 1) / blocksPerItem;
 

@@ -9,8 +9,12 @@
 //   pixel would draw its own, so that the spectral estimator of §3 holds
 //   across the reused paths (they all carry the same lanes). With B = 1
 //   the integrator is the path tracer, sample for sample.
-// - The block grid is offset per pass by a hash of (seed, pass), so block
-//   edges move and their correlation averages out over passes.
+// - The block grid is fixed. Every pixel of a block then sees, over the
+//   passes, one pixel's Owen-scrambled sequence of tuples, which is
+//   stratified; a grid moved per pass would hand each pixel tuples from
+//   different pixels' sequences, unstratified. Measured on the FL11 Cornell
+//   box (128², 400 spp, B = 2): a moving grid gave 1.6× the path tracer's
+//   MSE, the fixed grid 0.61× (the spectral noise of the lamp's edges).
 // - Pixels whose primary vertex is not diffuse (glass, metal, lights, the
 //   sky) keep their own path and take no part. A non-diffuse secondary
 //   vertex is not offered; its pixel's path goes on through it as usual.
@@ -29,7 +33,7 @@
 namespace phosphor {
 
 struct ReuseSettings {
-  int block = 2;  // B: pixels per side of a reuse block, 1 to 8
+  int block = 3;  // B: pixels per side of a reuse block, 1 to 8 (3: README, "Path reuse")
 };
 
 RenderOutcome renderWithReuse(const Scene& scene, const WavelengthDistribution& wavelengths,

@@ -2,13 +2,12 @@
 // tracer.
 //
 // Statistics. Reuse correlates the pixels of a block (they share samples
-// and a wavelength tuple), and the block grid moves per pass, so a pixel is
-// correlated with pixels up to 2B − 1 away. The tests therefore average the
-// per-pixel difference over cells of 8 × 8 pixels (B ≤ 4), treat the cell
-// means as the samples of the z-test, and use |z| < kComparisonZ (4.5) per
-// region and channel, as the sampler comparisons do. Correlation between
-// adjacent cells comes only from blocks straddling their border (at most
-// (B − 1)/8 of a cell's pixels per edge), which the margin absorbs.
+// and a wavelength tuple). The tests therefore average the per-pixel
+// difference over cells of 8 × 8 pixels (B ≤ 4), treat the cell means as
+// the samples of the z-test, and use |z| < kComparisonZ (4.5) per region
+// and channel, as the sampler comparisons do. Correlation between adjacent
+// cells comes only from blocks straddling their border (for B = 3, one
+// row or column of blocks in three), which the margin absorbs.
 
 #include <gtest/gtest.h>
 
