@@ -5,6 +5,7 @@ add_library(phosphor_integrators STATIC
   path/path_integrator.cpp
   path/path_tracer.cpp
   irradiance/irradiance_measurement.cpp
+  irradiance/irradiance_merge.cpp
   irradiance/irradiance_report.cpp
   reuse/reuse_block.cpp
   reuse/reuse_integrator.cpp
@@ -12,4 +13,4 @@ add_library(phosphor_integrators STATIC
   wavelength_samplers.cpp
 )
 target_include_directories(phosphor_integrators PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(phosphor_integrators PUBLIC phosphor_core TBB::tbb PRIVATE fmt::fmt)
+target_link_libraries(phosphor_integrators PUBLIC phosphor_core TBB::tbb PRIVATE fmt::fmt nlohmann_json::nlohmann_json)

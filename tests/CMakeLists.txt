@@ -186,4 +186,15 @@ set_tests_properties(cli.batch_rejects_empty-sweep PROPERTIES
   PASS_REGULAR_EXPRESSION "bad-empty-sweep.json:3: parameter 'lamp' has no values")
 set_tests_properties(cli.batch_rejects_unknown-parameter PROPERTIES
   PASS_REGULAR_EXPRESSION "bad-unknown-parameter.json:2: the base scene has no 'shapes\\[7\\].emision.spectrum'")
-set_tests_properties(cli.batch_resumes_to_the_same_report PROPERTIES LABELS render)
+add_test(NAME cli.merge_of_parts_equals_the_unsplit_render
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/batch/merge_test.sh $<TARGET_FILE:phosphor>
+          ${CMAKE_SOURCE_DIR}/data/scenes/office-desk.json ${CMAKE_CURRENT_BINARY_DIR}/merge-test)
+set_tests_properties(cli.batch_resumes_to_the_same_report cli.merge_of_parts_equals_the_unsplit_render
+  PROPERTIES LABELS render)
+
+# Slurm for scale-out: a single-node Slurm started by tools/slurm_local.sh
+# runs a four-task array (two jobs × two parts), then the report job merges.
+add_test(NAME slurm.four_task_array_then_merge
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/batch/slurm_test.sh $<TARGET_FILE:phosphor>
+          ${CMAKE_CURRENT_SOURCE_DIR}/batch/split.json ${CMAKE_CURRENT_BINARY_DIR}/slurm-test)
+set_tests_properties(slurm.four_task_array_then_merge PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 400)

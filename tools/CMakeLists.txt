@@ -4,7 +4,9 @@ add_executable(phosphor
   batch_manifest.cpp
   compare_command.cpp
   measure_command.cpp
+  merge_command.cpp
   phosphor_main.cpp
+  preview_from_exr.cpp
   render_command.cpp
   spectrum_commands.cpp
 )

@@ -10,8 +10,11 @@
 
 #include "batch_manifest.h"
 #include "core/atomic_file.h"
+#include "core/irradiance_sensors.h"
 #include "core/scene_parser.h"
 #include "measure_command.h"
+#include "merge_command.h"
+#include "preview_from_exr.h"
 #include "render_command.h"
 
 namespace phosphor {
@@ -61,19 +64,43 @@ void validateJobs(const BatchManifest& m, const std::vector<BatchJob>& jobs) {
   }
 }
 
-// Returns the exit code of the render (130 when interrupted).
-int runJob(const BatchManifest& m, const BatchJob& job, const fs::path& out, const BatchCommandOptions& o) {
-  JobPaths p = pathsOf(out, job);
+// The samples of part `part` of `parts` of a budget of `spp`.
+std::pair<int, int> partRange(int spp, int part, int parts) {
+  int first = int(std::int64_t(spp) * part / parts), next = int(std::int64_t(spp) * (part + 1) / parts);
+  return {first, next - first};
+}
+
+int sensorSppOf(const BatchManifest& m, const BatchJob& job) {
+  if (m.sensorSpp > 0) return m.sensorSpp;
+  return job.scene["sensors"].value("spp", IrradianceSensorsDesc{}.spp);
+}
+
+fs::path partDir(const JobPaths& p, int part) { return p.dir / fmt::format("part-{}", part); }
+
+void writeJobScene(const BatchJob& job, const JobPaths& p) {
   fs::create_directories(p.dir);
   writeTextAtomically(p.scene, job.scene.dump(2) + "\n");
+}
+
+// Renders the image and measures the sensors of samples [first, first +
+// count) into `dir` (image.exr, sensors.json; previews only for a whole
+// job). Returns the exit code (130 when interrupted).
+int renderSamples(const BatchManifest& m, const BatchJob& job, const JobPaths& p, const fs::path& dir, int part,
+                  const BatchCommandOptions& o) {
+  fs::create_directories(dir);
+  bool whole = m.parts == 1;
   if (m.renderSpp > 0) {
+    auto [first, count] = partRange(m.renderSpp, part, m.parts);
     RenderCommandOptions r;
     r.scene = p.scene.string();
     r.sceneBaseDir = m.baseScene.parent_path().string();
-    r.output = p.image.string();
-    r.preview = p.preview.string();
-    r.falsecolor = p.falsecolor.string();
-    r.spp = m.renderSpp;
+    r.output = (dir / "image.exr").string();
+    if (whole) {
+      r.preview = p.preview.string();
+      r.falsecolor = p.falsecolor.string();
+    }
+    r.spp = count;
+    r.firstSample = std::uint32_t(first);
     if (m.width > 0) r.resolution = {m.width, m.height};
     r.threads = o.threads;
     r.quiet = true;
@@ -81,22 +108,72 @@ int runJob(const BatchManifest& m, const BatchJob& job, const fs::path& out, con
     if (code != 0) return code;
   }
   if (hasSensors(job)) {
+    auto [first, count] = partRange(sensorSppOf(m, job), part, m.parts);
     MeasureCommandOptions s;
     s.scene = p.scene.string();
     s.sceneBaseDir = m.baseScene.parent_path().string();
-    s.output = p.sensors.string();
-    if (m.sensorSpp > 0) s.spp = m.sensorSpp;
+    s.output = (dir / "sensors.json").string();
+    s.spp = count;
+    s.firstSample = std::uint32_t(first);
     s.threads = o.threads;
     s.quiet = true;
     int code = runMeasure(s);
     if (code != 0) return code;
   }
+  return 0;
+}
+
+void markComplete(const BatchManifest& m, const BatchJob& job, const JobPaths& p) {
   nlohmann::json done;
   done["job"] = job.index;
   done["name"] = job.name;
+  done["parts"] = m.parts;
   for (std::size_t k = 0; k < m.parameters.size(); ++k) done["parameters"][m.parameters[k].name] = job.valueLabels[k];
   for (const fs::path& f : outputsOf(m, job, p)) done["outputs"].push_back(f.filename().string());
   writeTextAtomically(p.complete, done.dump(2) + "\n");  // last: the job is complete
+}
+
+bool partComplete(const JobPaths& p, int part) { return fs::exists(partDir(p, part) / "complete.json"); }
+
+// Merges a split job's parts into its outputs once every part is done
+// (phosphor merge, then the previews from the merged image). Returns false
+// while parts are missing.
+bool finishSplitJob(const BatchManifest& m, const BatchJob& job, const JobPaths& p) {
+  for (int k = 0; k < m.parts; ++k)
+    if (!partComplete(p, k)) return false;
+  auto parts = [&](const char* file) {
+    std::vector<std::string> v;
+    for (int k = 0; k < m.parts; ++k) v.push_back((partDir(p, k) / file).string());
+    return v;
+  };
+  if (m.renderSpp > 0) {
+    runMerge(parts("image.exr"), p.image.string(), true);
+    SceneDescription desc = parseSceneFile(p.scene, m.baseScene.parent_path());
+    writePreviewsFromExr(p.image, p.preview, p.falsecolor, desc.camera.exposure);
+  }
+  if (hasSensors(job)) runMerge(parts("sensors.json"), p.sensors.string(), true);
+  markComplete(m, job, p);
+  return true;
+}
+
+// Runs one job (every part, or only `onlyPart`), skipping finished parts.
+int runJob(const BatchManifest& m, const BatchJob& job, const fs::path& out, const BatchCommandOptions& o,
+           std::optional<int> onlyPart = std::nullopt) {
+  JobPaths p = pathsOf(out, job);
+  writeJobScene(job, p);
+  if (m.parts == 1) {
+    int code = renderSamples(m, job, p, p.dir, 0, o);
+    if (code != 0) return code;
+    markComplete(m, job, p);
+    return 0;
+  }
+  for (int k = 0; k < m.parts; ++k) {
+    if ((onlyPart && k != *onlyPart) || partComplete(p, k)) continue;
+    int code = renderSamples(m, job, p, partDir(p, k), k, o);
+    if (code != 0) return code;
+    writeTextAtomically(partDir(p, k) / "complete.json", fmt::format("{{\"part\": {}}}\n", k));
+  }
+  if (!onlyPart) finishSplitJob(m, job, p);
   return 0;
 }
 
@@ -209,19 +286,19 @@ std::string shellQuote(const std::string& s) {
   return out + "'";
 }
 
-fs::path writeSlurmScript(const BatchManifest& m, std::size_t jobs, const fs::path& out,
+fs::path writeSlurmScript(const BatchManifest& m, std::size_t tasks, const fs::path& out,
                           const BatchCommandOptions& o) {
   fs::path self = fs::read_symlink("/proc/self/exe");
   std::string cpus = o.threads ? std::to_string(*o.threads) : "2";
   std::string script = fmt::format(
       "#!/bin/bash\n"
-      "# Written by phosphor batch --slurm: one array task per job of {}.\n"
+      "# Written by phosphor batch --slurm: one array task per job (and part) of {}.\n"
       "#SBATCH --job-name=phosphor-batch\n"
       "#SBATCH --array=0-{}\n"
       "#SBATCH --cpus-per-task={}\n"
       "#SBATCH --output={}/slurm-%A_%a.out\n"
-      "exec {} batch {} --output {} --job \"$SLURM_ARRAY_TASK_ID\" --threads {} -q\n",
-      m.file.string(), jobs - 1, cpus, out.string(), shellQuote(self.string()), shellQuote(m.file.string()),
+      "exec {} batch {} --output {} --task \"$SLURM_ARRAY_TASK_ID\" --threads {} -q\n",
+      m.file.string(), tasks - 1, cpus, out.string(), shellQuote(self.string()), shellQuote(m.file.string()),
       shellQuote(out.string()), cpus);
   fs::path path = out / "batch.sbatch";
   writeTextAtomically(path, script);
@@ -255,19 +332,26 @@ int runBatch(const BatchCommandOptions& o) {
   fs::create_directories(out);
   if (o.job && (*o.job < 0 || *o.job >= int(jobs.size())))
     throw std::runtime_error(fmt::format("--job {} is not a job of {} (0 to {})", *o.job, o.manifest, jobs.size() - 1));
+  const int tasks = int(jobs.size()) * m.parts;
+  if (o.task && (*o.task < 0 || *o.task >= tasks))
+    throw std::runtime_error(fmt::format("--task {} is not a task of {} (0 to {})", *o.task, o.manifest, tasks - 1));
 
   if (o.reportOnly) {
+    // Split jobs whose parts all finished (array tasks) are merged here.
+    if (m.parts > 1)
+      for (const BatchJob& job : jobs)
+        if (!isComplete(m, job, pathsOf(out, job))) finishSplitJob(m, job, pathsOf(out, job));
     writeReport(m, jobs, out);
     if (!o.quiet) fmt::print(stderr, "phosphor: report -> {}\n", (out / "report.html").string());
     return 0;
   }
   validateJobs(m, jobs);
   if (o.slurm) {
-    fs::path script = writeSlurmScript(m, jobs.size(), out, o);
+    fs::path script = writeSlurmScript(m, std::size_t(tasks), out, o);
     if (!o.submit) {
       fmt::print(stderr, "phosphor: wrote {} ({} array tasks) and report.sbatch; submit with\n"
                  "  id=$(sbatch --parsable {}) && sbatch --dependency=afterok:$id {}\n",
-                 script.string(), jobs.size(), script.string(), (out / "report.sbatch").string());
+                 script.string(), tasks, script.string(), (out / "report.sbatch").string());
       return 0;
     }
     std::string id = runCommand("sbatch --parsable " + shellQuote(script.string()));
@@ -278,6 +362,12 @@ int runBatch(const BatchCommandOptions& o) {
     return 0;
   }
 
+  if (o.task) {  // one Slurm array task: one part of one job
+    const BatchJob& job = jobs[std::size_t(*o.task / m.parts)];
+    int part = *o.task % m.parts;
+    if (!o.quiet) fmt::print(stderr, "phosphor: task {}: job {}, part {} of {}\n", *o.task, job.name, part + 1, m.parts);
+    return runJob(m, job, out, o, m.parts > 1 ? std::optional<int>(part) : std::nullopt);
+  }
   int ran = 0, skipped = 0;
   for (const BatchJob& job : jobs) {
     if (o.job && job.index != *o.job) continue;

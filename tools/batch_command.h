@@ -9,7 +9,10 @@
 // colour side by side with every job's sensor summaries) is rebuilt from
 // the jobs' files, so a resumed batch writes the same report.
 //
-// --job K runs job K only (a Slurm array task) and writes no report;
+// "parts": P in the manifest splits every job by sample range into P
+// parts (DIR/<job>/part-K/), merged (phosphor merge) when all are done.
+// --job K runs job K only and --task T one part of one job (a Slurm array
+// task: job T / P, part T % P); neither writes the report;
 // --report-only writes the report from finished jobs; --slurm writes
 // DIR/batch.sbatch (an array over the jobs, then the report) and, with
 // --submit, submits it with sbatch.
@@ -21,7 +24,7 @@ namespace phosphor {
 
 struct BatchCommandOptions {
   std::string manifest, output;
-  std::optional<int> job, threads;
+  std::optional<int> job, task, threads;
   bool reportOnly = false, slurm = false, submit = false, quiet = false;
 };
 

@@ -83,6 +83,7 @@ BatchManifest readBatchManifest(const std::filesystem::path& path) {
     m.sensorSpp = getIntIn(*sensors, "spp", 1024, atLeast(1));
     sensors->finish();
   }
+  m.parts = getIntIn(root, "parts", 1, closedInterval(1, 1024));
   if (m.renderSpp == 0 && m.sensorSpp == 0 && !m.base.contains("sensors"))
     root.fail("the manifest asks for neither images (\"render\") nor sensors, and the base scene has none");
 

@@ -5,6 +5,7 @@
 //     "scene": "office-desk.json",                  // relative to the manifest
 //     "render": {"spp": 64, "resolution": [320, 240]},  // per job; omit for no image
 //     "sensors": {"spp": 1024},                     // per job; the scene's sensors, if any
+//     "parts": 2,                                   // split each job by samples (Slurm arrays)
 //     "vary": [
 //       {"name": "lamp", "key": "shapes[7].emission.spectrum",
 //        "values": ["LED-B3", "FL11", "lamps/my-lamp.csv"]},
@@ -48,6 +49,7 @@ struct BatchManifest {
   int renderSpp = 0;  // 0: no image
   int width = 0, height = 0;  // 0: the scene's resolution
   int sensorSpp = 0;  // 0: the scene's sensors.spp
+  int parts = 1;      // each job split by sample range into this many parts
 
   std::vector<BatchJob> jobs() const;
 };

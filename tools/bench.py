@@ -57,6 +57,35 @@ def scene_path(name):
     return p
 
 
+def strip_comments(text):
+    """Scene files allow // and /* */ comments (nlohmann's reader); json does not."""
+    out, i, quoted = [], 0, False
+    while i < len(text):
+        c = text[i]
+        if quoted:
+            out.append(c)
+            if c == "\\":
+                out.append(text[i + 1])
+                i += 1
+            elif c == '"':
+                quoted = False
+        elif c == '"':
+            quoted = True
+            out.append(c)
+        elif text.startswith("//", i):
+            i = text.find("\n", i)
+            if i < 0:
+                break
+            continue
+        elif text.startswith("/*", i):
+            i = text.find("*/", i) + 2
+            continue
+        else:
+            out.append(c)
+        i += 1
+    return "".join(out)
+
+
 def scene_files(scene):
     """The scene file and every existing file its strings name (meshes,
     spectra, textures), so that editing any of them changes the hash."""
@@ -72,7 +101,7 @@ def scene_files(scene):
         elif isinstance(v, list):
             for x in v:
                 walk(x)
-    walk(json.loads(scene.read_text()))
+    walk(json.loads(strip_comments(scene.read_text())))
     return sorted(set(files))
 
 
@@ -129,6 +158,15 @@ def reference(phosphor, scene, config, cache, threads, log):
     tmp.rename(path)
     log(f"{scene.stem}: reference in {r['seconds']:.1f} s")
     return path
+
+
+def write_csv(path, rows):
+    fields = ["scene", "technique", "budget", "budget_value", "spp", "seconds", "msamples_per_s"] + METRICS + \
+             ["CIEDE2000", "nonFinite"]
+    with open(path, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=fields)
+        w.writeheader()
+        w.writerows(rows)
 
 
 def plot(rows, scenes, techniques, out, log):
@@ -252,13 +290,9 @@ def main():
                     rows.append(dict(scene=scene.stem, technique=t, budget=kind, budget_value=value, **r, **m))
                     log(f"{scene.stem} {t:7} {kind} {value:>6g}: {r['spp']:5d} spp {r['seconds']:7.2f} s "
                         f"relMSE {m['relMSE']:.4g} ΔE00 {m['CIEDE2000']:.3g}")
+            write_csv(args.out / "bench.csv", rows)  # after every scene: a failure later keeps these
 
-    fields = ["scene", "technique", "budget", "budget_value", "spp", "seconds", "msamples_per_s"] + METRICS + \
-             ["CIEDE2000", "nonFinite"]
-    with open(args.out / "bench.csv", "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=fields)
-        w.writeheader()
-        w.writerows(rows)
+    write_csv(args.out / "bench.csv", rows)
     log(f"wrote {args.out / 'bench.csv'}")
     names = [s.stem for s in scenes]
     plot(rows, names, args.techniques, args.out, log)

@@ -10,6 +10,7 @@
 #include "batch_command.h"
 #include "compare_command.h"
 #include "measure_command.h"
+#include "merge_command.h"
 #include "render_command.h"
 #include "spectrum_commands.h"
 
@@ -81,12 +82,21 @@ int main(int argc, char** argv) {
   CLI::App* batchCmd = app.add_subcommand("batch", "Run a sweep of jobs from a manifest (images, sensors, report)");
   batchCmd->add_option("manifest", batch.manifest, "Batch manifest (JSON)")->required();
   batchCmd->add_option("--output", batch.output, "Output folder")->required();
-  batchCmd->add_option("--job", batch.job, "Run only this job (a Slurm array index)");
+  batchCmd->add_option("--job", batch.job, "Run only this job");
+  batchCmd->add_option("--task", batch.task, "Run only this part of a job (a Slurm array index)");
   batchCmd->add_option("--threads", batch.threads, "Worker threads per job (default: all cores)");
   batchCmd->add_flag("--report-only", batch.reportOnly, "Only rebuild the report from finished jobs");
   batchCmd->add_flag("--slurm", batch.slurm, "Write a Slurm array script instead of running");
   batchCmd->add_flag("--submit", batch.submit, "With --slurm: submit it with sbatch");
   batchCmd->add_flag("-q,--quiet", batch.quiet, "No progress lines");
+
+  std::vector<std::string> mergeParts;
+  std::string mergeOutput;
+  bool mergeQuiet = false;
+  CLI::App* mergeCmd = app.add_subcommand("merge", "Combine the parts of a split render (.exr) or measurement (.json)");
+  mergeCmd->add_option("parts", mergeParts, "The parts (rendered with --first-sample)")->required();
+  mergeCmd->add_option("-o,--output", mergeOutput, "The merged image or results")->required();
+  mergeCmd->add_flag("-q,--quiet", mergeQuiet, "No summary line");
 
   phosphor::CompareOptions compare;
   CLI::App* compareCmd = app.add_subcommand("compare", "Error metrics of an EXR against a reference EXR");
@@ -103,6 +113,7 @@ int main(int argc, char** argv) {
     if (*compareCmd) return phosphor::runCompare(compare);
     if (*measureCmd) return phosphor::runMeasure(measure);
     if (*batchCmd) return phosphor::runBatch(batch);
+    if (*mergeCmd) return phosphor::runMerge(mergeParts, mergeOutput, mergeQuiet);
     if (*spectra) return phosphor::listSpectra(kind);
     if (*info) return phosphor::describeSpectrum(spectrum, observer);
     fmt::print("{}", app.help());

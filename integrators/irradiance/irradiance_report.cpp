@@ -72,7 +72,8 @@ void writeIrradianceJson(const std::filesystem::path& path, const IrradianceResu
                    "  \"wavelengths\": {},\n",
                    res.spp, res.firstSample, res.seed, res.seconds, jsonString(res.wavelengths));
   t += "  \"alphaOpicDaylightEfficacy_W_per_lm\": {";
-  for (int a = 0; a < 5; ++a) t += fmt::format("{}{}: {:.9g}", a ? ", " : "", jsonString(kAlphaOpicChannels[a]), res.daylightEfficacy[a]);
+  for (int a = 0; a < 5; ++a)
+    t += fmt::format("{}{}: {:.17g}", a ? ", " : "", jsonString(kAlphaOpicChannels[a]), res.daylightEfficacy[a]);
   t += "},\n  \"grids\": [\n";
   for (std::size_t g = 0; g < res.grids.size(); ++g) {
     const IrradianceGrid& grid = res.grids[g];
@@ -89,7 +90,7 @@ void writeIrradianceJson(const std::filesystem::path& path, const IrradianceResu
                      jsonString(r.sensor), r.row, r.column, r.position.x, r.position.y, r.position.z, r.normal.x,
                      r.normal.y, r.normal.z, r.samples);
     for (std::size_t c = 0; c < res.channels.size(); ++c)
-      t += fmt::format("{}{}: {{\"mean\": {:.9g}, \"standardError\": {:.9g}, \"units\": {}}}", c ? ", " : "",
+      t += fmt::format("{}{}: {{\"mean\": {:.17g}, \"standardError\": {:.17g}, \"units\": {}}}", c ? ", " : "",
                        jsonString(res.channels[c]), r.mean[c], r.standardError[c], jsonString(res.units[c]));
     for (int a = 0; a < 5; ++a)
       t += fmt::format(", {}: {{\"mean\": {:.9g}, \"standardError\": {:.9g}, \"units\": \"lx\"}}",

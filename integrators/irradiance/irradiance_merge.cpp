@@ -1,0 +1,128 @@
+#include "irradiance_merge.h"
+
+#include <fmt/core.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "spectral/alpha_opic.h"
+
+namespace phosphor {
+
+IrradianceResults readIrradianceJson(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path.string() + ": cannot read the sensor results");
+  std::stringstream text;
+  text << in.rdbuf();
+  IrradianceResults res;
+  try {
+    nlohmann::ordered_json j = nlohmann::ordered_json::parse(text.str());
+    res.spp = j.at("spp");
+    res.firstSample = j.at("firstSample");
+    res.seed = j.at("seed");
+    res.seconds = j.at("seconds");
+    res.wavelengths = j.at("wavelengths");
+    for (int a = 0; a < 5; ++a) res.daylightEfficacy[a] = j.at("alphaOpicDaylightEfficacy_W_per_lm").at(kAlphaOpicChannels[a]);
+    for (const auto& r : j.at("readings")) {
+      IrradianceReading reading;
+      reading.sensor = r.at("sensor");
+      reading.row = r.at("row");
+      reading.column = r.at("column");
+      for (int k = 0; k < 3; ++k) {
+        reading.position[k] = r.at("position")[k];
+        reading.normal[k] = r.at("normal")[k];
+      }
+      reading.samples = r.at("samples");
+      bool first = res.readings.empty();
+      for (const auto& [name, v] : r.at("values").items()) {
+        if (name.size() > 4 && name.compare(name.size() - 4, 4, "_edi") == 0) continue;  // derived
+        if (first) {
+          res.channels.push_back(name);
+          res.units.push_back(v.at("units"));
+        }
+        reading.mean.push_back(v.at("mean"));
+        reading.standardError.push_back(v.at("standardError"));
+      }
+      if (reading.mean.size() != res.channels.size())
+        throw std::runtime_error("readings have different channels");
+      res.readings.push_back(std::move(reading));
+    }
+    std::size_t first = 0;
+    for (const auto& g : j.at("grids")) {
+      IrradianceGrid grid{g.at("name"), g.at("rows"), g.at("columns"), 0};
+      while (first < res.readings.size() && res.readings[first].sensor != grid.name) ++first;
+      grid.first = first;
+      res.grids.push_back(grid);
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(path.string() + ": not Phosphor sensor results: " + e.what());
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(path.string() + ": " + e.what());
+  }
+  auto index = [&](const std::string& name) {
+    auto it = std::find(res.channels.begin(), res.channels.end(), name);
+    if (it == res.channels.end()) throw std::runtime_error(path.string() + ": no channel '" + name + "'");
+    return int(it - res.channels.begin());
+  };
+  res.photopicChannel = index("illuminance");
+  for (int a = 0; a < 5; ++a) res.alphaOpicChannel[a] = index(kAlphaOpicChannels[a]);
+  return res;
+}
+
+IrradianceResults mergeIrradiance(const std::vector<IrradianceResults>& parts, const std::vector<std::string>& names) {
+  if (parts.empty()) throw std::runtime_error("nothing to merge");
+  IrradianceResults out = parts[0];
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> ranges;
+  for (std::size_t p = 0; p < parts.size(); ++p) {
+    const IrradianceResults& r = parts[p];
+    if (r.channels != out.channels || r.readings.size() != out.readings.size())
+      throw std::runtime_error(names[p] + ": its sensors or channels differ from " + names[0] + "'s");
+    if (r.seed != out.seed || r.wavelengths != out.wavelengths)
+      throw std::runtime_error(names[p] + ": seed or wavelength sampler differ from " + names[0] + "'s");
+    for (std::size_t i = 0; i < r.readings.size(); ++i)
+      if (r.readings[i].sensor != out.readings[i].sensor || r.readings[i].row != out.readings[i].row ||
+          r.readings[i].column != out.readings[i].column)
+        throw std::runtime_error(names[p] + ": its sensor points differ from " + names[0] + "'s");
+    ranges.push_back({r.firstSample, r.firstSample + std::uint64_t(r.spp)});
+  }
+  std::vector<std::size_t> order(parts.size());
+  for (std::size_t p = 0; p < order.size(); ++p) order[p] = p;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return ranges[a] < ranges[b]; });
+  for (std::size_t k = 1; k < order.size(); ++k)
+    if (ranges[order[k]].first < ranges[order[k - 1]].second)
+      throw std::runtime_error(fmt::format("{} and {} overlap: samples {}–{} and {}–{}", names[order[k - 1]],
+                                           names[order[k]], ranges[order[k - 1]].first, ranges[order[k - 1]].second - 1,
+                                           ranges[order[k]].first, ranges[order[k]].second - 1));
+
+  out.spp = 0;
+  out.seconds = 0.0;
+  out.firstSample = std::uint32_t(ranges[order[0]].first);
+  for (const IrradianceResults& r : parts) {
+    out.spp += r.spp;
+    out.seconds += r.seconds;
+  }
+  for (std::size_t i = 0; i < out.readings.size(); ++i) {
+    IrradianceReading& m = out.readings[i];
+    double n = 0.0;
+    for (const IrradianceResults& r : parts) n += double(r.readings[i].samples);
+    m.samples = std::uint64_t(n);
+    for (std::size_t c = 0; c < out.channels.size(); ++c) {
+      double mean = 0.0;
+      for (const IrradianceResults& r : parts) mean += double(r.readings[i].samples) * r.readings[i].mean[c] / n;
+      double m2 = 0.0;
+      for (const IrradianceResults& r : parts) {
+        double ni = double(r.readings[i].samples), se = r.readings[i].standardError[c], d = r.readings[i].mean[c] - mean;
+        m2 += se * se * ni * (ni - 1.0) + ni * d * d;
+      }
+      m.mean[c] = mean;
+      m.standardError[c] = n > 1.0 ? std::sqrt(m2 / (n - 1.0) / n) : 0.0;
+    }
+  }
+  return out;
+}
+
+}  // namespace phosphor

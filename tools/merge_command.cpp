@@ -1,0 +1,135 @@
+#include "merge_command.h"
+
+#include <OpenImageIO/imageio.h>
+#include <fmt/core.h>
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <stdexcept>
+
+#include "integrators/irradiance/irradiance_merge.h"
+#include "measure_command.h"
+
+namespace phosphor {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ExrPart {
+  std::string path;
+  OIIO::ImageSpec spec;
+  std::vector<float> pixels;
+  std::uint64_t spp = 0, first = 0;
+};
+
+std::string attribute(const OIIO::ImageSpec& spec, const char* name) {
+  return spec.get_string_attribute(name);
+}
+
+std::uint64_t number(const ExrPart& p, const char* name) {
+  std::string v = attribute(p.spec, name);
+  if (v.empty()) throw std::runtime_error(p.path + ": no " + name + " in its header (not a Phosphor render?)");
+  return std::stoull(v);
+}
+
+ExrPart readPart(const std::string& path) {
+  auto in = OIIO::ImageInput::open(path);
+  if (!in) throw std::runtime_error(path + ": cannot open: " + OIIO::geterror());
+  ExrPart p;
+  p.path = path;
+  p.spec = in->spec();
+  p.pixels.resize(std::size_t(p.spec.width) * p.spec.height * p.spec.nchannels);
+  if (!in->read_image(0, 0, 0, p.spec.nchannels, OIIO::TypeDesc::FLOAT, p.pixels.data()))
+    throw std::runtime_error(path + ": cannot read the pixels: " + in->geterror());
+  if (attribute(p.spec, "phosphor:interrupted") == "yes" || number(p, "phosphor:sppMin") != number(p, "phosphor:sppMax"))
+    throw std::runtime_error(path + ": an interrupted render (pixels have n or n + 1 samples); render the part again");
+  p.spp = number(p, "phosphor:spp");
+  p.first = number(p, "phosphor:firstSample");
+  return p;
+}
+
+void mergeImages(const std::vector<std::string>& paths, const std::string& output, bool quiet) {
+  std::vector<ExrPart> parts;
+  for (const std::string& p : paths) parts.push_back(readPart(p));
+  const ExrPart& a = parts[0];
+  for (const ExrPart& p : parts) {
+    if (p.spec.width != a.spec.width || p.spec.height != a.spec.height || p.spec.channelnames != a.spec.channelnames)
+      throw std::runtime_error(p.path + ": its size or channels differ from " + a.path + "'s");
+    for (const char* key : {"phosphor:scene", "phosphor:seed", "phosphor:integrator", "phosphor:wavelengths",
+                            "phosphor:cmisEpsilon", "phosphor:maxDepth", "phosphor:dispersion", "phosphor:reuseBlock"})
+      if (attribute(p.spec, key) != attribute(a.spec, key))
+        throw std::runtime_error(fmt::format("{}: {} is '{}' but {} has '{}'", p.path, key, attribute(p.spec, key),
+                                             a.path, attribute(a.spec, key)));
+  }
+  std::vector<std::size_t> order(parts.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return parts[x].first < parts[y].first; });
+  for (std::size_t k = 1; k < order.size(); ++k) {
+    const ExrPart &prev = parts[order[k - 1]], &next = parts[order[k]];
+    if (next.first < prev.first + prev.spp)
+      throw std::runtime_error(fmt::format("{} and {} overlap: samples {}–{} and {}–{}", prev.path, next.path,
+                                           prev.first, prev.first + prev.spp - 1, next.first, next.first + next.spp - 1));
+  }
+
+  std::uint64_t total = 0;
+  double seconds = 0.0;
+  for (const ExrPart& p : parts) {
+    total += p.spp;
+    std::string s = attribute(p.spec, "phosphor:seconds");
+    if (!s.empty()) seconds += std::stod(s);
+  }
+  std::vector<float> merged(a.pixels.size());
+  for (std::size_t i = 0; i < merged.size(); ++i) {
+    double sum = 0.0;
+    for (const ExrPart& p : parts) sum += double(p.spp) * double(p.pixels[i]);
+    merged[i] = float(sum / double(total));
+  }
+  OIIO::ImageSpec spec = a.spec;
+  spec.attribute("phosphor:spp", std::to_string(total));
+  spec.attribute("phosphor:sppMin", std::to_string(total));
+  spec.attribute("phosphor:sppMax", std::to_string(total));
+  spec.attribute("phosphor:firstSample", std::to_string(parts[order[0]].first));
+  spec.attribute("phosphor:seconds", fmt::format("{:.3f}", seconds));
+  std::vector<std::string> names;
+  for (const ExrPart& p : parts) names.push_back(fs::path(p.path).filename().string());
+  spec.attribute("phosphor:mergedFrom", fmt::format("{}", fmt::join(names, ", ")));
+
+  fs::path tmp = output;
+  tmp += ".tmp-" + std::to_string(::getpid()) + ".exr";
+  auto out = OIIO::ImageOutput::create("openexr");
+  if (!out || !out->open(tmp.string(), spec) || !out->write_image(OIIO::TypeDesc::FLOAT, merged.data()) || !out->close()) {
+    std::string why = out ? out->geterror() : OIIO::geterror();
+    std::error_code ec;
+    fs::remove(tmp, ec);
+    throw std::runtime_error(output + ": cannot write: " + why);
+  }
+  fs::rename(tmp, output);
+  if (!quiet)
+    fmt::print(stderr, "phosphor: merged {} parts, {} spp (samples {}–{}) -> {}\n", parts.size(), total,
+               parts[order[0]].first, parts[order[0]].first + total - 1, output);
+}
+
+}  // namespace
+
+int runMerge(const std::vector<std::string>& parts, const std::string& output, bool quiet) {
+  if (parts.size() < 2) throw std::runtime_error("merge needs at least two parts");
+  fs::path ext = fs::path(output).extension();
+  for (const std::string& p : parts)
+    if (fs::path(p).extension() != ext)
+      throw std::runtime_error(p + ": every part and the output must be of one kind (.exr images or .json sensors)");
+  if (ext == ".exr") {
+    mergeImages(parts, output, quiet);
+    return 0;
+  }
+  if (ext != ".json") throw std::runtime_error(output + ": merge writes .exr images or .json sensor results");
+  std::vector<IrradianceResults> results;
+  for (const std::string& p : parts) results.push_back(readIrradianceJson(p));
+  IrradianceResults merged = mergeIrradiance(results, parts);
+  writeIrradianceReports(output, merged, quiet);
+  if (!quiet) fmt::print(stderr, "phosphor: merged {} sensor parts, {} spp -> {}\n", parts.size(), merged.spp, output);
+  return 0;
+}
+
+}  // namespace phosphor

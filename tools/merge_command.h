@@ -1,0 +1,19 @@
+#pragma once
+// `phosphor merge PART... -o OUT`: combines the parts of a render or of a
+// sensor measurement split by sample range (--first-sample, the same seed
+// and settings). EXR parts: every channel is the sample-count weighted mean
+// of the parts' (all channels are means of per-sample estimates, so this is
+// the image of the whole range up to float rounding). JSON sensor parts:
+// means and standard errors pooled exactly (irradiance_merge.h), written
+// with the CSV and grid images like `phosphor measure`. Parts with
+// overlapping sample ranges, different settings, or an interrupted render
+// (pixels with n or n + 1 samples) are errors naming the part.
+
+#include <string>
+#include <vector>
+
+namespace phosphor {
+
+int runMerge(const std::vector<std::string>& parts, const std::string& output, bool quiet);
+
+}  // namespace phosphor
