@@ -7,11 +7,35 @@
 #include <algorithm>
 #include <atomic>
 #include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "core/render_progress.h"
 #include "integrators/path/path_integrator.h"
+#include "integrators/spectral_estimate.h"
 
 namespace phosphor {
+
+// The pixels a render covers: the camera's crop window, or the whole image.
+struct PixelWindow {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+};
+
+inline PixelWindow pixelWindow(const CameraDesc& cam) {
+  if (cam.crop[2] > 0) return {cam.crop[0], cam.crop[1], cam.crop[2], cam.crop[3]};
+  return {0, 0, cam.width, cam.height};
+}
+
+// An empty outcome whose film has one channel per sensor channel. Throws
+// when the sensor has more channels than the estimate can hold.
+inline RenderOutcome emptyOutcome(const Scene& scene) {
+  if (scene.sensor().size() > kMaxSensorChannels)
+    throw std::runtime_error("the sensor has more than " + std::to_string(kMaxSensorChannels) + " channels");
+  std::vector<std::string> channels;
+  for (const SensorChannel& c : scene.sensor().channels()) channels.push_back(c.name);
+  return RenderOutcome{Film(scene.cameraDesc().width, scene.cameraDesc().height, channels)};
+}
 
 // renderPass(pass) renders one whole pass (in parallel inside), polling
 // interruptRequested() between work items.

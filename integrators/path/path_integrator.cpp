@@ -27,14 +27,8 @@ struct ThreadState {
 
 RenderOutcome renderPathTraced(const Scene& scene, const WavelengthDistribution& wavelengths,
                                const PathRenderOptions& options) {
-  const CameraDesc& cam = scene.cameraDesc();
-  int x0 = 0, y0 = 0, x1 = cam.width, y1 = cam.height;
-  if (cam.crop[2] > 0) x0 = cam.crop[0], y0 = cam.crop[1], x1 = cam.crop[2], y1 = cam.crop[3];
-  std::vector<std::string> channels;
-  for (const SensorChannel& c : scene.sensor().channels()) channels.push_back(c.name);
-  RenderOutcome outcome{Film(cam.width, cam.height, channels)};
-  if (scene.sensor().size() > kMaxSensorChannels)
-    throw std::runtime_error("the sensor has more than " + std::to_string(kMaxSensorChannels) + " channels");
+  const auto [x0, y0, x1, y1] = pixelWindow(scene.cameraDesc());
+  RenderOutcome outcome = emptyOutcome(scene);
 
   PathTracer tracer(scene, options.path);
   tbb::enumerable_thread_specific<ThreadState> threads([&] { return ThreadState{tracer.makeScratch(), {}}; });

@@ -39,14 +39,8 @@ RenderOutcome renderWithReuse(const Scene& scene, const WavelengthDistribution& 
     throw std::runtime_error("the reuse block must be 1 to 8 pixels wide, got " + std::to_string(b));
   if (options.path.russianRouletteDepth < 2)
     throw std::logic_error("reuse needs the first bounce free of Russian roulette");
-  const CameraDesc& cam = scene.cameraDesc();
-  int x0 = 0, y0 = 0, x1 = cam.width, y1 = cam.height;
-  if (cam.crop[2] > 0) x0 = cam.crop[0], y0 = cam.crop[1], x1 = cam.crop[2], y1 = cam.crop[3];
-  std::vector<std::string> channels;
-  for (const SensorChannel& c : scene.sensor().channels()) channels.push_back(c.name);
-  RenderOutcome outcome{Film(cam.width, cam.height, channels)};
-  if (scene.sensor().size() > kMaxSensorChannels)
-    throw std::runtime_error("the sensor has more than " + std::to_string(kMaxSensorChannels) + " channels");
+  const auto [x0, y0, x1, y1] = pixelWindow(scene.cameraDesc());
+  RenderOutcome outcome = emptyOutcome(scene);
 
   PathTracer tracer(scene, options.path);
   ReuseBlock gatherer(scene);
