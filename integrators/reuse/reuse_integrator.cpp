@@ -44,9 +44,11 @@ RenderOutcome renderWithReuse(const Scene& scene, const WavelengthDistribution& 
 
   PathTracer tracer(scene, options.path);
   ReuseBlock gatherer(scene);
-  tbb::enumerable_thread_specific<ThreadState> threads([&] { ThreadState t;
+  tbb::enumerable_thread_specific<ThreadState> threads([&] {
+    ThreadState t;
     t.scratch = tracer.makeScratch();
-    return t; });
+    return t;
+  });
   std::atomic<bool>& interrupt = interruptRequested();
   Film& film = outcome.film;
   const int blocksPerItem = std::max(1, kWorkPixels / b);
