@@ -198,3 +198,21 @@ add_test(NAME slurm.four_task_array_then_merge
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/batch/slurm_test.sh $<TARGET_FILE:phosphor>
           ${CMAKE_CURRENT_SOURCE_DIR}/batch/split.json ${CMAKE_CURRENT_BINARY_DIR}/slurm-test)
 set_tests_properties(slurm.four_task_array_then_merge PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 400)
+
+# The bad-input catalogue (tests/bad_inputs/cases.txt): one ctest per
+# malformed input, through the real CLI (run_case.sh says what it asserts).
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs/cases.txt bad_input_cases)
+foreach(line IN LISTS bad_input_cases)
+  if(line MATCHES "^#" OR line STREQUAL "")
+    continue()
+  endif()
+  string(REPLACE " | " ";" fields "${line}")
+  list(GET fields 0 name)
+  list(GET fields 1 arguments)
+  list(GET fields 2 expected)
+  separate_arguments(arguments UNIX_COMMAND "${arguments}")
+  add_test(NAME bad_input.${name}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs/run_case.sh $<TARGET_FILE:phosphor>
+            ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs ${CMAKE_SOURCE_DIR}/data "${expected}" ${arguments})
+  set_tests_properties(bad_input.${name} PROPERTIES LABELS unit)
+endforeach()

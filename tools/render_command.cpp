@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <memory>
@@ -45,6 +46,8 @@ int runRender(const RenderCommandOptions& o) {
   if (o.seconds && !(*o.seconds > 0.0)) throw std::runtime_error("--time must be positive (seconds)");
   if (o.threads && *o.threads < 1) throw std::runtime_error("--threads must be at least 1");
   if (o.maxDepth && *o.maxDepth < 0) throw std::runtime_error("--max-depth must be 0 or more");
+  if (o.exposure && !std::isfinite(*o.exposure))
+    throw std::runtime_error("--exposure must be a finite number of stops");
   if (o.output.empty()) throw std::runtime_error("no output file (-o OUT.exr)");
 
   // Fail before rendering, not after, when an image could not be written.

@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 
 #include <filesystem>
+#include <stdexcept>
 
 #include "spectral/colorimetry.h"
 #include "spectral/data_directory.h"
@@ -32,9 +33,11 @@ int listSpectra(const std::string& kind) {
 
 int describeSpectrum(const std::string& nameOrFile, const std::string& observerName) {
   SpectrumCatalog catalog = SpectrumCatalog::load(dataDirectory());
-  SpectrumFile file = std::filesystem::exists(nameOrFile)
-                          ? readSpectrumCsv(nameOrFile)
-                          : catalog.loadFile(catalog.require(nameOrFile));
+  // A name with a path or a .csv ending is a file (as in scene files).
+  bool isFile = std::filesystem::path(nameOrFile).extension() == ".csv" ||
+                nameOrFile.find('/') != std::string::npos || std::filesystem::exists(nameOrFile);
+  if (isFile && !std::filesystem::exists(nameOrFile)) throw std::runtime_error(nameOrFile + ": no such file");
+  SpectrumFile file = isFile ? readSpectrumCsv(nameOrFile) : catalog.loadFile(catalog.require(nameOrFile));
   Sensor observer = catalog.loadSensor(observerName);
   fmt::print("file: {}\n", file.path);
   for (const auto& [key, value] : file.metadata) fmt::print("{}: {}\n", key, value);
