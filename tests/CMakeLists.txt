@@ -216,3 +216,15 @@ foreach(line IN LISTS bad_input_cases)
             ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs ${CMAKE_SOURCE_DIR}/data "${expected}" ${arguments})
   set_tests_properties(bad_input.${name} PROPERTIES LABELS unit)
 endforeach()
+
+# Numerical guards: 20 shipped scenes, hard cases among them, rendered with
+# every integrator and wavelength sampler; no non-finite sample or pixel.
+foreach(scene cornell-fl11 cornell-d65 cornell-led cornell-glossy line-lamps laser-plane prism-fl11
+              lamp-beyond-sensor office-desk hard-narrow-line hard-dim-sensor hard-closed-box
+              hard-bright-line-dim-lamp hard-grazing-light hard-tiny-light hard-light-in-glass
+              hard-point-on-surface hard-high-ior hard-slivers hard-black-world)
+  add_test(NAME guard.${scene}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hard_cases/guard_test.sh $<TARGET_FILE:phosphor>
+            ${CMAKE_SOURCE_DIR}/data/scenes/${scene}.json ${CMAKE_CURRENT_BINARY_DIR}/guard)
+  set_tests_properties(guard.${scene} PROPERTIES LABELS render)
+endforeach()
