@@ -96,6 +96,10 @@ ExrImage exrImageFromFilm(const Film& film, const ExrColorOptions& o) {
       extra.push_back(int(c));
       img.channels.push_back(film.channels()[c]);
     }
+  // An interrupted render's pixels have n or n + 1 samples: keep each
+  // pixel's count, so that --resume continues every pixel where it stopped.
+  const bool counts = film.minCount() != film.maxCount();
+  if (counts) img.channels.push_back(kSampleCountChannel);
   std::size_t out = img.channels.size();
   img.pixels.resize(out * n);
   for (std::size_t p = 0; p < n; ++p) {
@@ -104,6 +108,7 @@ ExrImage exrImageFromFilm(const Film& film, const ExrColorOptions& o) {
     for (int c = 0; c < 3; ++c) px[3 + c] = xyz[3 * p + c];
     px[6] = xyz[3 * p + 1];
     for (std::size_t e = 0; e < extra.size(); ++e) px[7 + e] = mean[p * nc + extra[e]];
+    if (counts) px[out - 1] = float(film.count(int(p % std::size_t(film.width())), int(p / std::size_t(film.width()))));
   }
   img.metadata = {{"oiio:ColorSpace", o.colorspace}, {"phosphor:colorspace", o.colorspace},
                   {"phosphor:ocioConfig", configPath(o).string()}};
@@ -115,6 +120,14 @@ ExrImage exrImageFromFilm(const Film& film, const ExrColorOptions& o) {
       break;
     }
   return img;
+}
+
+std::string exrChannelOf(const Film& film, const std::string& c) {
+  const auto& ch = film.channels();
+  bool cie = std::find(ch.begin(), ch.end(), "X") != ch.end() && std::find(ch.begin(), ch.end(), "Y") != ch.end() &&
+             std::find(ch.begin(), ch.end(), "Z") != ch.end();
+  if (cie && (c == "X" || c == "Y" || c == "Z")) return "XYZ." + c;
+  return c;
 }
 
 }  // namespace phosphor

@@ -37,4 +37,12 @@ void validateExrColorOptions(const ExrColorOptions& options);
 
 ExrImage exrImageFromFilm(const Film& film, const ExrColorOptions& options);
 
+// The per-pixel sample count, written only when the counts differ (an
+// interrupted render).
+inline constexpr const char* kSampleCountChannel = "phosphor.sampleCount";
+
+// The EXR channel that holds a film channel: XYZ.X, XYZ.Y, XYZ.Z for a CIE
+// observer's X, Y, Z; the film channel's own name otherwise.
+std::string exrChannelOf(const Film& film, const std::string& filmChannel);
+
 }  // namespace phosphor

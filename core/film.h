@@ -29,6 +29,14 @@ class Film {
   }
 
   std::uint32_t count(int x, int y) const { return counts_[std::size_t(y) * width_ + x]; }
+
+  // Sets a pixel back to `count` samples whose means are `means` (resuming
+  // a render from its EXR: the sums are means × count, to float rounding).
+  void restore(int x, int y, const double* means, std::uint32_t count) {
+    double* sum = &sums_[(std::size_t(y) * width_ + x) * channels_.size()];
+    for (std::size_t c = 0; c < channels_.size(); ++c) sum[c] = means[c] * count;
+    counts_[std::size_t(y) * width_ + x] = count;
+  }
   // Mean of channel c at a pixel; 0 for a pixel with no samples.
   double mean(int x, int y, std::size_t c) const;
   // The whole image, interleaved channels, as float (what the EXR holds).

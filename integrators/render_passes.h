@@ -37,6 +37,23 @@ inline RenderOutcome emptyOutcome(const Scene& scene) {
   return RenderOutcome{Film(scene.cameraDesc().width, scene.cameraDesc().height, channels)};
 }
 
+// The outcome a render starts from: empty, or the film it resumes.
+inline RenderOutcome startingOutcome(const Scene& scene, const PathRenderOptions& options) {
+  RenderOutcome outcome = emptyOutcome(scene);
+  if (options.resume) {
+    if (options.resume->channels() != outcome.film.channels() || options.resume->width() != outcome.film.width() ||
+        options.resume->height() != outcome.film.height())
+      throw std::runtime_error("the image to resume has other channels or another size than this render");
+    outcome.film = *options.resume;
+  }
+  return outcome;
+}
+
+// Whether a pixel already holds sample `sample` (resuming).
+inline bool alreadySampled(const Film& film, const PathRenderOptions& options, int x, int y, std::uint32_t sample) {
+  return options.resume && film.count(x, y) + options.resumeBase > sample;
+}
+
 // renderPass(pass) renders one whole pass (in parallel inside), polling
 // interruptRequested() between work items.
 template <class RenderPass>

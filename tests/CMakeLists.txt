@@ -189,6 +189,10 @@ set_tests_properties(cli.batch_rejects_unknown-parameter PROPERTIES
 add_test(NAME cli.merge_of_parts_equals_the_unsplit_render
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/batch/merge_test.sh $<TARGET_FILE:phosphor>
           ${CMAKE_SOURCE_DIR}/data/scenes/office-desk.json ${CMAKE_CURRENT_BINARY_DIR}/merge-test)
+add_test(NAME cli.resume_equals_the_uninterrupted_render
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/batch/resume_render_test.sh $<TARGET_FILE:phosphor>
+          ${CMAKE_SOURCE_DIR}/data/scenes/cornell-fl11.json ${CMAKE_CURRENT_BINARY_DIR}/resume-render)
+set_tests_properties(cli.resume_equals_the_uninterrupted_render PROPERTIES LABELS render)
 set_tests_properties(cli.batch_resumes_to_the_same_report cli.merge_of_parts_equals_the_unsplit_render
   PROPERTIES LABELS render)
 

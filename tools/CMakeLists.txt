@@ -8,6 +8,7 @@ add_executable(phosphor
   phosphor_main.cpp
   preview_from_exr.cpp
   render_command.cpp
+  resume_render.cpp
   spectrum_commands.cpp
 )
 target_link_libraries(phosphor PRIVATE phosphor_integrators phosphor_core CLI11::CLI11 fmt::fmt

@@ -64,6 +64,7 @@ int main(int argc, char** argv) {
   renderCmd->add_option("--resolution", render.resolution, "Override the camera resolution: WIDTH HEIGHT")->expected(2);
   renderCmd->add_option("--cmis-epsilon", render.cmisEpsilon, "Defensive fraction of the cmis pdf (default 0.05)");
   renderCmd->add_flag("-q,--quiet", render.quiet, "No progress line");
+  renderCmd->add_flag("--resume", render.resume, "Continue the render in -o (interrupted or shorter) to the budget");
 
   phosphor::MeasureCommandOptions measure;
   CLI::App* measureCmd = app.add_subcommand("measure", "Measure the scene's irradiance sensors (lighting studies)");

@@ -9,7 +9,9 @@
 #include <cmath>
 #include <cstdio>
 #include <ctime>
+#include <map>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 
 #include "core/color_preview.h"
@@ -21,6 +23,7 @@
 #include "core/version.h"
 #include "integrators/path/path_integrator.h"
 #include "integrators/reuse/reuse_integrator.h"
+#include "resume_render.h"
 #include "integrators/wavelength_samplers.h"
 
 namespace phosphor {
@@ -136,6 +139,34 @@ int runRender(const RenderCommandOptions& o) {
   double epsilon = o.cmisEpsilon.value_or(kDefaultCmisEpsilon);
   WavelengthDistribution wavelengths = makeWavelengthSampler(r.wavelengths, scene.sensor(), scene.lights(), epsilon);
 
+  // What makes two renders the same render: a resume must match them all.
+  const std::map<std::string, std::string> identity = {
+      {"phosphor:scene", std::filesystem::absolute(o.scene).string()},
+      {"phosphor:integrator", r.integrator},
+      {"phosphor:reuseBlock", r.integrator == "reuse" ? std::to_string(r.reuseBlock) : "n/a"},
+      {"phosphor:wavelengths", r.wavelengths},
+      {"phosphor:cmisEpsilon", r.wavelengths == "cmis" ? fmt::format("{}", epsilon) : "n/a"},
+      {"phosphor:dispersion", r.dispersion},
+      {"phosphor:seed", std::to_string(r.seed)},
+      {"phosphor:maxDepth", std::to_string(r.maxDepth)},
+      {"phosphor:sensor", scene.sensor().name()},
+  };
+  std::optional<ResumedRender> resumed;
+  if (o.resume) {
+    if (pngOnly) throw std::runtime_error("--resume continues an EXR: -o must name the render's .exr");
+    if (o.firstSample) throw std::runtime_error("--resume takes the first sample from the image: drop --first-sample");
+    resumed = readRenderToResume(o.output, scene, identity);
+    int target = options.budget.samplesPerPixel;
+    if (int(resumed->samples) >= target) {
+      fmt::print(stderr, "phosphor: {} already has {} samples per pixel; nothing to do\n", o.output, resumed->samples);
+      return 0;
+    }
+    options.resume = &resumed->film;
+    options.resumeBase = resumed->firstSample;
+    options.budget.firstSample = resumed->firstSample + resumed->samples;
+    options.budget.samplesPerPixel = target - int(resumed->samples);
+  }
+
   std::unique_ptr<tbb::global_control> threadLimit;
   if (o.threads)
     threadLimit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, *o.threads);
@@ -144,27 +175,22 @@ int runRender(const RenderCommandOptions& o) {
                           ? renderWithReuse(scene, wavelengths, options, ReuseSettings{r.reuseBlock})
                           : renderPathTraced(scene, wavelengths, options);
 
-  ImageMetadata meta = {
-      {"phosphor:version", version()},
-      {"phosphor:scene", std::filesystem::absolute(o.scene).string()},
-      {"phosphor:integrator", r.integrator},
-      {"phosphor:reuseBlock", r.integrator == "reuse" ? std::to_string(r.reuseBlock) : "n/a"},
-      {"phosphor:wavelengths", r.wavelengths},
-      {"phosphor:cmisEpsilon", r.wavelengths == "cmis" ? fmt::format("{}", epsilon) : "n/a"},
-      {"phosphor:dispersion", r.dispersion},
-      {"phosphor:seed", std::to_string(r.seed)},
-      {"phosphor:spp", std::to_string(out.passes)},
-      {"phosphor:firstSample", std::to_string(o.firstSample)},
+  const std::uint32_t before = resumed ? resumed->samples : 0;
+  ImageMetadata meta(identity.begin(), identity.end());
+  meta.insert(meta.begin(), {"phosphor:version", version()});
+  const std::pair<std::string, std::string> run[] = {
+      {"phosphor:spp", std::to_string(before + std::uint32_t(out.passes))},
+      {"phosphor:firstSample", std::to_string(resumed ? resumed->firstSample : o.firstSample)},
       {"phosphor:sppMin", std::to_string(out.film.minCount())},
       {"phosphor:sppMax", std::to_string(out.film.maxCount())},
-      {"phosphor:maxDepth", std::to_string(r.maxDepth)},
-      {"phosphor:seconds", fmt::format("{:.3f}", out.seconds)},
+      {"phosphor:seconds", fmt::format("{:.3f}", out.seconds + (resumed ? resumed->seconds : 0.0))},
       {"phosphor:nonFiniteSamples", std::to_string(out.nonFinite)},
       {"phosphor:interrupted", out.interrupted ? "yes" : "no"},
-      {"phosphor:sensor", scene.sensor().name()},
+      {"phosphor:resumed", resumed ? fmt::format("from {} samples per pixel", before) : "no"},
       {"phosphor:units", scene.sensor().units()},
       {"phosphor:date", nowUtc()},
   };
+  meta.insert(meta.end(), std::begin(run), std::end(run));
   if (!pngOnly) writeExr(o.output, exrImageFromFilm(out.film, exrColor), meta, storage);
   // The EXR first: a preview that fails must not cost the render.
   if (!previewPath.empty()) writePreviewPng(previewPath, out.film, preview);

@@ -35,6 +35,7 @@ struct RenderCommandOptions {
   int spectralBins = 0;
   std::string spectralRange = "360:830";
   bool quiet = false;
+  bool resume = false;  // continue the render in `output` to the sample budget
 };
 
 // Returns the process exit code: 0, or 130 after an interrupted render whose

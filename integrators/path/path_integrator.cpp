@@ -28,7 +28,7 @@ struct ThreadState {
 RenderOutcome renderPathTraced(const Scene& scene, const WavelengthDistribution& wavelengths,
                                const PathRenderOptions& options) {
   const auto [x0, y0, x1, y1] = pixelWindow(scene.cameraDesc());
-  RenderOutcome outcome = emptyOutcome(scene);
+  RenderOutcome outcome = startingOutcome(scene, options);
 
   PathTracer tracer(scene, options.path);
   tbb::enumerable_thread_specific<ThreadState> threads([&] { return ThreadState{tracer.makeScratch(), {}}; });
@@ -50,6 +50,7 @@ RenderOutcome renderPathTraced(const Scene& scene, const WavelengthDistribution&
         int tx = x0 + (tile % tilesX) * kTileSize, ty = y0 + (tile / tilesX) * kTileSize;
         for (int y = ty; y < std::min(ty + kTileSize, y1); ++y)
           for (int x = tx; x < std::min(tx + kTileSize, x1); ++x) {
+            if (alreadySampled(film, options, x, y, sample)) continue;
             sampler.start(x, y, sample);
             Vec2 pixel = sampler.next2D();
             Vec2 lens = sampler.next2D();

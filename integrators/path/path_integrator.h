@@ -41,6 +41,13 @@ struct RenderOutcome {
 struct PathRenderOptions {
   PathSettings path;
   RenderBudget budget;
+  // Resuming: the film to continue (its pixels keep their samples), and
+  // the sample index of a pixel's first sample (the original render's
+  // firstSample). A pixel with c samples is rendered at sample index
+  // resumeBase + c and skipped before it, so the result is the render an
+  // uninterrupted run would have made.
+  const Film* resume = nullptr;
+  std::uint32_t resumeBase = 0;
   std::uint32_t seed = 0;
   double exposure = 1.0;
   bool showProgress = false;

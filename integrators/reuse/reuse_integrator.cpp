@@ -40,7 +40,7 @@ RenderOutcome renderWithReuse(const Scene& scene, const WavelengthDistribution& 
   if (options.path.russianRouletteDepth < 2)
     throw std::logic_error("reuse needs the first bounce free of Russian roulette");
   const auto [x0, y0, x1, y1] = pixelWindow(scene.cameraDesc());
-  RenderOutcome outcome = emptyOutcome(scene);
+  RenderOutcome outcome = startingOutcome(scene, options);
 
   PathTracer tracer(scene, options.path);
   ReuseBlock gatherer(scene);
@@ -69,6 +69,10 @@ RenderOutcome renderWithReuse(const Scene& scene, const WavelengthDistribution& 
         int ix = (item % itemsX) * blocksPerItem, iy = (item / itemsX) * blocksPerItem;
         for (int by = iy; by < std::min(iy + blocksPerItem, blocksY); ++by)
           for (int bx = ix; bx < std::min(ix + blocksPerItem, blocksX); ++bx) {
+            // A block lies in one work item, so an interrupt leaves all its
+            // pixels with the same count: resuming skips or renders it whole.
+            if (alreadySampled(film, options, std::max(x0, bx0 + bx * b), std::max(y0, by0 + by * b), sample))
+              continue;
             int n = 0;
             WavelengthSample lambda{};
             for (int y = std::max(y0, by0 + by * b); y < std::min(y1, by0 + (by + 1) * b); ++y)

@@ -1,0 +1,71 @@
+#include "resume_render.h"
+
+#include <OpenImageIO/imageio.h>
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <stdexcept>
+#include <vector>
+
+#include "core/exr_layers.h"
+#include "integrators/render_passes.h"
+
+namespace phosphor {
+
+ResumedRender readRenderToResume(const std::filesystem::path& exr, const Scene& scene,
+                                 const std::map<std::string, std::string>& settings) {
+  const std::string name = exr.string();
+  if (!std::filesystem::exists(exr)) throw std::runtime_error(name + ": no such image to resume");
+  auto in = OIIO::ImageInput::open(name);
+  if (!in) throw std::runtime_error(name + ": cannot open: " + OIIO::geterror());
+  const OIIO::ImageSpec& spec = in->spec();
+  for (const auto& [key, value] : settings)
+    if (spec.get_string_attribute(key) != value)
+      throw std::runtime_error(fmt::format("{}: cannot resume: {} is '{}' there and '{}' here", name, key,
+                                           spec.get_string_attribute(key), value));
+  for (int c = 0; c < spec.nchannels; ++c)
+    if (spec.channelformat(c) != OIIO::TypeDesc::FLOAT)
+      throw std::runtime_error(name + ": cannot resume a half-float image (render without --half)");
+  const CameraDesc& cam = scene.cameraDesc();
+  if (spec.width != cam.width || spec.height != cam.height)
+    throw std::runtime_error(fmt::format("{}: cannot resume: it is {}x{}, the render {}x{}", name, spec.width,
+                                         spec.height, cam.width, cam.height));
+  std::vector<float> px(std::size_t(spec.width) * spec.height * spec.nchannels);
+  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, px.data()))
+    throw std::runtime_error(name + ": cannot read: " + in->geterror());
+
+  ResumedRender out{emptyOutcome(scene).film};
+  std::vector<int> source;
+  for (const std::string& c : out.film.channels()) {
+    std::string want = exrChannelOf(out.film, c);
+    auto it = std::find(spec.channelnames.begin(), spec.channelnames.end(), want);
+    if (it == spec.channelnames.end()) throw std::runtime_error(name + ": cannot resume: no channel " + want);
+    source.push_back(int(it - spec.channelnames.begin()));
+  }
+  auto countIt = std::find(spec.channelnames.begin(), spec.channelnames.end(), kSampleCountChannel);
+  int countChannel = countIt == spec.channelnames.end() ? -1 : int(countIt - spec.channelnames.begin());
+  // Without a count channel every pixel has sppMin samples (an interrupt
+  // that came after the last tile of a pass leaves spp one short of it).
+  std::uint32_t spp = std::stoul(spec.get_string_attribute("phosphor:sppMin", spec.get_string_attribute("phosphor:spp", "0")));
+  if (countChannel < 0 && spec.get_string_attribute("phosphor:sppMin") != spec.get_string_attribute("phosphor:sppMax") &&
+      spec.get_string_attribute("phosphor:sppMin") != "0")
+    throw std::runtime_error(name + ": cannot resume: pixels have different sample counts and the image does not say which");
+  out.firstSample = std::stoul(spec.get_string_attribute("phosphor:firstSample", "0"));
+  out.seconds = std::stod(spec.get_string_attribute("phosphor:seconds", "0"));
+
+  const PixelWindow w = pixelWindow(cam);
+  std::uint32_t fewest = ~0u;
+  std::vector<double> means(source.size());
+  for (int y = w.y0; y < w.y1; ++y)
+    for (int x = w.x0; x < w.x1; ++x) {
+      const float* p = &px[(std::size_t(y) * spec.width + x) * spec.nchannels];
+      for (std::size_t c = 0; c < source.size(); ++c) means[c] = p[source[c]];
+      std::uint32_t count = countChannel >= 0 ? std::uint32_t(p[countChannel]) : spp;
+      out.film.restore(x, y, means.data(), count);
+      fewest = std::min(fewest, count);
+    }
+  out.samples = fewest == ~0u ? 0 : fewest;
+  return out;
+}
+
+}  // namespace phosphor
