@@ -16,6 +16,12 @@ Vec3 unitVector(const ParamSet& p, const char* key, std::optional<Vec3> fallback
   return glm::normalize(d);
 }
 
+// A required direction: "sensor 'eye' has no "normal"" when missing.
+Vec3 requiredUnitVector(const ParamSet& p, const char* key, const std::string& owner) {
+  if (!p.find(key)) p.fail(owner + " has no \"" + key + "\"");
+  return unitVector(p, key);
+}
+
 std::string sensorName(const ParamSet& p, std::set<std::string>& names) {
   ParamValue v = p.require("name");
   const std::string& name = v.asString();
@@ -47,8 +53,7 @@ IrradianceSensorsDesc parseIrradianceSensors(const ParamSet& s) {
       d.where = {p.file(), p.line()};
       d.name = sensorName(p, names);
       d.position = p.requireVec3("position");
-      if (!p.find("normal")) p.fail("sensor '" + d.name + "' has no \"normal\"");
-      d.normal = unitVector(p, "normal");
+      d.normal = requiredUnitVector(p, "normal", "sensor '" + d.name + "'");
       p.finish();
       out.points.push_back(d);
     }
@@ -59,8 +64,7 @@ IrradianceSensorsDesc parseIrradianceSensors(const ParamSet& s) {
       d.where = {g.file(), g.line()};
       d.name = sensorName(g, names);
       d.center = g.requireVec3("center");
-      if (!g.find("normal")) g.fail("grid '" + d.name + "' has no \"normal\"");
-      d.normal = unitVector(g, "normal");
+      d.normal = requiredUnitVector(g, "normal", "grid '" + d.name + "'");
       // Default width axis: world x, or z for a grid facing along x.
       Vec3 fallback = std::abs(d.normal.x) > 0.9f ? Vec3(0, 0, 1) : Vec3(1, 0, 0);
       d.widthAxis = unitVector(g, "width_axis", fallback);

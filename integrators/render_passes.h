@@ -54,6 +54,17 @@ inline bool alreadySampled(const Film& film, const PathRenderOptions& options, i
   return options.resume && film.count(x, y) + options.resumeBase > sample;
 }
 
+// Adds every thread's path statistics (threads: TBB enumerable_thread_specific
+// of states with a PathStats member `stats`) to the outcome.
+template <class Threads>
+void collectStats(const Threads& threads, RenderOutcome& outcome) {
+  for (const auto& ts : threads) {
+    outcome.paths += ts.stats.paths;
+    outcome.rays += ts.stats.rays;
+    outcome.nonFinite += ts.stats.nonFinite;
+  }
+}
+
 // renderPass(pass) renders one whole pass (in parallel inside), polling
 // interruptRequested() between work items.
 template <class RenderPass>

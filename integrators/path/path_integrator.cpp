@@ -64,11 +64,7 @@ RenderOutcome renderPathTraced(const Scene& scene, const WavelengthDistribution&
       }
     });
   });
-  for (const ThreadState& ts : threads) {
-    outcome.paths += ts.stats.paths;
-    outcome.rays += ts.stats.rays;
-    outcome.nonFinite += ts.stats.nonFinite;
-  }
+  collectStats(threads, outcome);
   return outcome;
 }
 

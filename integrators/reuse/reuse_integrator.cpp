@@ -101,11 +101,7 @@ RenderOutcome renderWithReuse(const Scene& scene, const WavelengthDistribution& 
     });
   });
 
-  for (const ThreadState& ts : threads) {
-    outcome.paths += ts.stats.paths;
-    outcome.rays += ts.stats.rays;
-    outcome.nonFinite += ts.stats.nonFinite;
-  }
+  collectStats(threads, outcome);
   return outcome;
 }
 
