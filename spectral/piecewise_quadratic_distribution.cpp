@@ -155,7 +155,19 @@ double PiecewiseQuadraticDistribution::sampleIn(std::size_t i, double u) const {
     double next = dg > 0.0 ? t - g / dg : 0.5 * (lo + hi);
     t = next > lo && next < hi ? next : 0.5 * (lo + hi);
   }
-  return x_[i] + std::clamp(t, 0.0, 1.0) * h;
+  t = std::clamp(t, 0.0, 1.0);
+  // The density of a segment with mass vanishes at most at its ends (the
+  // foot of a line), and u = 0, or a u on a segment boundary, inverts to
+  // exactly there. The caller divides by the pdf, so step just inside: the
+  // mass moved is that of a single u value.
+  auto f = [&s](double tt) { return s.c0 + tt * (s.c1 + tt * s.c2); };
+  if (!(f(t) > 0.0)) {
+    for (double step = 0x1p-30; step <= 0.5; step *= 2.0) {
+      double inside = t < 0.5 ? step : 1.0 - step;
+      if (f(inside) > 0.0) { t = inside; break; }
+    }
+  }
+  return x_[i] + t * h;
 }
 
 }  // namespace phosphor

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <stdexcept>
+#include <vector>
 
 #include "spectral/piecewise_quadratic_distribution.h"
 #include "support/chi_square.h"
@@ -62,6 +63,29 @@ TEST(PiecewiseQuadraticDistribution, SkipsIntervalsWithoutMass) {
     double l = d.sample(u);
     EXPECT_GE(l, 450.0);
     EXPECT_LE(l, 452.0);
+  }
+}
+
+TEST(PiecewiseQuadraticDistribution, NeverReturnsAPointOfZeroDensity) {
+  // Found by the CSV fuzzer on data/spectra/sodium-lps.csv: u = 0 (and any u
+  // on a segment boundary) inverted to the exact foot of a line, where the
+  // density is 0, and the caller divides by it. The sampler's u is k/2^32,
+  // and each lane's u is shifted by a quarter, so this happened once in
+  // about 2^30 paths.
+  SpectrumTable t = bumpy();
+  for (const auto& d : {PiecewiseQuadraticDistribution::fromTable(t),
+                        PiecewiseQuadraticDistribution::fromProduct(t, t)}) {
+    std::vector<double> us{0.0, 0.25, 0.5, 0.75, 1.0 - 0x1p-32};
+    for (double x : t.wavelengths()) us.push_back(d.cdf(x));
+    for (double u : us) {
+      if (u >= 1.0) continue;
+      double l = d.sample(u);
+      EXPECT_GT(d.pdf(l), 0.0) << "u = " << u << ", lambda = " << l;
+      auto s = d.sampleWithPdf(u);
+      EXPECT_EQ(s.x, l);
+      EXPECT_GT(s.pdf, 0.0) << "u = " << u;
+      EXPECT_NEAR(d.cdf(l), u, 1e-12);
+    }
   }
 }
 
