@@ -48,6 +48,7 @@ add_library(phosphor_core STATIC
   materials/microfacet.cpp
   materials/parameter_checks.cpp
   materials/texture.cpp
+  obj_mesh.cpp
   png_output.cpp
   render_progress.cpp
   sampler.cpp

@@ -1,12 +1,8 @@
 #include "shape_builder.h"
 
-#include <tiny_obj_loader.h>
-
-#include <charconv>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
+#include "core/obj_mesh.h"
 #include "spectral/input_error.h"
 
 namespace phosphor {
@@ -83,98 +79,25 @@ TriangleMesh sphere(float r) {
   return m;
 }
 
-// tinyobjloader reads a malformed number ("nan", "1e999", "1,5") as some
-// finite value without a word; a vertex silently moved is worse than an
-// error, so the numeric records are checked first, with the OBJ line.
-void checkObjNumbers(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  std::string line;
-  for (int lineNo = 1; std::getline(in, line); ++lineNo) {
-    std::istringstream words(line);
-    std::string tag;
-    words >> tag;
-    if (tag != "v" && tag != "vn" && tag != "vt") continue;
-    std::string word;
-    int count = 0;
-    while (words >> word) {
-      double v = 0.0;
-      auto r = std::from_chars(word.data(), word.data() + word.size(), v);
-      if (r.ec != std::errc() || r.ptr != word.data() + word.size() || !std::isfinite(v))
-        throw InputError(file.string(), lineNo, "'" + tag + "' record: '" + word + "' is not a finite number");
-      ++count;
-    }
-    if (count < (tag == "vt" ? 2 : 3))
-      throw InputError(file.string(), lineNo, "'" + tag + "' record has " + std::to_string(count) + " numbers");
-  }
-}
-
-TriangleMesh objFile(const ShapeDesc& shape, const std::filesystem::path& file) {
-  tinyobj::ObjReaderConfig config;
-  config.triangulate = true;
-  config.vertex_color = false;
-  tinyobj::ObjReader reader;
-  if (!std::filesystem::exists(file))
-    throw InputError(shape.where.file, shape.where.line, "mesh file '" + file.string() + "' does not exist");
-  checkObjNumbers(file);
-  if (!reader.ParseFromFile(file.string(), config)) {
-    std::string why = reader.Error();
-    while (!why.empty() && (why.back() == '\n' || why.back() == '\r')) why.pop_back();
-    for (char& c : why)
-      if (c == '\n') c = ' ';
-    throw InputError(shape.where.file, shape.where.line,
-                     "cannot read mesh '" + file.string() + "': " + why);
-  }
-  const tinyobj::attrib_t& attrib = reader.GetAttrib();
-  TriangleMesh m;
-  bool haveNormals = !attrib.normals.empty(), haveUvs = !attrib.texcoords.empty();
-  for (const tinyobj::shape_t& s : reader.GetShapes()) {
-    for (const tinyobj::index_t& idx : s.mesh.indices) {
-      // Unrolled per corner: OBJ indexes positions, normals and uvs
-      // separately; Embree wants one index per vertex.
-      auto vi = static_cast<std::size_t>(idx.vertex_index);
-      if (idx.vertex_index < 0 || 3 * vi + 2 >= attrib.vertices.size())
-        throw InputError(shape.where.file, shape.where.line,
-                         "mesh '" + file.string() + "' has a vertex index out of range");
-      m.positions.push_back({attrib.vertices[3 * vi], attrib.vertices[3 * vi + 1], attrib.vertices[3 * vi + 2]});
-      if (haveNormals) {
-        auto ni = static_cast<std::size_t>(idx.normal_index);
-        bool ok = idx.normal_index >= 0 && 3 * ni + 2 < attrib.normals.size();
-        m.normals.push_back(ok ? Vec3(attrib.normals[3 * ni], attrib.normals[3 * ni + 1], attrib.normals[3 * ni + 2])
-                               : Vec3(0.0f));
-      }
-      if (haveUvs) {
-        auto ti = static_cast<std::size_t>(idx.texcoord_index);
-        bool ok = idx.texcoord_index >= 0 && 2 * ti + 1 < attrib.texcoords.size();
-        m.uvs.push_back(ok ? Vec2(attrib.texcoords[2 * ti], attrib.texcoords[2 * ti + 1]) : Vec2(0.0f));
-      }
-      m.indices.push_back(static_cast<std::uint32_t>(m.positions.size() - 1));
-    }
-  }
-  // A normal missing at some corner voids the mesh's normals (geometric
-  // normals are used instead) rather than mixing the two.
-  for (const Vec3& n : m.normals)
-    if (n == Vec3(0.0f)) { m.normals.clear(); break; }
-  if (m.indices.empty())
-    throw InputError(shape.where.file, shape.where.line, "mesh '" + file.string() + "' has no triangles");
-  return m;
-}
-
 bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
 }  // namespace
 
 BuiltShape buildShape(const ShapeDesc& shape) {
-  TriangleMesh m = std::visit(
+  TriangleMesh objectSpace = std::visit(
       [&](const auto& g) -> TriangleMesh {
         using G = std::decay_t<decltype(g)>;
-        if constexpr (std::is_same_v<G, MeshFileShape>) return objFile(shape, g.file);
+        if constexpr (std::is_same_v<G, MeshFileShape>) return readObjMesh(g.file, shape.where);
         else if constexpr (std::is_same_v<G, RectangleShape>) return rectangle(g.width, g.height);
         else if constexpr (std::is_same_v<G, BoxShape>) return box(g.size);
         else if constexpr (std::is_same_v<G, DiskShape>) return disk(g.radius);
         else return sphere(g.radius);
       },
       shape.geometry);
+  return placeMesh(std::move(objectSpace), shape);
+}
 
+BuiltShape placeMesh(TriangleMesh m, const ShapeDesc& shape) {
   // To world space.
   glm::mat3 normalMatrix = glm::transpose(glm::inverse(glm::mat3(shape.toWorld)));
   for (Vec3& p : m.positions) p = Vec3(shape.toWorld * Vec4(p, 1.0f));

@@ -21,6 +21,10 @@ struct BuiltShape {
 
 BuiltShape buildShape(const ShapeDesc& shape);
 
+// The second half of buildShape: an object-space mesh to world space, with
+// the degenerate triangles dropped. Throws if none is left.
+BuiltShape placeMesh(TriangleMesh objectSpace, const ShapeDesc& shape);
+
 // Tessellation of the curved built-ins: enough that the faceting is below a
 // pixel in the default scenes; spheres carry smooth vertex normals.
 inline constexpr int kDiskSegments = 96;

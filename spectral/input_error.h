@@ -21,8 +21,25 @@ class InputError : public std::runtime_error {
 
  private:
   static std::string format(const std::string& file, int line, const std::string& message) {
-    return line > 0 ? file + ":" + std::to_string(line) + ": " + message
-                    : file + ": " + message;
+    return oneLine(line > 0 ? file + ":" + std::to_string(line) + ": " + message
+                            : file + ": " + message);
+  }
+  // Messages quote what the user wrote, and a JSON string may hold a
+  // newline ("rect\ngle", found by the scene fuzzer): control characters
+  // are written as escapes so the message stays one line.
+  static std::string oneLine(const std::string& s) {
+    static constexpr char kHex[] = "0123456789abcdef";
+    std::string out;
+    out.reserve(s.size());
+    for (char c : s) {
+      auto u = static_cast<unsigned char>(c);
+      if (c == '\n') out += "\\n";
+      else if (c == '\t') out += "\\t";
+      else if (c == '\r') out += "\\r";
+      else if (u < 0x20 || u == 0x7f) out += {'\\', 'x', kHex[u >> 4], kHex[u & 15]};
+      else out += c;
+    }
+    return out;
   }
   std::string file_;
   int line_;

@@ -121,6 +121,10 @@ class Parser {
     }
     double lambda = parseCell(cells[0], lineNo, "wavelength_nm");
     if (lambda <= 0.0) fail(lineNo, "wavelength " + std::string(cells[0]) + " nm is not positive");
+    // Past 1 mm the column is not in nanometres (hertz, say); such values
+    // would also leave no room for the interpolation's arithmetic.
+    if (lambda > kMaxWavelengthNm)
+      fail(lineNo, "wavelength " + std::string(cells[0]) + " nm is beyond 1 mm; is the column in nm?");
     if (!lambda_.empty() && !(lambda > lambda_.back())) {
       std::ostringstream msg;
       msg << "wavelength " << cells[0] << " nm is not greater than the previous one ("

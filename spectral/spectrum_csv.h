@@ -10,9 +10,10 @@
 //
 // Every problem is an InputError naming the file and line: missing file, no
 // header, no or one data row, a non-numeric or out-of-range cell, a wrong
-// column count, NaN or Inf, wavelengths not strictly increasing, negative
-// values where the quantity cannot be negative. Nothing is skipped silently;
-// blank lines and a leading UTF-8 byte-order mark are the only things ignored.
+// column count, NaN or Inf, wavelengths not positive, beyond 1 mm or not
+// strictly increasing, negative values where the quantity cannot be
+// negative. Nothing is skipped silently; blank lines and a leading UTF-8
+// byte-order mark are the only things ignored.
 
 #include <filesystem>
 #include <map>
@@ -22,6 +23,9 @@
 #include "spectrum_table.h"
 
 namespace phosphor {
+
+// The longest wavelength a table may list: 1 mm, in nm.
+inline constexpr double kMaxWavelengthNm = 1.0e6;
 
 struct SpectrumCsvOptions {
   // Reflectances, emission and responses cannot be negative; a few quantities
