@@ -12,6 +12,17 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(PHOSPHOR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(PHOSPHOR_BUILD_TESTS "Build the GoogleTest suite" ON)
+# libFuzzer targets for the readers (tests/fuzz, driven by tools/fuzz.sh).
+# Needs clang; implies the sanitizers and replaces the test suite.
+option(PHOSPHOR_FUZZ "Build the libFuzzer targets (clang) instead of the tests" OFF)
+if(PHOSPHOR_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "PHOSPHOR_FUZZ needs clang (configure with -DCMAKE_CXX_COMPILER=clang++), "
+                        "not ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  set(PHOSPHOR_SANITIZE ON CACHE BOOL "" FORCE)
+  set(PHOSPHOR_BUILD_TESTS OFF)
+endif()
 # Wavelengths per camera path (spectral/wavelength_distribution.h). 1 gives a
 # monochromatic path tracer, to measure what the lanes cost; the test suite
 # is written for the default and is built only with it.
@@ -39,6 +50,9 @@ add_subdirectory(tools)
 if(PHOSPHOR_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(PHOSPHOR_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 install(DIRECTORY data/ DESTINATION share/phosphor)

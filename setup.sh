@@ -5,17 +5,25 @@
 #
 #   ./setup.sh              build into build/
 #   ./setup.sh --sanitize   build with AddressSanitizer + UBSan into build-asan/
+#   ./setup.sh --fuzz       build the libFuzzer targets (clang, ASan + UBSan)
+#                           into build-fuzz/; tools/fuzz.sh runs them
 #   BUILD_DIR=... ./setup.sh  choose the build folder
 set -euo pipefail
 cd "$(dirname "$0")"
 
 build_dir=${BUILD_DIR:-build}
 cmake_args=(-DCMAKE_BUILD_TYPE=Release)
+build_target=all
+extra_packages=()
 for arg in "$@"; do
   case "$arg" in
     --sanitize) build_dir=${BUILD_DIR:-build-asan}
                 cmake_args=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DPHOSPHOR_SANITIZE=ON) ;;
-    -h|--help) sed -n '2,9p' "$0"; exit 0 ;;
+    --fuzz)     build_dir=${BUILD_DIR:-build-fuzz}
+                cmake_args=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ -DPHOSPHOR_FUZZ=ON)
+                build_target=phosphor_fuzzers
+                extra_packages=(clang libclang-rt-14-dev) ;;
+    -h|--help) sed -n '2,11p' "$0"; exit 0 ;;
     *) echo "setup.sh: unknown option '$arg' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -28,6 +36,7 @@ packages=(
   libglm-dev libtbb-dev libfmt-dev nlohmann-json3-dev libcli11-dev libtinyobjloader-dev
   libgtest-dev libgmock-dev opencolorio-tools openimageio-tools
   fonts-dejavu-core python3 python3-matplotlib
+  ${extra_packages[@]+"${extra_packages[@]}"}
 )
 missing=()
 for p in "${packages[@]}"; do
@@ -49,4 +58,4 @@ jobs=$(nproc 2>/dev/null || echo 2)
 if [[ ! -f "$build_dir/build.ninja" ]]; then
   cmake -S . -B "$build_dir" -G Ninja "${cmake_args[@]}" >/dev/null
 fi
-cmake --build "$build_dir" --parallel "$jobs"
+cmake --build "$build_dir" --parallel "$jobs" --target "$build_target"

@@ -5,9 +5,17 @@ target_compile_options(phosphor_warnings INTERFACE -Wall -Wextra -Wpedantic -Wsh
 
 if(PHOSPHOR_SANITIZE)
   target_compile_options(phosphor_warnings INTERFACE
-    -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
+    -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(phosphor_warnings INTERFACE -fsanitize=address,undefined)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     # GCC 12 reports false -Wmaybe-uninitialized through std::variant's move
     # constructor once ASan instruments it; the Release build keeps the check.
-    -Wno-maybe-uninitialized)
-  target_link_options(phosphor_warnings INTERFACE -fsanitize=address,undefined)
+    target_compile_options(phosphor_warnings INTERFACE -Wno-maybe-uninitialized)
+  endif()
+endif()
+
+if(PHOSPHOR_FUZZ)
+  # Coverage feedback for libFuzzer in all of Phosphor's code, not only in
+  # the fuzz targets; the targets add -fsanitize=fuzzer (which brings main).
+  target_compile_options(phosphor_warnings INTERFACE -fsanitize=fuzzer-no-link)
 endif()

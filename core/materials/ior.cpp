@@ -15,6 +15,9 @@ template <class... F>
 struct Overloaded : F... {
   using F::operator()...;
 };
+// Clang 14 (the fuzz build) lacks C++20's aggregate deduction.
+template <class... F>
+Overloaded(F...) -> Overloaded<F...>;
 
 double cauchy(const CauchyIor& c, double lambdaNm) {
   double x = 1.0 / (lambdaNm * 1e-3 * lambdaNm * 1e-3);  // 1/λ² in µm⁻²

@@ -1,0 +1,14 @@
+# libFuzzer targets, one per reader users feed by hand. Built by
+# `./setup.sh --fuzz` into build-fuzz/, run by tools/fuzz.sh.
+add_custom_target(phosphor_fuzzers)
+function(phosphor_fuzzer name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE ${ARGN} phosphor_warnings)
+  target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  add_dependencies(phosphor_fuzzers ${name})
+endfunction()
+
+phosphor_fuzzer(spectrum_csv_fuzzer phosphor_spectral)
+phosphor_fuzzer(obj_mesh_fuzzer phosphor_core)
+phosphor_fuzzer(scene_fuzzer phosphor_core)
