@@ -101,9 +101,17 @@ double PiecewiseQuadraticDistribution::cdf(double x) const {
   return (cdf_[i] + segmentCdf(i, t)) / integral_;
 }
 
+double PiecewiseQuadraticDistribution::targetMass(double u) const {
+  // u = 0 would select the first segment with any mass at all, however
+  // little; one whose density, normalised, underflows to 0 (a table spanning
+  // 1e-20 to 1e296, found by the CSV fuzzer) cannot be divided by. A floor
+  // of 2^-60 of the mass moves only that single u.
+  return std::max(std::clamp(u, 0.0, 1.0) * integral_, 0x1p-60 * integral_);
+}
+
 std::size_t PiecewiseQuadraticDistribution::sampledSegment(double u) const {
   u = std::clamp(u, 0.0, 1.0);
-  double target = u * integral_;
+  double target = targetMass(u);
   // The first breakpoint whose cumulative mass exceeds the target ends the
   // chosen segment, which therefore has positive mass. Guide cell k covers
   // u in [k/n, (k+1)/n), whose targets round to within its entries' targets.
@@ -126,8 +134,7 @@ PiecewiseQuadraticDistribution::Sample PiecewiseQuadraticDistribution::sampleWit
 }
 
 double PiecewiseQuadraticDistribution::sampleIn(std::size_t i, double u) const {
-  double target = std::clamp(u, 0.0, 1.0) * integral_;
-  double need = target - cdf_[i];
+  double need = targetMass(u) - cdf_[i];
   double mass = cdf_[i + 1] - cdf_[i];
   // Solve segmentCdf(i, t) = need for t in [0, 1]: a monotone cubic, so
   // Newton steps safeguarded by bisection. Stop once t is known to 1e-12 of
@@ -160,7 +167,7 @@ double PiecewiseQuadraticDistribution::sampleIn(std::size_t i, double u) const {
   // foot of a line), and u = 0, or a u on a segment boundary, inverts to
   // exactly there. The caller divides by the pdf, so step just inside: the
   // mass moved is that of a single u value.
-  auto f = [&s](double tt) { return s.c0 + tt * (s.c1 + tt * s.c2); };
+  auto f = [&s, this](double tt) { return (s.c0 + tt * (s.c1 + tt * s.c2)) / integral_; };
   if (!(f(t) > 0.0)) {
     for (double step = 0x1p-30; step <= 0.5; step *= 2.0) {
       double inside = t < 0.5 ? step : 1.0 - step;

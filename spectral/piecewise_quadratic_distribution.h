@@ -56,6 +56,7 @@ class PiecewiseQuadraticDistribution {
   double density(std::size_t i, double x) const;     // pdf(x) for x in segment i
   // The segment sample(u) inverts in, and the point in it.
   std::size_t sampledSegment(double u) const;
+  double targetMass(double u) const;  // the unnormalised CDF value u asks for
   double sampleIn(std::size_t i, double u) const;
 
   // guide_[k] is the segment search's answer for u = k / guide size (and the

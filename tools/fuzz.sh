@@ -68,11 +68,12 @@ printf '"v "\n"vn "\n"vt "\n"f "\n"/"\n"//"\n"o "\n"g "\n"s 1"\n"mtllib x.mtl"\n
 run_one() {  # run_one TARGET: fuzz it, then print one summary line
   local t=$1 log=$out/logs/$1.log
   mkdir -p "$out/corpus/$t" "$out/artifacts/$t" "$out/logs"
-  local status=0
+  local status=0 started=$SECONDS
   # ASan's allocator keeps freed memory in quarantine; 4 GiB leaves room.
   "$out/bin/$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=4096 \
     -print_final_stats=1 -dict="$out/dict/$t.dict" -artifact_prefix="$out/artifacts/$t/" \
     "$out/corpus/$t" "$out/seeds/$t" >"$log" 2>&1 || status=$?
+  local elapsed=$((SECONDS - started))
   local execs rate
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
   rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -1)
@@ -85,9 +86,9 @@ run_one() {  # run_one TARGET: fuzz it, then print one summary line
     artifact=$(grep -o "Test unit written to .*" "$log" | tail -1 | sed 's/Test unit written to //')
     [[ -n $artifact ]] && result+=$'\n'"    input: $artifact"$'\n'"    replay: $out/bin/$t $artifact"
   fi
-  echo "$(date -u +%FT%TZ),$t,$seconds,${execs:-0},$((status != 0))" >>"$out/fuzz-history.csv"
-  printf '%-20s %4d s  %10s executions  %6s/s  corpus %5d  %s\n' \
-    "$t" "$seconds" "${execs:-?}" "${rate:-?}" "$corpus" "$result"
+  echo "$(date -u +%FT%TZ),$t,$elapsed,${execs:-0},$((status != 0))" >>"$out/fuzz-history.csv"
+  printf '%-20s %5d s  %10s executions  %6s/s  corpus %5d  %s\n' \
+    "$t" "$elapsed" "${execs:-?}" "${rate:-?}" "$corpus" "$result"
   return "$status"
 }
 

@@ -72,11 +72,16 @@ TEST(PiecewiseQuadraticDistribution, NeverReturnsAPointOfZeroDensity) {
   // density is 0, and the caller divides by it. The sampler's u is k/2^32,
   // and each lane's u is shifted by a quarter, so this happened once in
   // about 2^30 paths.
+  // And one from the same fuzzer: a foot so small against the peak that its
+  // normalised density underflows to 0.
   SpectrumTable t = bumpy();
+  SpectrumTable extreme({588.0, 588.05, 588.1, 589.6, 590.6}, {0, 6.7e-20, 0, 1.2, 8e296}, "extreme");
   for (const auto& d : {PiecewiseQuadraticDistribution::fromTable(t),
-                        PiecewiseQuadraticDistribution::fromProduct(t, t)}) {
+                        PiecewiseQuadraticDistribution::fromProduct(t, t),
+                        PiecewiseQuadraticDistribution::fromTable(extreme)}) {
     std::vector<double> us{0.0, 0.25, 0.5, 0.75, 1.0 - 0x1p-32};
     for (double x : t.wavelengths()) us.push_back(d.cdf(x));
+    for (double x : extreme.wavelengths()) us.push_back(d.cdf(x));
     for (double u : us) {
       if (u >= 1.0) continue;
       double l = d.sample(u);
