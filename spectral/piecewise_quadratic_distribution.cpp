@@ -163,18 +163,20 @@ double PiecewiseQuadraticDistribution::sampleIn(std::size_t i, double u) const {
     t = next > lo && next < hi ? next : 0.5 * (lo + hi);
   }
   t = std::clamp(t, 0.0, 1.0);
+  double x = x_[i] + t * h;
   // The density of a segment with mass vanishes at most at its ends (the
   // foot of a line), and u = 0, or a u on a segment boundary, inverts to
-  // exactly there. The caller divides by the pdf, so step just inside: the
-  // mass moved is that of a single u value.
-  auto f = [&s, this](double tt) { return (s.c0 + tt * (s.c1 + tt * s.c2)) / integral_; };
-  if (!(f(t) > 0.0)) {
+  // there, or so near that x rounds onto the end (found by the CSV fuzzer).
+  // The caller divides by the pdf, so step just inside: the mass moved is
+  // that of a single u value.
+  bool positive = x < x_[i + 1] ? density(i, x) > 0.0 : pdf(x) > 0.0;  // x on the end belongs to the next segment
+  if (!positive) {
     for (double step = 0x1p-30; step <= 0.5; step *= 2.0) {
-      double inside = t < 0.5 ? step : 1.0 - step;
-      if (f(inside) > 0.0) { t = inside; break; }
+      double inside = x_[i] + (t < 0.5 ? step : 1.0 - step) * h;
+      if (inside > x_[i] && inside < x_[i + 1] && density(i, inside) > 0.0) return inside;
     }
   }
-  return x_[i] + t * h;
+  return x;
 }
 
 }  // namespace phosphor

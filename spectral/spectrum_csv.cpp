@@ -131,6 +131,15 @@ class Parser {
           << lambda_.back() << " nm): wavelengths must be strictly increasing";
       fail(lineNo, msg.str());
     }
+    // Closer rows are a duplicate written with rounding noise, and leave the
+    // interval no interior point for sampling to land on.
+    if (!lambda_.empty() && lambda - lambda_.back() < kMinWavelengthStepNm) {
+      std::ostringstream msg;
+      msg.precision(17);
+      msg << "wavelength " << cells[0] << " nm is less than 1e-6 nm after the previous one ("
+          << lambda_.back() << " nm): a duplicate?";
+      fail(lineNo, msg.str());
+    }
     lambda_.push_back(lambda);
     for (std::size_t c = 0; c < file_.columns.size(); ++c) {
       double v = parseCell(cells[c + 1], lineNo, file_.columns[c]);

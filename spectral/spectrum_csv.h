@@ -10,10 +10,10 @@
 //
 // Every problem is an InputError naming the file and line: missing file, no
 // header, no or one data row, a non-numeric or out-of-range cell, a wrong
-// column count, NaN or Inf, wavelengths not positive, beyond 1 mm or not
-// strictly increasing, negative values where the quantity cannot be
-// negative. Nothing is skipped silently; blank lines and a leading UTF-8
-// byte-order mark are the only things ignored.
+// column count, NaN or Inf, wavelengths not positive, beyond 1 mm, not
+// strictly increasing or closer than 1e-6 nm, negative values where the
+// quantity cannot be negative. Nothing is skipped silently; blank lines and
+// a leading UTF-8 byte-order mark are the only things ignored.
 
 #include <filesystem>
 #include <map>
@@ -24,8 +24,10 @@
 
 namespace phosphor {
 
-// The longest wavelength a table may list: 1 mm, in nm.
+// The longest wavelength a table may list (1 mm), and the least spacing of
+// its rows, in nm.
 inline constexpr double kMaxWavelengthNm = 1.0e6;
+inline constexpr double kMinWavelengthStepNm = 1.0e-6;
 
 struct SpectrumCsvOptions {
   // Reflectances, emission and responses cannot be negative; a few quantities

@@ -75,10 +75,13 @@ TEST(PiecewiseQuadraticDistribution, NeverReturnsAPointOfZeroDensity) {
   // And one from the same fuzzer: a foot so small against the peak that its
   // normalised density underflows to 0.
   SpectrumTable t = bumpy();
+  // Or where x itself rounds onto the foot.
   SpectrumTable extreme({588.0, 588.05, 588.1, 589.6, 590.6}, {0, 6.7e-20, 0, 1.2, 8e296}, "extreme");
+  SpectrumTable tinyRamp({218.995, 588.045}, {0, 9e-158}, "tiny ramp");
   for (const auto& d : {PiecewiseQuadraticDistribution::fromTable(t),
                         PiecewiseQuadraticDistribution::fromProduct(t, t),
-                        PiecewiseQuadraticDistribution::fromTable(extreme)}) {
+                        PiecewiseQuadraticDistribution::fromTable(extreme),
+                        PiecewiseQuadraticDistribution::fromTable(tinyRamp)}) {
     std::vector<double> us{0.0, 0.25, 0.5, 0.75, 1.0 - 0x1p-32};
     for (double x : t.wavelengths()) us.push_back(d.cdf(x));
     for (double x : extreme.wavelengths()) us.push_back(d.cdf(x));
