@@ -65,8 +65,11 @@ void collectStats(const Threads& threads, RenderOutcome& outcome) {
   }
 }
 
-// renderPass(pass) renders one whole pass (in parallel inside), polling
-// interruptRequested() between work items.
+// renderPass(pass) renders one pass (in parallel inside), polling
+// interruptRequested() between work items, and returns whether it finished
+// every work item. That, not the interrupt flag after it, decides whether
+// the pass counts: a signal that lands after the last item leaves a whole
+// pass, and phosphor:spp must say so.
 template <class RenderPass>
 void runPasses(const RenderBudget& budget, bool showProgress, std::uint64_t pixelsPerPass, RenderOutcome& outcome,
                RenderPass&& renderPass) {
@@ -75,8 +78,7 @@ void runPasses(const RenderBudget& budget, bool showProgress, std::uint64_t pixe
   for (int pass = 0; pass < budget.samplesPerPixel; ++pass) {
     if (interrupt.load()) break;
     if (budget.seconds > 0.0 && pass > 0 && progress.elapsedSeconds() >= budget.seconds) break;
-    renderPass(pass);
-    if (interrupt.load()) break;  // this pass did not reach every pixel
+    if (!renderPass(pass)) break;  // cut short: not every pixel has this sample
     outcome.passes = pass + 1;
     double fraction = double(pass + 1) / budget.samplesPerPixel;
     if (budget.seconds > 0.0) fraction = std::max(fraction, std::min(1.0, progress.elapsedSeconds() / budget.seconds));

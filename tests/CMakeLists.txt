@@ -77,6 +77,7 @@ gtest_discover_tests(phosphor_stat_tests PROPERTIES LABELS stat DISCOVERY_TIMEOU
 add_executable(phosphor_render_tests
   render/closed_form_render_test.cpp
   render/irradiance_test.cpp
+  render/render_passes_test.cpp
   render/reuse_test.cpp
   render/spectral_exr_test.cpp
   render/wavelength_sampler_comparison_test.cpp

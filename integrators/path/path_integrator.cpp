@@ -40,6 +40,7 @@ RenderOutcome renderPathTraced(const Scene& scene, const WavelengthDistribution&
 
   runPasses(options.budget, options.showProgress, pixelsPerPass, outcome, [&](int pass) {
     const auto sample = static_cast<std::uint32_t>(options.budget.firstSample + std::uint32_t(pass));
+    std::atomic<int> finished{0};
     tbb::parallel_for(tbb::blocked_range<int>(0, tiles, 1), [&](const tbb::blocked_range<int>& range) {
       enableFlushToZero();
       ThreadState& ts = threads.local();
@@ -61,8 +62,10 @@ RenderOutcome renderPathTraced(const Scene& scene, const WavelengthDistribution&
             ts.weights->apply(r, values);
             film.add(x, y, values);
           }
+        finished.fetch_add(1, std::memory_order_relaxed);
       }
     });
+    return finished.load() == tiles;
   });
   collectStats(threads, outcome);
   return outcome;

@@ -59,6 +59,7 @@ RenderOutcome renderWithReuse(const Scene& scene, const WavelengthDistribution& 
     int blocksX = (x1 - bx0 + b - 1) / b, blocksY = (y1 - by0 + b - 1) / b;
     int itemsX = (blocksX + blocksPerItem - 1) / blocksPerItem, itemsY = (blocksY + blocksPerItem - 1) / blocksPerItem;
 
+    std::atomic<int> finished{0};
     tbb::parallel_for(tbb::blocked_range<int>(0, itemsX * itemsY, 1), [&](const tbb::blocked_range<int>& range) {
       enableFlushToZero();
       ThreadState& ts = threads.local();
@@ -97,8 +98,10 @@ RenderOutcome renderWithReuse(const Scene& scene, const WavelengthDistribution& 
               film.add(ts.pixel[2 * p], ts.pixel[2 * p + 1], values);
             }
           }
+        finished.fetch_add(1, std::memory_order_relaxed);
       }
     });
+    return finished.load() == itemsX * itemsY;
   });
 
   collectStats(threads, outcome);
