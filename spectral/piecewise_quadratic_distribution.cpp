@@ -123,17 +123,13 @@ std::size_t PiecewiseQuadraticDistribution::sampledSegment(double u) const {
   return i;
 }
 
-double PiecewiseQuadraticDistribution::sample(double u) const { return sampleIn(sampledSegment(u), u); }
+double PiecewiseQuadraticDistribution::sample(double u) const { return sampleIn(sampledSegment(u), u).x; }
 
 PiecewiseQuadraticDistribution::Sample PiecewiseQuadraticDistribution::sampleWithPdf(double u) const {
-  std::size_t i = sampledSegment(u);
-  double x = sampleIn(i, u);
-  // pdf(x) searches for the segment holding x: this one, unless x fell on
-  // its end (t = 1), which then belongs to the next.
-  return {x, x >= x_[i] && x < x_[i + 1] ? density(i, x) : pdf(x)};
+  return sampleIn(sampledSegment(u), u);
 }
 
-double PiecewiseQuadraticDistribution::sampleIn(std::size_t i, double u) const {
+PiecewiseQuadraticDistribution::Sample PiecewiseQuadraticDistribution::sampleIn(std::size_t i, double u) const {
   double need = targetMass(u) - cdf_[i];
   double mass = cdf_[i + 1] - cdf_[i];
   // Solve segmentCdf(i, t) = need for t in [0, 1]: a monotone cubic, so
@@ -169,14 +165,16 @@ double PiecewiseQuadraticDistribution::sampleIn(std::size_t i, double u) const {
   // there, or so near that x rounds onto the end (found by the CSV fuzzer).
   // The caller divides by the pdf, so step just inside: the mass moved is
   // that of a single u value.
-  bool positive = x < x_[i + 1] ? density(i, x) > 0.0 : pdf(x) > 0.0;  // x on the end belongs to the next segment
-  if (!positive) {
+  // pdf(x) searches for the segment holding x: this one, unless x fell on
+  // its end (t = 1), which then belongs to the next.
+  double p = x < x_[i + 1] ? density(i, x) : pdf(x);
+  if (!(p > 0.0)) {
     for (double step = 0x1p-30; step <= 0.5; step *= 2.0) {
       double inside = x_[i] + (t < 0.5 ? step : 1.0 - step) * h;
-      if (inside > x_[i] && inside < x_[i + 1] && density(i, inside) > 0.0) return inside;
+      if (inside > x_[i] && inside < x_[i + 1] && density(i, inside) > 0.0) return {inside, density(i, inside)};
     }
   }
-  return x;
+  return {x, p};
 }
 
 }  // namespace phosphor

@@ -54,10 +54,10 @@ class PiecewiseQuadraticDistribution {
   std::size_t segmentIndex(double x) const;
   double segmentCdf(std::size_t i, double t) const;  // unnormalised, from x_i
   double density(std::size_t i, double x) const;     // pdf(x) for x in segment i
-  // The segment sample(u) inverts in, and the point in it.
+  // The segment sample(u) inverts in, and the point in it with its pdf.
   std::size_t sampledSegment(double u) const;
   double targetMass(double u) const;  // the unnormalised CDF value u asks for
-  double sampleIn(std::size_t i, double u) const;
+  Sample sampleIn(std::size_t i, double u) const;
 
   // guide_[k] is the segment search's answer for u = k / guide size (and the
   // last entry for u = 1): the answer for any u lies between the entries
