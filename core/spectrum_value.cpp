@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 
 #include "core/name_suggestions.h"
 #include "core/param_range.h"
@@ -164,9 +165,16 @@ SpectrumTable SpectrumResolver::inlineTable(const ParamValue& value) const {
       row.fail(row.label() + ": wavelength " + formatNumber(cells[0]) +
                " nm is not greater than the previous one (" + formatNumber(lambda.back()) +
                " nm): wavelengths must be strictly increasing");
+    if (cells[0] > kMaxWavelengthNm)
+      row.fail(row.label() + ": wavelength " + formatNumber(cells[0]) + " nm is beyond 1 mm; is it in nm?");
+    if (!lambda.empty() && cells[0] - lambda.back() < kMinWavelengthStepNm)
+      row.fail(row.label() + ": wavelength " + formatNumber(cells[0]) +
+               " nm is less than 1e-6 nm after the previous one: a duplicate?");
     if (cells[1] < 0.0)
       row.fail(row.label() + ": negative value " + formatNumber(cells[1]) +
                " where the quantity cannot be negative");
+    if (std::fpclassify(cells[1]) == FP_SUBNORMAL)
+      row.fail(row.label() + ": value " + formatNumber(cells[1]) + " " + kSubnormalProblem + "; rescale the table");
     lambda.push_back(cells[0]);
     values.push_back(cells[1]);
   }

@@ -108,6 +108,9 @@ class Parser {
       fail(lineNo, "column '" + column + "': '" + std::string(cell) + "' is not a number");
     if (!std::isfinite(v))
       fail(lineNo, "column '" + column + "': '" + std::string(cell) + "' is not finite");
+    // Found by the CSV fuzzer: a lamp of 1e-322 rendered black without a word.
+    if (std::fpclassify(v) == FP_SUBNORMAL)
+      fail(lineNo, "column '" + column + "': '" + std::string(cell) + "' " + kSubnormalProblem + "; rescale the column");
     return v;
   }
 
