@@ -2,13 +2,13 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cmath>
 
 #include "core/name_suggestions.h"
 #include "core/param_range.h"
 #include "spectral/blackbody.h"
 #include "spectral/input_error.h"
 #include "spectral/spectrum_csv.h"
+#include "spectral/table_rules.h"
 
 namespace phosphor {
 namespace {
@@ -159,22 +159,12 @@ SpectrumTable SpectrumResolver::inlineTable(const ParamValue& value) const {
   for (std::size_t i = 0; i < n; ++i) {
     ParamValue row = value.at(i);
     std::vector<double> cells = row.asNumbers(2);
-    if (!(cells[0] > 0.0))
-      row.fail(row.label() + ": wavelength " + formatNumber(cells[0]) + " nm is not positive");
-    if (!lambda.empty() && !(cells[0] > lambda.back()))
-      row.fail(row.label() + ": wavelength " + formatNumber(cells[0]) +
-               " nm is not greater than the previous one (" + formatNumber(lambda.back()) +
-               " nm): wavelengths must be strictly increasing");
-    if (cells[0] > kMaxWavelengthNm)
-      row.fail(row.label() + ": wavelength " + formatNumber(cells[0]) + " nm is beyond 1 mm; is it in nm?");
-    if (!lambda.empty() && cells[0] - lambda.back() < kMinWavelengthStepNm)
-      row.fail(row.label() + ": wavelength " + formatNumber(cells[0]) +
-               " nm is less than 1e-6 nm after the previous one: a duplicate?");
-    if (cells[1] < 0.0)
-      row.fail(row.label() + ": negative value " + formatNumber(cells[1]) +
-               " where the quantity cannot be negative");
-    if (std::fpclassify(cells[1]) == FP_SUBNORMAL)
-      row.fail(row.label() + ": value " + formatNumber(cells[1]) + " " + kSubnormalProblem + "; rescale the table");
+    std::optional<double> previous;
+    if (!lambda.empty()) previous = lambda.back();
+    if (std::string why = wavelengthProblem(cells[0], formatNumber(cells[0]), previous); !why.empty())
+      row.fail(row.label() + ": " + why);
+    if (std::string why = valueProblem(cells[1], formatNumber(cells[1]), false); !why.empty())
+      row.fail(row.label() + ": " + why);
     lambda.push_back(cells[0]);
     values.push_back(cells[1]);
   }

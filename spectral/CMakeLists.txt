@@ -15,6 +15,7 @@ add_library(phosphor_spectral STATIC
   spectrum_csv.cpp
   spectrum_integral.cpp
   spectrum_table.cpp
+  table_rules.cpp
   srgb_basis.cpp
   wavelength_distribution.cpp
 )

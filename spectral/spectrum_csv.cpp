@@ -3,11 +3,13 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <string_view>
 #include <system_error>
 
 #include "input_error.h"
+#include "table_rules.h"
 
 namespace phosphor {
 namespace {
@@ -108,9 +110,6 @@ class Parser {
       fail(lineNo, "column '" + column + "': '" + std::string(cell) + "' is not a number");
     if (!std::isfinite(v))
       fail(lineNo, "column '" + column + "': '" + std::string(cell) + "' is not finite");
-    // Found by the CSV fuzzer: a lamp of 1e-322 rendered black without a word.
-    if (std::fpclassify(v) == FP_SUBNORMAL)
-      fail(lineNo, "column '" + column + "': '" + std::string(cell) + "' " + kSubnormalProblem + "; rescale the column");
     return v;
   }
 
@@ -123,32 +122,14 @@ class Parser {
                        std::to_string(cells.size()) + hint);
     }
     double lambda = parseCell(cells[0], lineNo, "wavelength_nm");
-    if (lambda <= 0.0) fail(lineNo, "wavelength " + std::string(cells[0]) + " nm is not positive");
-    // Past 1 mm the column is not in nanometres (hertz, say); such values
-    // would also leave no room for the interpolation's arithmetic.
-    if (lambda > kMaxWavelengthNm)
-      fail(lineNo, "wavelength " + std::string(cells[0]) + " nm is beyond 1 mm; is the column in nm?");
-    if (!lambda_.empty() && !(lambda > lambda_.back())) {
-      std::ostringstream msg;
-      msg << "wavelength " << cells[0] << " nm is not greater than the previous one ("
-          << lambda_.back() << " nm): wavelengths must be strictly increasing";
-      fail(lineNo, msg.str());
-    }
-    // Closer rows are a duplicate written with rounding noise, and leave the
-    // interval no interior point for sampling to land on.
-    if (!lambda_.empty() && lambda - lambda_.back() < kMinWavelengthStepNm) {
-      std::ostringstream msg;
-      msg.precision(17);
-      msg << "wavelength " << cells[0] << " nm is less than 1e-6 nm after the previous one ("
-          << lambda_.back() << " nm): a duplicate?";
-      fail(lineNo, msg.str());
-    }
+    std::optional<double> previous;
+    if (!lambda_.empty()) previous = lambda_.back();
+    if (std::string why = wavelengthProblem(lambda, cells[0], previous); !why.empty()) fail(lineNo, why);
     lambda_.push_back(lambda);
     for (std::size_t c = 0; c < file_.columns.size(); ++c) {
       double v = parseCell(cells[c + 1], lineNo, file_.columns[c]);
-      if (v < 0.0 && !options_.allowNegative)
-        fail(lineNo, "column '" + file_.columns[c] + "': negative value " +
-                         std::string(cells[c + 1]) + " where the quantity cannot be negative");
+      if (std::string why = valueProblem(v, cells[c + 1], options_.allowNegative); !why.empty())
+        fail(lineNo, "column '" + file_.columns[c] + "': " + why);
       values_[c].push_back(v);
     }
     lastLine_ = lineNo;

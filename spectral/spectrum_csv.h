@@ -10,10 +10,11 @@
 //
 // Every problem is an InputError naming the file and line: missing file, no
 // header, no or one data row, a non-numeric or out-of-range cell, a wrong
-// column count, NaN or Inf, wavelengths not positive, beyond 1 mm, not
-// strictly increasing or closer than 1e-6 nm, subnormal values, negative
-// values where the quantity cannot be negative. Nothing is skipped silently; blank lines and
-// a leading UTF-8 byte-order mark are the only things ignored.
+// column count, NaN or Inf, and rows breaking table_rules.h (wavelengths
+// not positive, beyond 1 mm, not strictly increasing or closer than 1e-6 nm;
+// subnormal values; negative values where the quantity cannot be
+// negative). Nothing is skipped silently; blank lines and a leading UTF-8
+// byte-order mark are the only things ignored.
 
 #include <filesystem>
 #include <map>
@@ -23,15 +24,6 @@
 #include "spectrum_table.h"
 
 namespace phosphor {
-
-// The longest wavelength a table may list (1 mm), and the least spacing of
-// its rows, in nm.
-inline constexpr double kMaxWavelengthNm = 1.0e6;
-inline constexpr double kMinWavelengthStepNm = 1.0e-6;
-// Why a nonzero value below DBL_MIN is refused, in tables anywhere: it has
-// too few significant bits for the photometric scaling to divide by.
-inline constexpr const char* kSubnormalProblem =
-    "is below 2.2e-308 (a subnormal number, with too few digits to compute with)";
 
 struct SpectrumCsvOptions {
   // Reflectances, emission and responses cannot be negative; a few quantities
