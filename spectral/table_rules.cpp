@@ -39,7 +39,7 @@ std::string valueProblem(double value, std::string_view text, bool allowNegative
   // Subnormals have too few significant bits for the photometric scaling.
   if (std::fpclassify(value) == FP_SUBNORMAL)
     return "value " + std::string(text) +
-           " is below 2.2e-308 (a subnormal number, with too few digits to compute with)";
+           " is below 2.2e-308 (a subnormal number, with too few digits to compute with); rescale the table";
   return {};
 }
 
