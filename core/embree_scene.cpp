@@ -18,6 +18,24 @@ void reportError(void* /*user*/, RTCError code, const char* message) {
   if (code != RTC_ERROR_NONE) std::fprintf(stderr, "phosphor: Embree error %d: %s\n", code, message);
 }
 
+// An intersect context that carries the two triangles a shadow ray must
+// ignore; Embree passes it back to the filter, which sees RTCIntersectContext
+// as the first member (the extension Embree's API documents).
+struct ShadowRayContext {
+  RTCIntersectContext base;
+  PrimitiveRef ignore[2];
+};
+
+void ignoreEndTriangles(const RTCFilterFunctionNArguments* args) {
+  const auto* context = reinterpret_cast<const ShadowRayContext*>(args->context);
+  for (unsigned i = 0; i < args->N; ++i) {
+    if (args->valid[i] != -1) continue;
+    unsigned geom = RTCHitN_geomID(args->hit, args->N, i), prim = RTCHitN_primID(args->hit, args->N, i);
+    for (const PrimitiveRef& p : context->ignore)
+      if (geom == p.mesh && prim == p.triangle) args->valid[i] = 0;
+  }
+}
+
 }  // namespace
 
 EmbreeDevice::EmbreeDevice() {
@@ -37,7 +55,7 @@ EmbreeDevice::~EmbreeDevice() {
 EmbreeScene::EmbreeScene(const std::vector<TriangleMesh>& meshes) {
   auto dev = static_cast<RTCDevice>(device_.handle());
   RTCScene scene = rtcNewScene(dev);
-  rtcSetSceneFlags(scene, RTC_SCENE_FLAG_ROBUST);
+  rtcSetSceneFlags(scene, RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION);
   rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_HIGH);
   for (std::size_t id = 0; id < meshes.size(); ++id) {
     const TriangleMesh& m = meshes[id];
@@ -84,9 +102,13 @@ std::optional<RayHit> EmbreeScene::intersect(const Vec3& o, const Vec3& d, float
   return RayHit{rh.ray.tfar, rh.hit.geomID, rh.hit.primID, rh.hit.u, rh.hit.v};
 }
 
-bool EmbreeScene::occluded(const Vec3& o, const Vec3& d, float tMax) const {
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
+bool EmbreeScene::occluded(const Vec3& o, const Vec3& d, float tMax, PrimitiveRef ignoreA,
+                           PrimitiveRef ignoreB) const {
+  ShadowRayContext context;
+  rtcInitIntersectContext(&context.base);
+  context.base.filter = ignoreEndTriangles;
+  context.ignore[0] = ignoreA;
+  context.ignore[1] = ignoreB;
   RTCRay ray;
   ray.org_x = o.x, ray.org_y = o.y, ray.org_z = o.z;
   ray.dir_x = d.x, ray.dir_y = d.y, ray.dir_z = d.z;
@@ -96,7 +118,7 @@ bool EmbreeScene::occluded(const Vec3& o, const Vec3& d, float tMax) const {
   ray.mask = 0xFFFFFFFFu;
   ray.id = 0;
   ray.flags = 0;
-  rtcOccluded1(static_cast<RTCScene>(scene_), &context, &ray);
+  rtcOccluded1(static_cast<RTCScene>(scene_), &context.base, &ray);
   return ray.tfar < 0.0f;  // Embree sets tfar to -inf on a hit
 }
 

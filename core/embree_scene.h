@@ -5,7 +5,10 @@
 // per-thread rtcIntersect1 / rtcOccluded1.
 //
 // Self-intersection: callers offset ray origins along the geometric normal
-// (spawnOffset below); tnear stays 0.
+// by the point's error bound (core/surface_point.h); tnear stays 0. Shadow
+// rays also name the triangles at their two ends, which the occlusion query
+// ignores (a context filter function): a triangle cannot block a segment
+// that starts or ends on it.
 
 #include <cstdint>
 #include <memory>
@@ -14,6 +17,7 @@
 #include <vector>
 
 #include "core/math.h"
+#include "core/surface_point.h"
 #include "core/triangle_mesh.h"
 
 namespace phosphor {
@@ -48,21 +52,15 @@ class EmbreeScene {
 
   // Closest hit with t in (0, tMax).
   std::optional<RayHit> intersect(const Vec3& origin, const Vec3& direction, float tMax) const;
-  // Any hit with t in (0, tMax).
-  bool occluded(const Vec3& origin, const Vec3& direction, float tMax) const;
+  // Any hit with t in (0, tMax) on a triangle other than `ignoreA` and
+  // `ignoreB`; t in units of |direction|, which need not be unit.
+  bool occluded(const Vec3& origin, const Vec3& direction, float tMax, PrimitiveRef ignoreA,
+                PrimitiveRef ignoreB) const;
 
  private:
   EmbreeDevice device_;
   void* scene_ = nullptr;  // an RTCScene
 };
-
-// How far to push a ray origin off a surface at p: a few float ulps of the
-// coordinates' magnitude, so that the next ray does not hit the surface it
-// leaves (PITFALLS.md).
-inline float spawnOffset(const Vec3& p) {
-  float m = std::max(std::max(std::abs(p.x), std::abs(p.y)), std::abs(p.z));
-  return 5e-6f * std::max(1.0f, m);
-}
 
 // Embree's version, queried from the library at run time.
 std::string embreeVersion();

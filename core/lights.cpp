@@ -127,6 +127,7 @@ std::optional<LightSample> LightSet::sample(const Vec3& p, double uLight, const 
     if (c < 1e-7f) return std::nullopt;
     s.pdfSolidAngle = double(dist2) / (double(a->area) * c);
     s.emitted = powers.emission[l];
+    s.target = {q, n, interpolationError(v0, v1, v2), {a->mesh, static_cast<std::uint32_t>(t)}};
     return s;
   }
   // Point and spot lights: a delta in position.
@@ -143,6 +144,7 @@ std::optional<LightSample> LightSet::sample(const Vec3& p, double uLight, const 
   if (spot) scale *= spot->falloff(-glm::dot(spot->frame.n, s.wi));
   if (!(scale > 0.0f)) return std::nullopt;
   s.emitted = double(scale) * powers.emission[l];
+  s.target = {position, Vec3(0.0f), coordinateError(position), {}};
   return s;
 }
 

@@ -15,6 +15,7 @@
 
 #include "core/frame.h"
 #include "core/lane_spectrum.h"
+#include "core/surface_point.h"
 #include "core/triangle_mesh.h"
 #include "spectral/spectrum_table.h"
 
@@ -62,6 +63,7 @@ struct LightSample {
   double pdfSolidAngle = 0.0;  // of the position sample given the light; 1 for delta lights
   bool delta = false;          // point and spot lights: not reachable by BSDF sampling
   LaneSpectrum selection;      // P(light | λ_k) for every lane k
+  SurfacePoint target;         // the sampled point, for the shadow ray (Scene::visible)
 };
 
 class LightSet {

@@ -1,6 +1,8 @@
 #include "scene.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/shape_builder.h"
 #include "spectral/colorimetry.h"
@@ -119,10 +121,47 @@ std::optional<SurfaceHit> Scene::intersect(const Vec3& origin, const Vec3& direc
     if (glm::dot(s.shadingNormal, s.geometricNormal) < 0.0f) s.shadingNormal = -s.shadingNormal;
   }
   s.uv = m.uvs.empty() ? Vec2(b1, b2) : b0 * m.uvs[i0] + b1 * m.uvs[i1] + b2 * m.uvs[i2];
+  s.positionError = interpolationError(m.positions[i0], m.positions[i1], m.positions[i2]);
+  s.primitive = {hit->mesh, hit->triangle};
   s.distance = hit->t;
   s.material = meshMaterial_[hit->mesh];
   s.light = lights_.lightOfMesh(hit->mesh);
   return s;
+}
+
+// A shadow ray from `from` to `to`, correct by construction at every scale:
+//
+// - It starts off `from`'s surface by that point's error bound, so the
+//   surface it leaves is behind it (offsetRayOrigin), and it is aimed at
+//   `to` itself, direction d = to − o unnormalised, so that t = 1 is the
+//   target and no float normalisation of d moves the end (a unit direction
+//   times a t of a few metres misses the lamp by more than any fixed
+//   epsilon: the fault of issue 14).
+// - The triangles at both ends are ignored: a triangle cannot block a
+//   segment that starts or ends on it.
+// - It stops short of t = 1 by the band within which a surface is
+//   indistinguishable from the target's own: another triangle coplanar with
+//   the target, such as the neighbouring triangle of the same lamp when the
+//   sampled point is within rounding of their shared edge, or a ceiling that
+//   a lamp is mounted flush on. Along the ray that band is the points'
+//   error bound (twice: the other surface's is not known, the target's
+//   stands for it) and the rounding of d and of o + t·d (a few ε of the
+//   coordinates), all across the target's plane and so divided by the
+//   cosine there, plus a few ε of the length along the ray. Anything farther in front than
+//   the band blocks the ray, so occluders are found at every scale.
+bool Scene::visible(const SurfacePoint& from, const SurfacePoint& to) const {
+  Vec3 origin = offsetRayOrigin(from, to.position - from.position);
+  Vec3 d = to.position - origin;
+  float length = glm::length(d);
+  if (!(length > 0.0f)) return true;
+  constexpr float kEps = std::numeric_limits<float>::epsilon();
+  float cosAtTarget = to.geometricNormal == Vec3(0.0f) ? 1.0f : std::abs(glm::dot(to.geometricNormal, d)) / length;
+  float acrossPlane = 2.0f * to.error + 16.0f * kEps * (maxMagnitude(origin) + maxMagnitude(to.position));
+  float band = acrossPlane / std::max(cosAtTarget, 1e-6f) + 16.0f * kEps * length;
+  float tMax = 1.0f - band / length;
+  // Endpoints within each other's error: nothing measurable lies between.
+  if (!(tMax > 0.0f)) return true;
+  return !embree_->occluded(origin, d, tMax, from.primitive, to.primitive);
 }
 
 }  // namespace phosphor

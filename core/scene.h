@@ -14,6 +14,7 @@
 #include "core/lights.h"
 #include "core/materials/material.h"
 #include "core/scene_description.h"
+#include "core/surface_point.h"
 #include "core/triangle_mesh.h"
 
 namespace phosphor {
@@ -27,6 +28,10 @@ struct SurfaceHit {
   float distance = 0.0f;
   int material = -1;  // index into materials(); -1 absorbs everything
   int light = -1;     // area light on this mesh, or -1
+  float positionError = 0.0f;  // bound on |position − surface| (core/surface_point.h)
+  PrimitiveRef primitive;      // the triangle hit
+
+  SurfacePoint point() const { return {position, geometricNormal, positionError, primitive}; }
 };
 
 class Scene {
@@ -37,9 +42,9 @@ class Scene {
 
   std::optional<SurfaceHit> intersect(const Vec3& origin, const Vec3& direction,
                                       float tMax = 3.0e38f) const;
-  bool occluded(const Vec3& origin, const Vec3& direction, float tMax) const {
-    return embree_->occluded(origin, direction, tMax);
-  }
+  // Whether nothing lies on the open segment between two surface points
+  // other than the surfaces they lie on; symmetric up to rounding.
+  bool visible(const SurfacePoint& from, const SurfacePoint& to) const;
 
   const Camera& camera() const { return camera_; }
   const Sensor& sensor() const { return sensor_; }

@@ -24,6 +24,7 @@ add_executable(phosphor_unit_tests
   unit/microfacet_test.cpp
   unit/piecewise_quadratic_distribution_test.cpp
   unit/sampler_test.cpp
+  unit/shadow_ray_test.cpp
   unit/shape_builder_test.cpp
   unit/smooth_bsdf_test.cpp
   unit/spectrum_csv_test.cpp

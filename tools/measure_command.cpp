@@ -49,6 +49,8 @@ int runMeasure(const MeasureCommandOptions& o) {
   Scene scene(desc);
   IrradianceOptions options;
   options.path.maxDepth = o.maxDepth.value_or(desc.render.maxDepth);
+  options.path.dispersion = dispersionModeFromName(desc.render.dispersion);
+  options.path.technique = techniqueFromName(o.technique.value_or("mis"));
   options.wavelengths = o.wavelengths.value_or(desc.render.wavelengths);
   options.seed = o.seed.value_or(desc.render.seed);
   options.sppOverride = o.spp.value_or(0);

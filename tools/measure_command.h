@@ -20,6 +20,7 @@ struct MeasureCommandOptions {
   std::uint32_t firstSample = 0;
   std::optional<std::uint32_t> seed;
   std::optional<std::string> wavelengths;
+  std::optional<std::string> technique;  // diagnostic: mis (default), bsdf or nee
   bool quiet = false;
 };
 

@@ -58,7 +58,7 @@ void mergeImages(const std::vector<std::string>& paths, const std::string& outpu
     if (p.spec.width != a.spec.width || p.spec.height != a.spec.height || p.spec.channelnames != a.spec.channelnames)
       throw std::runtime_error(p.path + ": its size or channels differ from " + a.path + "'s");
     for (const char* key : {"phosphor:scene", "phosphor:seed", "phosphor:integrator", "phosphor:wavelengths",
-                            "phosphor:cmisEpsilon", "phosphor:maxDepth", "phosphor:dispersion", "phosphor:reuseBlock"})
+                            "phosphor:cmisEpsilon", "phosphor:maxDepth", "phosphor:dispersion", "phosphor:technique", "phosphor:reuseBlock"})
       if (attribute(p.spec, key) != attribute(a.spec, key))
         throw std::runtime_error(fmt::format("{}: {} is '{}' but {} has '{}'", p.path, key, attribute(p.spec, key),
                                              a.path, attribute(a.spec, key)));

@@ -61,6 +61,8 @@ int main(int argc, char** argv) {
   renderCmd->add_option("--wavelengths", render.wavelengths, "Wavelength sampler: hero, visible or cmis");
   renderCmd->add_option("--max-depth", render.maxDepth, "Maximum number of bounces");
   renderCmd->add_option("--dispersion", render.dispersion, "mis (default) or terminate");
+  renderCmd->add_option("--technique", render.technique,
+                        "Diagnostic: mis (default), or one technique alone, bsdf or nee (same image, more noise)");
   renderCmd->add_option("--resolution", render.resolution, "Override the camera resolution: WIDTH HEIGHT")->expected(2);
   renderCmd->add_option("--cmis-epsilon", render.cmisEpsilon, "Defensive fraction of the cmis pdf (default 0.05)");
   renderCmd->add_flag("-q,--quiet", render.quiet, "No progress line");
@@ -77,6 +79,8 @@ int main(int argc, char** argv) {
   measureCmd->add_option("--seed", measure.seed, "Seed of the sampler");
   measureCmd->add_option("--wavelengths", measure.wavelengths, "Wavelength sampler: hero, visible or cmis");
   measureCmd->add_option("--max-depth", measure.maxDepth, "Maximum number of bounces");
+  measureCmd->add_option("--technique", measure.technique,
+                         "Diagnostic: mis (default), or one technique alone, bsdf or nee");
   measureCmd->add_flag("-q,--quiet", measure.quiet, "No summary lines");
 
   phosphor::BatchCommandOptions batch;

@@ -29,12 +29,6 @@
 namespace phosphor {
 namespace {
 
-DispersionMode dispersionMode(const std::string& name) {
-  if (name == "mis") return DispersionMode::kMis;
-  if (name == "terminate") return DispersionMode::kTerminateSecondary;
-  throw std::runtime_error("unknown dispersion mode '" + name + "' (available: mis, terminate)");
-}
-
 std::string nowUtc() {
   std::time_t t = std::time(nullptr);
   char buf[32];
@@ -108,7 +102,9 @@ int runRender(const RenderCommandOptions& o) {
 
   PathRenderOptions options;
   options.path.maxDepth = r.maxDepth;
-  options.path.dispersion = dispersionMode(r.dispersion);
+  options.path.dispersion = dispersionModeFromName(r.dispersion);
+  const std::string technique = o.technique.value_or("mis");
+  options.path.technique = techniqueFromName(technique);
   // --time alone renders until the time is up; with --spp too, whichever ends first.
   options.budget.samplesPerPixel = o.spp ? *o.spp : (o.seconds ? 1 << 30 : r.spp);
   options.budget.seconds = o.seconds.value_or(0.0);
@@ -147,6 +143,7 @@ int runRender(const RenderCommandOptions& o) {
       {"phosphor:wavelengths", r.wavelengths},
       {"phosphor:cmisEpsilon", r.wavelengths == "cmis" ? fmt::format("{}", epsilon) : "n/a"},
       {"phosphor:dispersion", r.dispersion},
+      {"phosphor:technique", technique},
       {"phosphor:seed", std::to_string(r.seed)},
       {"phosphor:maxDepth", std::to_string(r.maxDepth)},
       {"phosphor:sensor", scene.sensor().name()},

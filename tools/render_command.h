@@ -22,6 +22,7 @@ struct RenderCommandOptions {
   std::optional<std::string> wavelengths;
   std::optional<int> maxDepth;
   std::optional<std::string> dispersion;
+  std::optional<std::string> technique;  // diagnostic: mis (default), bsdf or nee
   std::optional<double> cmisEpsilon;
   std::vector<int> resolution;  // empty, or width and height
   std::string preview;             // PNG beside the EXR (or -o itself ends in .png)

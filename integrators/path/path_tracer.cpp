@@ -60,6 +60,11 @@ LaneSpectrum PathTracer::traceFromSensor(const Vec3& position, const Vec3& norma
   start.position = position;
   start.geometricNormal = start.shadingNormal = normal;
   start.material = kSensorReceiver;
+  // No surface lies under a virtual receiver, but one often lies at it (a
+  // sensor on a desk): push its rays off by the coordinates' rounding scale,
+  // with a floor of 5 µm, so that a sensor placed on a surface measures the
+  // side its normal faces.
+  start.positionError = std::max(coordinateError(position), 5e-6f);
   // A "camera ray" arriving along −normal: wo is the normal.
   return traceImpl(CameraRay{position + normal, -normal}, lambda, sampler, scratch, stats, nullptr, &start);
 }
@@ -108,12 +113,17 @@ LaneSpectrum PathTracer::traceImpl(const CameraRay& cameraRay, const WavelengthS
     if (!hit) break;
 
     // Emission reached by the camera ray or a BSDF sample.
-    if (hit->light >= 0) {
+    // Light sampling covers it unless the last bounce was a delta; without
+    // light sampling (Technique::kBsdf) BSDF sampling stands alone, and
+    // without BSDF sampling (kNee) only what light sampling cannot reach.
+    const bool lightSamplingCovers = !lastDelta && settings_.technique != Technique::kBsdf;
+    if (hit->light >= 0 && (lastDelta || settings_.technique != Technique::kNee)) {
       float cosLight = -glm::dot(hit->geometricNormal, direction);
       LaneSpectrum le = lights.emittedRadiance(hit->light, cosLight, powers);
       if (!le.isZero()) {
         LaneSpectrum denominator = pi;
-        if (!lastDelta) denominator += piBefore * lights.pdfOfHit(hit->light, hit->distance, cosLight, powers);
+        if (lightSamplingCovers)
+          denominator += piBefore * lights.pdfOfHit(hit->light, hit->distance, cosLight, powers);
         double sum = denominator.sum();
         if (sum > 0.0) *sink += beta * le * (1.0 / sum);
       }
@@ -142,10 +152,14 @@ LaneSpectrum PathTracer::traceImpl(const CameraRay& cameraRay, const WavelengthS
         reuse->xWo = -direction;
         reuse->xUv = hit->uv;
         reuse->xMaterial = hit->material;
+        reuse->xError = hit->positionError;
+        reuse->xPrimitive = hit->primitive;
       } else if (depth == 1 && reuse->primary) {
         reuse->y = hit->position;
         reuse->yShadingNormal = hit->shadingNormal;
         reuse->yGeometricNormal = hit->geometricNormal;
+        reuse->yError = hit->positionError;
+        reuse->yPrimitive = hit->primitive;
         reuse->secondary = true;
         // Offered only where x's own technique covers it (float rounding at
         // grazing angles aside, always): otherwise the path goes on as usual.
@@ -165,15 +179,12 @@ LaneSpectrum PathTracer::traceImpl(const CameraRay& cameraRay, const WavelengthS
     }
     ShadingPoint sp{hit->uv};
     const Vec3& ng = hit->geometricNormal;
-    float offset = spawnOffset(hit->position);
     // A direction is usable only where the geometric and shading normals
     // agree on the side; otherwise light would leak through the surface.
     auto sameSide = [&](const Vec3& wiWorld, float wiLocalZ) {
       return (glm::dot(wiWorld, ng) > 0.0f) == (wiLocalZ > 0.0f);
     };
-    auto spawnOrigin = [&](const Vec3& wiWorld) {
-      return hit->position + (glm::dot(wiWorld, ng) > 0.0f ? offset : -offset) * ng;
-    };
+    const SurfacePoint here = hit->point();
 
     // The mainstream alternative to MIS across lanes at dispersion: from the
     // first dispersive vertex on, the hero carries on alone. Done before
@@ -192,17 +203,14 @@ LaneSpectrum PathTracer::traceImpl(const CameraRay& cameraRay, const WavelengthS
       ls = lights.sample(hit->position, uLight, uLightPoint, powers);
       if (ls) wi = frame.toLocal(ls->wi);
       if (ls && !sameSide(ls->wi, wi.z)) ls.reset();
+      if (ls && !ls->delta && settings_.technique == Technique::kBsdf) ls.reset();
     }
     VertexScattering scattering = material.scatter(sp, wo, ls ? &wi : nullptr, uBsdf, uLobe, lambda);
     if (ls && !scattering.fLight.isZero()) {
       ++stats.rays;
-      Vec3 o = spawnOrigin(ls->wi);
-      // Stop short of the light by an absolute offset at its end (a
-      // relative one would let occluders near a distant light through).
-      float tMax = ls->distance - offset - spawnOffset(hit->position + ls->wi * ls->distance);
-      if (tMax > 0.0f && !scene_.occluded(o, ls->wi, tMax)) {
+      if (scene_.visible(here, ls->target)) {
         LaneSpectrum pTechniques = ls->selection * ls->pdfSolidAngle;
-        if (!ls->delta) pTechniques += material.pdf(sp, wo, wi, lambda);
+        if (!ls->delta && settings_.technique == Technique::kMis) pTechniques += material.pdf(sp, wo, wi, lambda);
         double sum = (pi * pTechniques).sum();
         if (sum > 0.0) *sink += beta * scattering.fLight * ls->emitted * (1.0 / sum);
       }
@@ -234,7 +242,7 @@ LaneSpectrum PathTracer::traceImpl(const CameraRay& cameraRay, const WavelengthS
       if (!(uRoulette < survive)) break;
       beta *= 1.0 / survive;
     }
-    origin = spawnOrigin(wiWorld);
+    origin = offsetRayOrigin(here, wiWorld);
     direction = glm::normalize(wiWorld);
   }
 

@@ -3,21 +3,14 @@
 #include <cmath>
 #include <variant>
 
-#include "core/embree_scene.h"
 #include "core/frame.h"
 #include "core/sampling.h"
 
 namespace phosphor {
 
 bool ReuseBlock::visible(const ReuseVertices& from, const ReuseVertices& to) const {
-  Vec3 d = to.y - from.x;
-  float side = glm::dot(d, from.xGeometricNormal) > 0.0f ? 1.0f : -1.0f;
-  Vec3 origin = from.x + side * spawnOffset(from.x) * from.xGeometricNormal;
-  Vec3 toTarget = to.y - origin;
-  float distance = glm::length(toTarget);
-  // Stop short of y by an absolute offset, as next-event estimation does.
-  float tMax = distance - spawnOffset(to.y) - spawnOffset(from.x);
-  return tMax > 0.0f && !scene_.occluded(origin, toTarget / distance, tMax);
+  return scene_.visible({from.x, from.xGeometricNormal, from.xError, from.xPrimitive},
+                        {to.y, to.yGeometricNormal, to.yError, to.yPrimitive});
 }
 
 void ReuseBlock::gather(std::span<const ReuseVertices> px, const WavelengthSample& lambda,

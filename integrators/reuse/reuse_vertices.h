@@ -13,6 +13,7 @@
 
 #include "core/lane_spectrum.h"
 #include "core/math.h"
+#include "core/surface_point.h"
 
 namespace phosphor {
 
@@ -29,6 +30,9 @@ struct ReuseVertices {
   Vec3 xWo{0.0f};  // unit, from x toward the camera
   Vec2 xUv{0.0f};
   int xMaterial = -1;
+  float xError = 0.0f;  // position error bounds and triangles, for connections
+  float yError = 0.0f;  // between x and y (Scene::visible)
+  PrimitiveRef xPrimitive, yPrimitive;
 
   Vec3 y{0.0f}, yShadingNormal{0.0f}, yGeometricNormal{0.0f};
   // Per lane, the radiance reflected at y toward x_k (emission at y
