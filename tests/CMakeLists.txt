@@ -88,6 +88,17 @@ target_link_libraries(phosphor_render_tests PRIVATE phosphor_integrators phospho
   GTest::gtest_main OpenEXR::OpenEXR)
 gtest_discover_tests(phosphor_render_tests PROPERTIES LABELS render DISCOVERY_TIMEOUT 60)
 
+# Validation: estimators against each other (every technique, sampler and
+# integrator on every shipped scene) and against answers Phosphor did not
+# compute (tests/validation/). Label `validation`.
+add_executable(phosphor_consistency_tests validation/estimator_consistency_test.cpp)
+target_include_directories(phosphor_consistency_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(phosphor_consistency_tests PRIVATE phosphor_integrators phosphor_test_support
+  GTest::gtest_main fmt::fmt)
+target_compile_definitions(phosphor_consistency_tests PRIVATE
+  PHOSPHOR_SOURCE_DATA_DIR="${PHOSPHOR_SOURCE_DATA_DIR}")
+gtest_discover_tests(phosphor_consistency_tests PROPERTIES LABELS validation DISCOVERY_TIMEOUT 60)
+
 # The command line, end to end: the README's first command at 1 spp, and a
 # bad flag that must fail with a one-line error.
 add_test(NAME cli.render_default_scene
