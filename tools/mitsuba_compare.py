@@ -105,6 +105,9 @@ def compare_scene(args, mi, scene):
     t = translate(scene, args.data, work, resolution=args.resolution, max_depth=args.max_depth, spp=args.mitsuba_spp)
     for n in t.notes:
         print(f"  note: {n}")
+    if args.translate_only:
+        print("  translates")
+        return 0
 
     t0 = time.time()
     mask = lamp_mask(mi, t)
@@ -126,26 +129,28 @@ def compare_scene(args, mi, scene):
     print(f"  {t.width}x{t.height}, max_depth {t.max_depth} (Mitsuba {t.max_depth + 1}), {args.seeds} seeds each: "
           f"Phosphor {args.phosphor_spp} spp/seed in {t_ph:.1f} s, Mitsuba ({args.variant}) "
           f"{args.mitsuba_spp} spp/seed in {t_mi:.1f} s")
-    print(f"  {'region':8} {'ch':2} {'Phosphor':>12} {'Mitsuba':>12} {'rel.diff':>9} {'z':>7} {'z(0.5%)':>8}")
+    print(f"  {'region':8} {'ch':2} {'Phosphor':>12} {'Mitsuba':>12} {'rel.diff':>9} {'z':>7} {'z(0.5%)':>8}"
+          + (f" {'se P':>8} {'se M':>8}" if args.verbose else ""))
     worst = max(rows, key=lambda r: abs(r.z))
     for r in rows:
         flag = " FAIL" if abs(r.z) > threshold else ""
-        if args.verbose or flag or r.region == "lamp" or r is worst or r.channel == "Y":
+        if args.verbose or flag or r.region in ("all", "lamp") or r is worst or r.channel == "Y":
             print(f"  {r.region:8} {r.channel:2} {r.p_mean:12.6g} {r.m_mean:12.6g} {100 * r.rel:+8.3f}% "
-                  f"{r.z:+7.2f} {r.z_half_percent:8.1f}{flag}")
+                  f"{r.z:+7.2f} {r.z_half_percent:8.1f}"
+                  + (f" {100 * r.se_p:7.3f}% {100 * r.se_m:7.3f}%" if args.verbose else "") + flag)
     n_fail = sum(abs(r.z) > threshold for r in rows)
-    surface = [r for r in rows if r.region != "lamp"]
-    mean_rel = np.mean([r.rel for r in surface]) if surface else float("nan")
-    weakest = min(r.z_half_percent for r in rows)
+    whole = [r for r in rows if r.region == "all"]
+    weakest = min(r.z_half_percent for r in whole)
     print(f"  {len(rows)} tests ({len(regions)} regions × X, Y, Z); threshold |z| > {threshold:.2f} "
           f"(two-sided, overall α = {args.alpha}, Bonferroni α/{len(rows)}, Student t with ν = {nu:.1f}, "
           f"the smallest Welch ν)")
-    print(f"  failures: {n_fail}; worst z = {worst.z:+.2f} ({worst.region} {worst.channel}); mean relative "
-          f"difference over surface regions {100 * mean_rel:+.3f}%; a 0.5 % bias gives |z| ≥ {weakest:.1f}")
+    print(f"  failures: {n_fail}; worst z = {worst.z:+.2f} ({worst.region} {worst.channel}); "
+          f"a uniform 0.5 % bias gives |z| ≥ {weakest:.1f} in region 'all' "
+          f"({min(r.z_half_percent for r in rows):.1f} in the least certain region)")
     status = 1 if n_fail else 0
     if weakest < threshold + 1.65 and not status:
-        print(f"  too few samples: a 0.5 % bias would give |z| of only {weakest:.1f}, below threshold + 1.65 "
-              f"(95 % power); raise --phosphor-spp/--mitsuba-spp/--seeds or lower --grid")
+        print(f"  too few samples: a uniform 0.5 % bias would give |z| of only {weakest:.1f} in region 'all', "
+              f"below threshold + 1.65 (95 % power); raise --phosphor-spp, --mitsuba-spp or --seeds")
         status = 3
     return status
 
@@ -166,6 +171,7 @@ def main():
     ap.add_argument("--variant", default="llvm_ad_spectral")
     ap.add_argument("--threads", type=int, help="Phosphor's worker threads")
     ap.add_argument("--work", help="folder for meshes and renders (default: a temporary one)")
+    ap.add_argument("--translate-only", action="store_true", help="only check that the scenes translate")
     ap.add_argument("-v", "--verbose", action="store_true", help="every region and channel, not only Y and failures")
     args = ap.parse_args()
     if args.seeds < 2:

@@ -69,9 +69,11 @@ def t_threshold(p, nu):
 
 
 def grid_regions(width, height, n, exclude):
-    """An n × n grid of blocks over the image, each without the pixels in
-    `exclude` (a boolean (height, width) mask); empty blocks are dropped."""
-    regions = []
+    """The whole image and an n × n grid of blocks over it, each without
+    the pixels in `exclude` (a boolean (height, width) mask); blocks of
+    fewer than 16 pixels are dropped. The whole image is the region where a
+    uniform bias shows best."""
+    regions = [("all", ~exclude)]
     ys = np.linspace(0, height, n + 1).round().astype(int)
     xs = np.linspace(0, width, n + 1).round().astype(int)
     for by in range(n):
@@ -100,6 +102,8 @@ class Row:
     z: float
     nu: float
     z_half_percent: float  # the |z| a bias of 0.5 % of M would give
+    se_p: float  # the standard errors, relative to M
+    se_m: float
 
 
 def compare(p_means, m_means, regions, channels):
@@ -116,7 +120,8 @@ def compare(p_means, m_means, regions, channels):
             nu = v * v / den if den > 0 else float(kp + km - 2)
             rows.append(Row(name, ch, mp[r, c], mm[r, c], (mp[r, c] - mm[r, c]) / mm[r, c],
                             (mp[r, c] - mm[r, c]) / se if se > 0 else 0.0, nu,
-                            0.005 * abs(mm[r, c]) / se if se > 0 else math.inf))
+                            0.005 * abs(mm[r, c]) / se if se > 0 else math.inf,
+                            math.sqrt(vp[r, c]) / abs(mm[r, c]), math.sqrt(vm[r, c]) / abs(mm[r, c])))
     return rows
 
 
