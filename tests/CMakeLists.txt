@@ -234,3 +234,25 @@ foreach(scene cornell-fl11 cornell-d65 cornell-led cornell-glossy line-lamps las
             ${CMAKE_SOURCE_DIR}/data/scenes/${scene}.json ${CMAKE_CURRENT_BINARY_DIR}/guard)
   set_tests_properties(guard.${scene} PROPERTIES LABELS render)
 endforeach()
+
+# Validation against an independent renderer, Mitsuba 3 (docs/validation-mitsuba.md):
+# region means of the diffuse Cornell boxes (and of the closed box's direct
+# lighting) agree within the Bonferroni-corrected z threshold, with enough
+# samples that a 0.5 % bias would show. tools/setup_mitsuba.sh installs Mitsuba
+# into BUILD_DIR/mitsuba-venv; without it the tests are SKIPPED. Not in the
+# sanitizer build (the Python tool and the sampling budget gain nothing there).
+if(NOT PHOSPHOR_SANITIZE)
+  set(PHOSPHOR_MITSUBA_PYTHON "${CMAKE_BINARY_DIR}/mitsuba-venv/bin/python" CACHE FILEPATH
+      "Python with mitsuba==3.9.1 for the validation.mitsuba tests")
+  add_test(NAME validation.mitsuba
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/validation/mitsuba_compare.sh ${PHOSPHOR_MITSUBA_PYTHON}
+            ${CMAKE_SOURCE_DIR}/data/scenes/cornell-d65.json ${CMAKE_SOURCE_DIR}/data/scenes/cornell-fl11.json
+            ${CMAKE_SOURCE_DIR}/data/scenes/cornell-led.json
+            --phosphor $<TARGET_FILE:phosphor> --work ${CMAKE_CURRENT_BINARY_DIR}/validation-mitsuba)
+  add_test(NAME validation.mitsuba_closed_box_direct
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/validation/mitsuba_compare.sh ${PHOSPHOR_MITSUBA_PYTHON}
+            ${CMAKE_SOURCE_DIR}/data/scenes/hard-closed-box.json --max-depth 1 --resolution 64 48
+            --phosphor $<TARGET_FILE:phosphor> --work ${CMAKE_CURRENT_BINARY_DIR}/validation-mitsuba-closed-box)
+  set_tests_properties(validation.mitsuba validation.mitsuba_closed_box_direct
+    PROPERTIES LABELS validation SKIP_RETURN_CODE 77 TIMEOUT 900)
+endif()

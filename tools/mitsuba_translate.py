@@ -176,6 +176,13 @@ def translate(scene_path, data_dir, work_dir, resolution=None, max_depth=None, s
             notes.append(f"{key}: radiance = table × {scale:.6g} (from {unit} = {e[unit]}; "
                          f"K_m ∫ S V dλ = {K_M * integrate_product(table, photopic):.6g}, "
                          f"area {area:.6g})")
+        if emitter is not None and mesh.normals is not None:
+            # Phosphor's lamps emit by their geometric normal (the cosine
+            # and the side); a Mitsuba mesh emitter would use the
+            # interpolated one, so the lamp goes without vertex normals.
+            notes.append(f"{key}: emitting, so given to Mitsuba without its vertex normals"
+                         + ("; its reflection is shaded with geometric normals there" if "material" in s else ""))
+            mesh = Mesh(mesh.positions, mesh.indices, None)
         ply = work_dir / f"shape{i}.ply"
         write_ply(ply, mesh)
         entry = {"type": "ply", "filename": str(ply), "face_normals": mesh.normals is None, "bsdf": bsdf}
