@@ -195,9 +195,7 @@ def main():
         except subprocess.CalledProcessError as e:
             print(f"mitsuba_compare: {scene}: Phosphor failed ({e})", file=sys.stderr)
             s = 2
-        status = max(status, s) if status != 1 else 1
-        if s == 1:
-            status = 1
+        status = 1 if 1 in (status, s) else max(status, s)  # a disagreement outranks the rest
     print("PASS" if status == 0 else f"FAIL (status {status})")
     return status
 

@@ -8,8 +8,8 @@
 #   tools/setup_mitsuba.sh            venv in build/mitsuba-venv
 #   BUILD_DIR=... tools/setup_mitsuba.sh
 #
-# The venv's python runs tools/mitsuba_compare.py; the ctest finds it there
-# (re-run cmake, or ./setup.sh, after creating it the first time).
+# The venv's python runs tools/mitsuba_compare.py; the validation ctests look
+# for it there when they run (no re-configure needed).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
