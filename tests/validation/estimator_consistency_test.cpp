@@ -101,6 +101,14 @@ std::vector<std::string> shippedScenes() {
   return names;
 }
 
+std::vector<std::string> scenesWithSensors() {
+  std::vector<std::string> names;
+  for (const std::string& name : shippedScenes())
+    if (!parseSceneFile(std::filesystem::path(PHOSPHOR_SOURCE_DATA_DIR) / "scenes" / (name + ".json")).sensors.empty())
+      names.push_back(name);
+  return names;
+}
+
 Film renderVariant(const SceneDescription& desc, const Variant& v, std::uint32_t seed) {
   Scene scene(desc);
   WavelengthDistribution wavelengths = makeWavelengthSampler(v.wavelengths, scene.sensor(), scene.lights());
@@ -123,6 +131,7 @@ double blockMean(const Film& f, int bx, int by, std::size_t c) {
 }
 
 class EstimatorConsistency : public ::testing::TestWithParam<std::string> {};
+class SensorConsistency : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(EstimatorConsistency, EveryTechniqueSamplerAndIntegratorAgrees) {
   const std::string name = GetParam();
@@ -165,7 +174,7 @@ TEST_P(EstimatorConsistency, EveryTechniqueSamplerAndIntegratorAgrees) {
 // spread, t = (m_v − m_ref) / √(s_v²/K + s_ref²/K), with about 2·(K − 1)
 // degrees of freedom. |t| < 8 for about 500 comparisons: a false-alarm
 // rate of 10⁻⁶ each for t with 15 degrees of freedom, 10⁻³ in all.
-TEST_P(EstimatorConsistency, SensorsAgreeForEveryTechniqueAndSampler) {
+TEST_P(SensorConsistency, SensorsAgreeForEveryTechniqueAndSampler) {
   // BSDF sampling alone finds a lamp 2-3 m away once in a few hundred
   // samples, so it gets 16× the samples.
   constexpr int kSeeds = 16, kSensorSpp = 1024, kBsdfSensorSpp = 16384;
@@ -174,7 +183,6 @@ TEST_P(EstimatorConsistency, SensorsAgreeForEveryTechniqueAndSampler) {
   const std::string name = GetParam();
   SceneDescription desc =
       parseSceneFile(std::filesystem::path(PHOSPHOR_SOURCE_DATA_DIR) / "scenes" / (name + ".json"));
-  if (desc.sensors.empty()) GTEST_SKIP() << name << " has no sensors";
   Scene scene(desc);
   // Grids become points, and at most kMaxReadings of all points, evenly
   // spaced, are measured.
@@ -227,12 +235,14 @@ TEST_P(EstimatorConsistency, SensorsAgreeForEveryTechniqueAndSampler) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(ShippedScenes, EstimatorConsistency, ::testing::ValuesIn(shippedScenes()),
-                         [](const auto& info) {
-                           std::string s = info.param;
-                           std::replace(s.begin(), s.end(), '-', '_');
-                           return s;
-                         });
+std::string testName(const ::testing::TestParamInfo<std::string>& info) {
+  std::string s = info.param;
+  std::replace(s.begin(), s.end(), '-', '_');
+  return s;
+}
+
+INSTANTIATE_TEST_SUITE_P(ShippedScenes, EstimatorConsistency, ::testing::ValuesIn(shippedScenes()), testName);
+INSTANTIATE_TEST_SUITE_P(ShippedScenes, SensorConsistency, ::testing::ValuesIn(scenesWithSensors()), testName);
 
 }  // namespace
 }  // namespace phosphor
