@@ -267,3 +267,17 @@ if(NOT PHOSPHOR_SANITIZE)
   set_tests_properties(validation.mitsuba validation.mitsuba_closed_box_direct
     PROPERTIES LABELS validation SKIP_RETURN_CODE 77 TIMEOUT 900)
 endif()
+
+# Validation: Phosphor's irradiance sensors against answers it did not
+# compute (Lambert's polygon formula, the integrating sphere, a numerical
+# integral of the rough-dielectric BTDF, the spot's closed form), with
+# standard errors from independent runs (validation/seed_statistics.h).
+add_executable(phosphor_validation_tests
+  validation/area_light_validation_test.cpp
+  validation/lambert_polygon.cpp
+  validation/lambert_polygon_test.cpp
+  validation/seed_statistics.cpp
+)
+target_include_directories(phosphor_validation_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(phosphor_validation_tests PRIVATE phosphor_integrators phosphor_test_support GTest::gtest_main)
+gtest_discover_tests(phosphor_validation_tests PROPERTIES LABELS validation DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,56 @@
+#pragma once
+// Statistics of the validation tests. Phosphor's per-point standard errors
+// treat the quasi-random (Owen-scrambled Sobol) samples of one run as
+// independent, which overstates the error (issue 17), so a z-test with them
+// would be weak. Instead each scene is measured in R independent runs (the
+// seed changes every scramble, so the run means are independent and
+// identically distributed), and the standard error is the spread of the run
+// means over √R. The statistic (mean − reference)/SE then follows Student's
+// t with R − 1 degrees of freedom; each test compares m readings at a
+// family-wise false-alarm rate of kFamilyAlpha (Bonferroni: α = kFamilyAlpha/m
+// per reading, two-sided), and states its threshold in standard errors.
+//
+// Power: a test is only worth having if it can see a 1 % error, so every
+// comparison also asserts that its threshold, in lux, is below
+// kResolvedRelativeError of the reference; if not, the sample budget is too
+// small for that reading (a failure of the test, not of the renderer).
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "core/scene.h"
+#include "integrators/irradiance/irradiance_measurement.h"
+#include "support/z_test.h"
+
+namespace phosphor::validation {
+
+inline constexpr double kFamilyAlpha = 1e-3;
+inline constexpr double kResolvedRelativeError = 0.01;
+
+// The two-sided critical value t with P(|T| > t) = alpha for Student's T
+// with `dof` degrees of freedom (Simpson's rule on its density, bisection).
+double studentTCritical(int dof, double alpha);
+
+// The photopic channel (lx) of every reading, over `runs` runs with seeds
+// options.seed, options.seed + 1, …: each MeanEstimate holds the run means.
+std::vector<test::MeanEstimate> measureOverSeeds(const Scene& scene, const SceneDescription& desc,
+                                                 IrradianceOptions options, int runs);
+
+struct Comparison {
+  std::string what;
+  test::MeanEstimate measured;  // the run means
+  double reference = 0.0;       // lx
+  // The reference's own relative uncertainty (its model's bound, stated by
+  // the test); added to the statistical tolerance.
+  double referenceTolerance = 0.0;
+};
+
+// EXPECTs every comparison within its Bonferroni-corrected t threshold, and
+// that threshold within kResolvedRelativeError of the reference. A zero
+// reference (a receiver the lamp cannot reach) requires exactly zero.
+// Prints one line per comparison when `verbose` (or any comparison fails).
+void expectAgreement(const std::vector<Comparison>& comparisons, bool verbose = false);
+
+}  // namespace phosphor::validation
