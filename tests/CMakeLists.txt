@@ -274,6 +274,7 @@ endif()
 # standard errors from independent runs (validation/seed_statistics.h).
 add_executable(phosphor_validation_tests
   validation/area_light_validation_test.cpp
+  validation/integrating_sphere_test.cpp
   validation/lambert_polygon.cpp
   validation/lambert_polygon_test.cpp
   validation/seed_statistics.cpp
