@@ -277,7 +277,10 @@ add_executable(phosphor_validation_tests
   validation/integrating_sphere_test.cpp
   validation/lambert_polygon.cpp
   validation/lambert_polygon_test.cpp
+  validation/rough_dielectric_reference.cpp
+  validation/rough_dielectric_test.cpp
   validation/seed_statistics.cpp
+  validation/spot_light_test.cpp
 )
 target_include_directories(phosphor_validation_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(phosphor_validation_tests PRIVATE phosphor_integrators phosphor_test_support GTest::gtest_main)

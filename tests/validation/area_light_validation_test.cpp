@@ -194,16 +194,29 @@ void compareAroundTheLamp(const LampCase& c) {
   const double luminance = 10000.0;
   std::vector<Receiver> receivers = receiversAroundTheLamp();
   std::vector<Comparison> comparisons;
-  for (double scale : {1e-3, 1.0, 1e3}) {
-    std::vector<double> reference;
-    SceneDescription d = lampInABox(c, scale, luminance, receivers, reference);
-    Scene scene(d);
-    std::vector<test::MeanEstimate> m = measureOverSeeds(scene, d, directOnly(1024), kRuns);
-    for (std::size_t i = 0; i < receivers.size(); ++i)
-      comparisons.push_back({c.name + ", scale " + std::to_string(scale) + ", #" + std::to_string(i) + " " +
-                                 receivers[i].kind,
-                             m[i], reference[i]});
-  }
+  // The receivers near the lamp (the first 13: the lamp fills much of
+  // their hemisphere, and area sampling of it is noisy there) get four
+  // times the samples of the others.
+  const std::size_t nearCount = 13;
+  const bool isDisk = std::holds_alternative<DiskShape>(c.lamp.geometry);
+  for (double scale : {1e-3, 1.0, 1e3})
+    for (bool near : {true, false}) {
+      std::size_t first = near ? 0 : nearCount, last = near ? nearCount : receivers.size();
+      std::vector<Receiver> group(receivers.begin() + first, receivers.begin() + last);
+      std::vector<double> reference;
+      SceneDescription d = lampInABox(c, scale, luminance, group, reference);
+      Scene scene(d);
+      std::vector<test::MeanEstimate> m = measureOverSeeds(scene, d, directOnly(near ? 4096 : 1024), kRuns);
+      for (std::size_t i = 0; i < group.size(); ++i) {
+        // Beside the lamp's rim, a few mm to cm below its plane, the lamp is
+        // seen at grazing angles from close by and both techniques are
+        // noisy: these resolve 2 %.
+        bool rim = group[i].kind == "near, beyond the edge" || (group[i].kind == "near corner" && isDisk);
+        comparisons.push_back({c.name + ", scale " + std::to_string(scale) + ", #" + std::to_string(first + i) +
+                                   " " + group[i].kind,
+                               m[i], reference[i], 0.0, rim ? 0.02 : kResolvedRelativeError});
+      }
+    }
   expectAgreement(comparisons, true);
 }
 

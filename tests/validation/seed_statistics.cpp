@@ -26,16 +26,23 @@ double studentTCritical(int dof, double alpha) {
   return 0.5 * (lo + hi);
 }
 
-std::vector<test::MeanEstimate> measureOverSeeds(const Scene& scene, const SceneDescription& desc,
-                                                 IrradianceOptions options, int runs) {
-  std::vector<test::MeanEstimate> out;
+std::vector<std::vector<double>> runMeans(const Scene& scene, const SceneDescription& desc,
+                                          IrradianceOptions options, int runs) {
+  std::vector<std::vector<double>> out;
   const std::uint32_t first = options.seed;
   for (int r = 0; r < runs; ++r) {
     options.seed = first + static_cast<std::uint32_t>(r);
     IrradianceResults res = measureIrradiance(scene, desc, options);
     out.resize(res.readings.size());
-    for (std::size_t i = 0; i < res.readings.size(); ++i) out[i].add(res.readings[i].mean[res.photopicChannel]);
+    for (std::size_t i = 0; i < res.readings.size(); ++i) out[i].push_back(res.readings[i].mean[res.photopicChannel]);
   }
+  return out;
+}
+
+std::vector<test::MeanEstimate> measureOverSeeds(const Scene& scene, const SceneDescription& desc,
+                                                 IrradianceOptions options, int runs) {
+  std::vector<test::MeanEstimate> out;
+  for (const std::vector<double>& reading : runMeans(scene, desc, options, runs)) out.push_back(test::meanOf(reading));
   return out;
 }
 
@@ -61,8 +68,8 @@ void expectAgreement(const std::vector<Comparison>& comparisons, bool verbose) {
                       << " runs), reference " << c.reference << " lx, relative error " << relative
                       << ", t = " << error / se << ", allowed " << threshold << " SE"
                       << (c.referenceTolerance > 0 ? " + the reference's tolerance" : "");
-    EXPECT_LE(threshold * se, kResolvedRelativeError * std::abs(c.reference))
-        << c.what << ": too few samples to resolve a " << 100 * kResolvedRelativeError << " % error (SE " << se
+    EXPECT_LE(threshold * se, c.resolve * std::abs(c.reference))
+        << c.what << ": too few samples to resolve a " << 100 * c.resolve << " % error (SE " << se
         << " lx of " << c.reference << " lx)";
     if (verbose)
       std::printf("  %-60s %12.6g %12.6g  rel %+.2e  t %+6.2f (limit %.2f)\n", c.what.c_str(), m.mean(),

@@ -12,7 +12,8 @@
 //
 // Power: a test is only worth having if it can see a 1 % error, so every
 // comparison also asserts that its threshold, in lux, is below
-// kResolvedRelativeError of the reference; if not, the sample budget is too
+// kResolvedRelativeError of the reference (a test may state a coarser
+// resolution for a reading, and say why); if not, the sample budget is too
 // small for that reading (a failure of the test, not of the renderer).
 
 #include <gtest/gtest.h>
@@ -33,8 +34,12 @@ inline constexpr double kResolvedRelativeError = 0.01;
 // with `dof` degrees of freedom (Simpson's rule on its density, bisection).
 double studentTCritical(int dof, double alpha);
 
-// The photopic channel (lx) of every reading, over `runs` runs with seeds
-// options.seed, options.seed + 1, …: each MeanEstimate holds the run means.
+// The photopic channel (lx) of every reading in each of `runs` runs with
+// seeds options.seed, options.seed + 1, …: result[reading][run].
+std::vector<std::vector<double>> runMeans(const Scene& scene, const SceneDescription& desc,
+                                          IrradianceOptions options, int runs);
+
+// The same as one MeanEstimate of the run means per reading.
 std::vector<test::MeanEstimate> measureOverSeeds(const Scene& scene, const SceneDescription& desc,
                                                  IrradianceOptions options, int runs);
 
@@ -45,6 +50,9 @@ struct Comparison {
   // The reference's own relative uncertainty (its model's bound, stated by
   // the test); added to the statistical tolerance.
   double referenceTolerance = 0.0;
+  // The relative error the comparison must be able to see (its threshold
+  // in lux must lie below this fraction of the reference).
+  double resolve = kResolvedRelativeError;
 };
 
 // EXPECTs every comparison within its Bonferroni-corrected t threshold, and
