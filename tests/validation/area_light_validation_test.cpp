@@ -102,7 +102,8 @@ std::vector<Receiver> receiversAroundTheLamp() {
   }
   for (int i = 0; i < 10; ++i) {
     DVec3 p = around(grazing[i][0], grazing[i][1], grazing[i][2]);
-    r.push_back({i % 2 ? "grazing, facing up" : "grazing, facing the lamp", p, i % 2 ? up : glm::normalize(centre - p)});
+    if (i % 2) r.push_back({"grazing, facing up", p, up});
+    else r.push_back({"grazing, facing the lamp", p, glm::normalize(centre - p)});
   }
   // On the floor (y = −3), 1 mm above it, facing up, up to 5.5 m out.
   const double floor[][2] = {{0, 0},  {1, 0.5},  {2, -1}, {-3, 1},  {3.5, 3.5},
@@ -114,7 +115,8 @@ std::vector<Receiver> receiversAroundTheLamp() {
     DVec3 p(-4.5 + 0.9 * i, -2.5 + 0.35 * i, 4.0 - 0.85 * i);
     double z = 1.0 - (2.0 * i + 1.0) / 10.0, phi = 2.399963229728653 * i, s = std::sqrt(1 - z * z);
     DVec3 n(s * std::cos(phi), z, s * std::sin(phi));
-    if (glm::dot(n, centre - p) < 0.1 * glm::length(centre - p)) n = glm::normalize(n + 1.5 * glm::normalize(centre - p));
+    DVec3 toLamp = glm::normalize(centre - p);
+    if (glm::dot(n, toLamp) < 0.1) n = glm::normalize(n + 1.5 * toLamp);
     r.push_back({"tilted", p, n});
   }
   // Behind the lamp (it is one-sided): exactly nothing.

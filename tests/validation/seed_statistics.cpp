@@ -8,7 +8,8 @@ namespace phosphor::validation {
 
 double studentTCritical(int dof, double alpha) {
   const double nu = dof;
-  const double c = std::exp(std::lgamma(0.5 * (nu + 1.0)) - std::lgamma(0.5 * nu)) / std::sqrt(nu * M_PI);
+  const double pi = 3.14159265358979323846;
+  const double c = std::exp(std::lgamma(0.5 * (nu + 1.0)) - std::lgamma(0.5 * nu)) / std::sqrt(nu * pi);
   auto density = [&](double t) { return c * std::pow(1.0 + t * t / nu, -0.5 * (nu + 1.0)); };
   // Two-sided tail 1 − 2 ∫₀ᵗ density (Simpson, 4000 intervals: the density is
   // smooth and the integral is needed to ~1e-12 absolute).
