@@ -60,11 +60,12 @@ LaneSpectrum PathTracer::traceFromSensor(const Vec3& position, const Vec3& norma
   start.position = position;
   start.geometricNormal = start.shadingNormal = normal;
   start.material = kSensorReceiver;
-  // No surface lies under a virtual receiver, but one often lies at it (a
-  // sensor on a desk): push its rays off by the coordinates' rounding scale,
-  // with a floor of 5 µm, so that a sensor placed on a surface measures the
-  // side its normal faces.
-  start.positionError = std::max(coordinateError(position), 5e-6f);
+  // No surface lies under a virtual receiver, but one may lie at it (a
+  // sensor placed on a desk top): its rays start off by the coordinates'
+  // rounding scale, as a surface point's would, so that such a sensor
+  // measures the side its normal faces. Relative, never absolute: a fixed
+  // floor (5 µm) made a sensor 5 µm under a 0.5 mm lamp read above πL.
+  start.positionError = coordinateError(position);
   // A "camera ray" arriving along −normal: wo is the normal.
   return traceImpl(CameraRay{position + normal, -normal}, lambda, sampler, scratch, stats, nullptr, &start);
 }
