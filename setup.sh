@@ -7,6 +7,9 @@
 #   ./setup.sh --sanitize   build with AddressSanitizer + UBSan into build-asan/
 #   ./setup.sh --fuzz       build the libFuzzer targets (clang, ASan + UBSan)
 #                           into build-fuzz/; tools/fuzz.sh runs them
+#   ./setup.sh --with-mitsuba  also install Mitsuba 3 into BUILD_DIR/mitsuba-venv
+#                           (tools/setup_mitsuba.sh), the independent renderer
+#                           the validation.mitsuba tests compare with
 #   BUILD_DIR=... ./setup.sh  choose the build folder
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -15,6 +18,7 @@ build_dir=${BUILD_DIR:-build}
 cmake_args=(-DCMAKE_BUILD_TYPE=Release)
 build_target=all
 extra_packages=()
+with_mitsuba=0
 for arg in "$@"; do
   case "$arg" in
     --sanitize) build_dir=${BUILD_DIR:-build-asan}
@@ -23,7 +27,8 @@ for arg in "$@"; do
                 cmake_args=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ -DPHOSPHOR_FUZZ=ON)
                 build_target=phosphor_fuzzers
                 extra_packages=(clang libclang-rt-14-dev) ;;
-    -h|--help) sed -n '2,11p' "$0"; exit 0 ;;
+    --with-mitsuba) with_mitsuba=1 ;;
+    -h|--help) sed -n '2,13p' "$0"; exit 0 ;;
     *) echo "setup.sh: unknown option '$arg' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -59,3 +64,4 @@ if [[ ! -f "$build_dir/build.ninja" ]]; then
   cmake -S . -B "$build_dir" -G Ninja "${cmake_args[@]}" >/dev/null
 fi
 cmake --build "$build_dir" --parallel "$jobs" --target "$build_target"
+if ((with_mitsuba)); then BUILD_DIR=$build_dir tools/setup_mitsuba.sh; fi

@@ -23,7 +23,7 @@ enum class Technique {
 };
 
 struct PathSettings {
-  int maxDepth = 16;           // number of bounces after the camera vertex
+  int maxDepth = 16;  // scattering events: 1 = direct lighting (docs/scene-format.md, max_depth)
   int russianRouletteDepth = 3;  // first bounce at which paths may be terminated
   DispersionMode dispersion = DispersionMode::kMis;
   Technique technique = Technique::kMis;

@@ -31,6 +31,11 @@ namespace phosphor {
 // from before that bounce (piBefore, kept in the same scale). Delta events
 // (specular bounces, point lights) have no competing technique.
 //
+// Technique::kBsdf and kNee (diagnostics) drop one technique: its terms
+// leave every denominator, and the other stands alone where it can reach
+// (delta lights stay with light sampling, emission after a delta bounce
+// with BSDF sampling), so each still converges to the same image.
+//
 // Dispersion through a smooth dielectric gives p_B(λ_k) = 0 for k ≠ 0, and
 // the formula then weights the hero alone, as it should; rough dispersive
 // glass keeps every lane alive with its own pdf. DispersionMode::
