@@ -88,17 +88,6 @@ target_link_libraries(phosphor_render_tests PRIVATE phosphor_integrators phospho
   GTest::gtest_main OpenEXR::OpenEXR)
 gtest_discover_tests(phosphor_render_tests PROPERTIES LABELS render DISCOVERY_TIMEOUT 60)
 
-# Validation: estimators against each other (every technique, sampler and
-# integrator on every shipped scene) and against answers Phosphor did not
-# compute (tests/validation/). Label `validation`.
-add_executable(phosphor_consistency_tests validation/estimator_consistency_test.cpp)
-target_include_directories(phosphor_consistency_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(phosphor_consistency_tests PRIVATE phosphor_integrators phosphor_test_support
-  GTest::gtest_main fmt::fmt)
-target_compile_definitions(phosphor_consistency_tests PRIVATE
-  PHOSPHOR_SOURCE_DATA_DIR="${PHOSPHOR_SOURCE_DATA_DIR}")
-gtest_discover_tests(phosphor_consistency_tests PROPERTIES LABELS validation DISCOVERY_TIMEOUT 60)
-
 # The command line, end to end: the README's first command at 1 spp, and a
 # bad flag that must fail with a one-line error.
 add_test(NAME cli.render_default_scene
@@ -268,12 +257,15 @@ if(NOT PHOSPHOR_SANITIZE)
     PROPERTIES LABELS validation SKIP_RETURN_CODE 77 TIMEOUT 900)
 endif()
 
-# Validation: Phosphor's irradiance sensors against answers it did not
-# compute (Lambert's polygon formula, the integrating sphere, a numerical
-# integral of the rough-dielectric BTDF, the spot's closed form), with
+# Validation (label `validation`, README "Validation"): Phosphor's irradiance
+# sensors against answers it did not compute (Lambert's polygon formula, the
+# integrating sphere, a numerical integral of the rough-dielectric BTDF, the
+# spot's closed form), and every technique, wavelength sampler and
+# integrator against every other on the shipped scenes, with
 # standard errors from independent runs (validation/seed_statistics.h).
 add_executable(phosphor_validation_tests
   validation/area_light_validation_test.cpp
+  validation/estimator_consistency_test.cpp
   validation/integrating_sphere_test.cpp
   validation/lambert_polygon.cpp
   validation/lambert_polygon_test.cpp
@@ -284,5 +276,8 @@ add_executable(phosphor_validation_tests
   validation/spot_light_test.cpp
 )
 target_include_directories(phosphor_validation_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(phosphor_validation_tests PRIVATE phosphor_integrators phosphor_test_support GTest::gtest_main)
+target_link_libraries(phosphor_validation_tests PRIVATE phosphor_integrators phosphor_test_support
+  GTest::gtest_main fmt::fmt)
+target_compile_definitions(phosphor_validation_tests PRIVATE
+  PHOSPHOR_SOURCE_DATA_DIR="${PHOSPHOR_SOURCE_DATA_DIR}")
 gtest_discover_tests(phosphor_validation_tests PROPERTIES LABELS validation DISCOVERY_TIMEOUT 60)

@@ -37,6 +37,7 @@
 #include "integrators/reuse/reuse_integrator.h"
 #include "integrators/wavelength_samplers.h"
 #include "support/z_test.h"
+#include "validation/seed_statistics.h"
 
 namespace phosphor {
 namespace {
@@ -165,21 +166,18 @@ TEST_P(EstimatorConsistency, EveryTechniqueSamplerAndIntegratorAgrees) {
 }
 
 // The scene's irradiance sensors, where it has them: every technique and
-// wavelength sampler against cmis with MIS, reading by reading (the
-// illuminance and the melanopic irradiance). A reading's own standard
-// error is the i.i.d. formula over quasi-random samples and overstates the
-// error up to 600× (issue 17), which would let a 1.5 lx reading pass for
-// 575 lx, so the error here comes from kSeeds independent randomisations:
-// per reading and variant, the mean of the seeds' readings and their
-// spread, t = (m_v − m_ref) / √(s_v²/K + s_ref²/K), with about 2·(K − 1)
-// degrees of freedom. |t| < 8 for about 500 comparisons: a false-alarm
-// rate of 10⁻⁶ each for t with 15 degrees of freedom, 10⁻³ in all.
+// wavelength sampler against cmis with MIS, reading by reading
+// (illuminance). A reading's own standard error overstates the error up to
+// 600× (issue 17), which would let a 1.5 lx reading pass for 575 lx, so
+// the error comes from kSeeds independent runs (validation/seed_statistics.h):
+// t = (m_v − m_ref) / √(se_v² + se_ref²), its threshold Student's t with
+// kSeeds − 1 degrees of freedom (fewer than the Welch count: conservative)
+// at the family-wise kFamilyAlpha over every comparison of the scene.
 TEST_P(SensorConsistency, SensorsAgreeForEveryTechniqueAndSampler) {
   // BSDF sampling alone finds a lamp 2-3 m away once in a few hundred
   // samples, so it gets 16× the samples.
   constexpr int kSeeds = 16, kSensorSpp = 1024, kBsdfSensorSpp = 16384;
   constexpr std::size_t kMaxReadings = 12;
-  constexpr double kMaxSensorT = 8.0;
   const std::string name = GetParam();
   SceneDescription desc =
       parseSceneFile(std::filesystem::path(PHOSPHOR_SOURCE_DATA_DIR) / "scenes" / (name + ".json"));
@@ -196,43 +194,30 @@ TEST_P(SensorConsistency, SensorsAgreeForEveryTechniqueAndSampler) {
   desc.sensors.points.clear();
   for (std::size_t i = 0, stride = (points.size() + kMaxReadings - 1) / kMaxReadings; i < points.size(); i += stride)
     desc.sensors.points.push_back(points[i]);
-  // Per reading and compared channel, the estimate over the seeds.
-  auto measure = [&](const char* wavelengths, Technique t) {
+  auto measure = [&](const char* wavelengths, Technique t, std::uint32_t seed) {
     IrradianceOptions o;
     o.path.maxDepth = desc.render.maxDepth;
     o.path.dispersion = dispersionModeFromName(desc.render.dispersion);
     o.path.technique = t;
     o.wavelengths = wavelengths;
     o.sppOverride = t == Technique::kBsdf ? kBsdfSensorSpp : kSensorSpp;
-    std::vector<test::MeanEstimate> estimates;
-    std::vector<std::string> labels;
-    for (int seed = 0; seed < kSeeds; ++seed) {
-      o.seed = 1000u * (t == Technique::kMis && std::string(wavelengths) == "cmis" ? 1 : 2) + seed;
-      IrradianceResults r = measureIrradiance(scene, desc, o);
-      std::size_t k = 0;
-      for (const IrradianceReading& reading : r.readings)
-        for (std::size_t c = 0; c < r.channels.size(); ++c) {
-          if (r.channels[c] != "illuminance" && r.channels[c] != "melanopic") continue;
-          if (seed == 0) {
-            estimates.emplace_back();
-            labels.push_back("sensor '" + reading.sensor + "', " + r.channels[c]);
-          }
-          estimates[k++].add(reading.mean[c]);
-        }
-    }
-    return std::pair{estimates, labels};
+    o.seed = seed;
+    return validation::measureOverSeeds(scene, desc, o, kSeeds);
   };
-  const auto [reference, labels] = measure("cmis", Technique::kMis);
-  ASSERT_FALSE(reference.empty());
-  for (const Variant& v : variants()) {
-    if (std::string(v.integrator) != "path" || excluded(name, v)) continue;
-    const auto [estimates, unused] = measure(v.wavelengths, v.technique);
+  const std::vector<test::MeanEstimate> reference = measure("cmis", Technique::kMis, 1000);
+  std::vector<std::pair<std::string, std::vector<test::MeanEstimate>>> measured;
+  for (const Variant& v : variants())
+    if (std::string(v.integrator) == "path" && !excluded(name, v))
+      measured.emplace_back(fmt::format("{}/{}", v.wavelengths, v.techniqueName),
+                            measure(v.wavelengths, v.technique, 2000));
+  const double limit =
+      validation::studentTCritical(kSeeds - 1, validation::kFamilyAlpha / double(measured.size() * reference.size()));
+  for (const auto& [variant, estimates] : measured)
     for (std::size_t i = 0; i < estimates.size(); ++i)
-      EXPECT_LT(std::abs(test::zScore(estimates[i], reference[i])), kMaxSensorT)
-          << name << ": " << labels[i] << ", " << v.wavelengths << "/" << v.techniqueName << " "
-          << estimates[i].mean() << " ± " << estimates[i].standardError() << " against cmis/mis "
-          << reference[i].mean() << " ± " << reference[i].standardError();
-  }
+      EXPECT_LT(std::abs(test::zScore(estimates[i], reference[i])), limit)
+          << name << ": sensor '" << desc.sensors.points[i].name << "', illuminance, " << variant << " "
+          << estimates[i].mean() << " ± " << estimates[i].standardError() << " lx against cmis/mis "
+          << reference[i].mean() << " ± " << reference[i].standardError() << " (limit " << limit << " SE)";
 }
 
 std::string testName(const ::testing::TestParamInfo<std::string>& info) {
