@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "validation/gauss_legendre.h"
 #include "validation/lambert_polygon.h"
 
 namespace phosphor::validation {
@@ -16,29 +17,6 @@ constexpr double kPiD = 3.14159265358979323846;
 // The rectangle [x0, x1] × [z0, z1] in the plane y = c, wound either way.
 Polygon wall(double x0, double x1, double z0, double z1, double c) {
   return {{x0, c, z0}, {x1, c, z0}, {x1, c, z1}, {x0, c, z1}};
-}
-
-// Gauss–Legendre on [0, 1], n nodes (Newton on the Legendre recurrence).
-void gaussLegendre(int n, std::vector<double>& x, std::vector<double>& w) {
-  x.resize(n);
-  w.resize(n);
-  for (int i = 0; i < n; ++i) {
-    double t = std::cos(kPiD * (i + 0.75) / (n + 0.5)), dp = 0.0;
-    for (int it = 0; it < 100; ++it) {
-      double p0 = 1.0, p1 = t;
-      for (int k = 2; k <= n; ++k) {
-        double p2 = ((2 * k - 1) * t * p1 - (k - 1) * p0) / k;
-        p0 = p1;
-        p1 = p2;
-      }
-      dp = n * (t * p1 - p0) / (t * t - 1.0);
-      double dt = p1 / dp;
-      t -= dt;
-      if (std::abs(dt) < 1e-15) break;
-    }
-    x[i] = 0.5 * (1.0 - t);
-    w[i] = 1.0 / ((1.0 - t * t) * dp * dp);
-  }
 }
 
 TEST(LambertPolygon, ParallelRectangleOnTheNormalThroughACorner) {
@@ -67,8 +45,8 @@ TEST(LambertPolygon, PerpendicularRectangleAndClippingAtTheReceiverPlane) {
   // Entirely below: nothing.
   EXPECT_EQ(polygonIrradiance(wall(0, a, -2, -1, c), DVec3(0), DVec3(0, 0, 1), 1.0), 0.0);
   // A direct quadrature of L cos θ_r cos θ_e / d² over the wall (smooth on it).
-  std::vector<double> x, w;
-  gaussLegendre(64, x, w);
+  const GaussLegendre rule(64);
+  const std::vector<double> &x = rule.x, &w = rule.w;
   double quadrature = 0.0;
   for (int i = 0; i < 64; ++i)
     for (int j = 0; j < 64; ++j) {

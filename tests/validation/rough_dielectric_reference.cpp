@@ -4,35 +4,12 @@
 #include <vector>
 
 #include "core/math.h"
+#include "validation/gauss_legendre.h"
 
 namespace phosphor::validation {
 namespace {
 
 constexpr double kPiD = 3.14159265358979323846;
-
-// Gauss–Legendre nodes and weights on [0, 1] (Newton on the recurrence).
-struct Rule {
-  std::vector<double> x, w;
-  explicit Rule(int n) : x(n), w(n) {
-    for (int i = 0; i < n; ++i) {
-      double t = std::cos(kPiD * (i + 0.75) / (n + 0.5)), dp = 0.0;
-      for (int it = 0; it < 100; ++it) {
-        double p0 = 1.0, p1 = t;
-        for (int k = 2; k <= n; ++k) {
-          double p2 = ((2 * k - 1) * t * p1 - (k - 1) * p0) / k;
-          p0 = p1;
-          p1 = p2;
-        }
-        dp = n * (t * p1 - p0) / (t * t - 1.0);
-        double dt = p1 / dp;
-        t -= dt;
-        if (std::abs(dt) < 1e-15) break;
-      }
-      x[i] = 0.5 * (1.0 - t);
-      w[i] = 1.0 / ((1.0 - t * t) * dp * dp);
-    }
-  }
-};
 
 // GGX Smith Λ for a direction at |cos θ| = c.
 double lambda(double c, double alpha) {
@@ -65,7 +42,7 @@ double smoothTransmittedIrradianceOverRadiance(double eta) {
   // From a denser medium nothing passes below the critical cosine, where
   // 1 − F vanishes like a square root: integrate from there.
   const double lo = eta < 1.0 ? std::sqrt(1.0 - eta * eta) : 0.0;
-  Rule r(400);
+  GaussLegendre r(400);
   double s = 0.0;
   for (int i = 0; i < 400; ++i) {
     // μ = lo + (1 − lo) x², which also smooths the square root at lo.
@@ -76,7 +53,7 @@ double smoothTransmittedIrradianceOverRadiance(double eta) {
 }
 
 double transmittedIrradianceOverRadiance(const RoughTransmission& p) {
-  const Rule mu(p.nodes), tr(p.nodes), phi(2 * p.nodes);
+  const GaussLegendre mu(p.nodes), tr(p.nodes), phi(2 * p.nodes);
   const double a = p.alpha, etaIn = 1.0 / p.eta;  // n_lamp / n_receiver, for refraction
   double total = 0.0;
   for (int i = 0; i < p.nodes; ++i) {
