@@ -1,10 +1,11 @@
 #include "exr_output.h"
 
 #include <OpenImageIO/imageio.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <stdexcept>
+
+#include "core/atomic_file.h"
 
 namespace phosphor {
 
@@ -49,8 +50,7 @@ void writeExr(const std::filesystem::path& path, const ExrImage& image, const Im
   if (image.chromaticities)
     spec.attribute("chromaticities", OIIO::TypeDesc(OIIO::TypeDesc::FLOAT, 8), image.chromaticities->data());
 
-  std::filesystem::path tmp = path;
-  tmp += ".tmp-" + std::to_string(::getpid()) + ".exr";
+  std::filesystem::path tmp = temporaryPathFor(path);  // hidden, no image extension
   auto out = OIIO::ImageOutput::create("openexr");
   if (!out) throw std::runtime_error(path.string() + ": OpenImageIO has no EXR writer");
   if (!out->open(tmp.string(), spec) ||

@@ -4,6 +4,7 @@
 #include <set>
 
 #include "core/param_range.h"
+#include "core/setting_ranges.h"
 
 namespace phosphor {
 namespace {
@@ -36,7 +37,7 @@ IrradianceSensorsDesc parseIrradianceSensors(const ParamSet& s) {
   IrradianceSensorsDesc out;
   out.spp = getIntIn(s, "spp", out.spp, atLeast(1));
   if (std::optional<ParamSet> bins = s.getObject("spectral_bins")) {
-    out.spectralBins = getIntIn(*bins, "count", 16, closedInterval(1, 400));
+    out.spectralBins = getIntIn(*bins, "count", 16, kSpectralBinsRange);
     ParamValue range = bins->require("range");
     std::vector<double> r = range.asNumbers(2);
     if (!(r[0] >= 360.0 && r[1] <= 830.0 && r[0] < r[1]))

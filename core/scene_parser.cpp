@@ -8,6 +8,7 @@
 #include "core/param_range.h"
 #include "core/param_set.h"
 #include "core/scene_objects.h"
+#include "core/setting_ranges.h"
 #include "core/spectrum_value.h"
 #include "spectral/data_directory.h"
 #include "spectral/input_error.h"
@@ -82,8 +83,8 @@ CameraDesc parseCamera(const ParamSet& c) {
 
   if (std::optional<ParamValue> res = c.find("resolution")) {
     res->asInts(2);
-    cam.width = intIn(res->at(0), atLeast(1));
-    cam.height = intIn(res->at(1), atLeast(1));
+    cam.width = intIn(res->at(0), kResolutionRange);
+    cam.height = intIn(res->at(1), kResolutionRange);
   }
   if (std::optional<ParamValue> crop = c.find("crop")) {
     std::vector<int> v = crop->asInts(4);
@@ -110,15 +111,15 @@ CameraDesc parseCamera(const ParamSet& c) {
 
 RenderSettingsDesc parseRender(const ParamSet& r) {
   RenderSettingsDesc s;
-  s.spp = getIntIn(r, "spp", s.spp, atLeast(1));
-  s.maxDepth = getIntIn(r, "max_depth", s.maxDepth, atLeast(1));
+  s.spp = getIntIn(r, "spp", s.spp, kSppRange);
+  s.maxDepth = getIntIn(r, "max_depth", s.maxDepth, kMaxDepthRange);
   if (std::optional<ParamValue> seed = r.find("seed")) {
-    double v = numberIn(*seed, closedInterval(0.0, 4294967295.0));
+    double v = numberIn(*seed, kSeedRange);
     if (v != std::floor(v)) seed->failKind("an integer");
     s.seed = static_cast<unsigned>(v);
   }
   s.integrator = r.getChoice("integrator", s.integrator, {"path", "reuse"});
-  s.reuseBlock = getIntIn(r, "reuse_block", s.reuseBlock, closedInterval(1, 8));
+  s.reuseBlock = getIntIn(r, "reuse_block", s.reuseBlock, kReuseBlockRange);
   s.wavelengths = r.getChoice("wavelengths", s.wavelengths, {"hero", "visible", "cmis"});
   s.dispersion = r.getChoice("dispersion", s.dispersion, {"mis", "terminate"});
   return s;

@@ -1,17 +1,23 @@
-# The command-line program.
-add_executable(phosphor
+# The command-line program: the commands as a library (the command-line
+# fuzz target links it too), and main.
+add_library(phosphor_cli STATIC
   batch_command.cpp
   batch_manifest.cpp
+  command_limits.cpp
+  command_line.cpp
   compare_command.cpp
   measure_command.cpp
   merge_command.cpp
-  phosphor_main.cpp
+  output_paths.cpp
   preview_from_exr.cpp
   render_command.cpp
   resume_render.cpp
   spectrum_commands.cpp
 )
-target_link_libraries(phosphor PRIVATE phosphor_integrators phosphor_core CLI11::CLI11 fmt::fmt
+target_include_directories(phosphor_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(phosphor_cli PUBLIC phosphor_integrators phosphor_core CLI11::CLI11 fmt::fmt
   nlohmann_json::nlohmann_json
   PkgConfig::OIIO)
+add_executable(phosphor phosphor_main.cpp)
+target_link_libraries(phosphor PRIVATE phosphor_cli)
 install(TARGETS phosphor RUNTIME DESTINATION bin)

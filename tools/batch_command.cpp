@@ -14,6 +14,7 @@
 #include "core/scene_parser.h"
 #include "measure_command.h"
 #include "merge_command.h"
+#include "output_paths.h"
 #include "preview_from_exr.h"
 #include "render_command.h"
 
@@ -25,6 +26,15 @@ namespace fs = std::filesystem;
 struct JobPaths {
   fs::path dir, scene, image, preview, falsecolor, sensors, complete;
 };
+
+// Job folder names come from the manifest's parameter names and values:
+// made safe file names (output_paths.h: no '/', "..", control character or
+// leading '.'), after the job's index, which keeps them unique.
+std::vector<BatchJob> jobsOf(const BatchManifest& m) {
+  std::vector<BatchJob> jobs = m.jobs();
+  for (BatchJob& job : jobs) job.name = safeFileName(job.name);
+  return jobs;
+}
 
 JobPaths pathsOf(const fs::path& out, const BatchJob& job) {
   fs::path dir = out / job.name;
@@ -77,7 +87,16 @@ int sensorSppOf(const BatchManifest& m, const BatchJob& job) {
 
 fs::path partDir(const JobPaths& p, int part) { return p.dir / fmt::format("part-{}", part); }
 
-void writeJobScene(const BatchJob& job, const JobPaths& p) {
+// A job's folders must stay under --output, real paths compared: a folder
+// that is a symbolic link to elsewhere is refused, not written through.
+void checkUnder(const fs::path& dir, const fs::path& out) {
+  if (!liesUnder(dir, out))
+    throw std::runtime_error(dir.string() + " leads outside the output folder " + out.string() +
+                             " (a symbolic link?); remove it or choose another --output");
+}
+
+void writeJobScene(const BatchJob& job, const JobPaths& p, const fs::path& out) {
+  checkUnder(p.dir, out);
   fs::create_directories(p.dir);
   writeTextAtomically(p.scene, job.scene.dump(2) + "\n");
 }
@@ -86,7 +105,8 @@ void writeJobScene(const BatchJob& job, const JobPaths& p) {
 // count) into `dir` (image.exr, sensors.json; previews only for a whole
 // job). Returns the exit code (130 when interrupted).
 int renderSamples(const BatchManifest& m, const BatchJob& job, const JobPaths& p, const fs::path& dir, int part,
-                  const BatchCommandOptions& o) {
+                  const fs::path& out, const BatchCommandOptions& o) {
+  checkUnder(dir, out);
   fs::create_directories(dir);
   bool whole = m.parts == 1;
   if (m.renderSpp > 0) {
@@ -95,6 +115,7 @@ int renderSamples(const BatchManifest& m, const BatchJob& job, const JobPaths& p
     r.scene = p.scene.string();
     r.sceneBaseDir = m.baseScene.parent_path().string();
     r.output = (dir / "image.exr").string();
+    r.outputRoot = out.string();
     if (whole) {
       r.preview = p.preview.string();
       r.falsecolor = p.falsecolor.string();
@@ -113,6 +134,7 @@ int renderSamples(const BatchManifest& m, const BatchJob& job, const JobPaths& p
     s.scene = p.scene.string();
     s.sceneBaseDir = m.baseScene.parent_path().string();
     s.output = (dir / "sensors.json").string();
+    s.outputRoot = out.string();
     s.spp = count;
     s.firstSample = std::uint32_t(first);
     s.threads = o.threads;
@@ -138,7 +160,7 @@ bool partComplete(const JobPaths& p, int part) { return fs::exists(partDir(p, pa
 // Merges a split job's parts into its outputs once every part is done
 // (phosphor merge, then the previews from the merged image). Returns false
 // while parts are missing.
-bool finishSplitJob(const BatchManifest& m, const BatchJob& job, const JobPaths& p) {
+bool finishSplitJob(const BatchManifest& m, const BatchJob& job, const JobPaths& p, const fs::path& out) {
   for (int k = 0; k < m.parts; ++k)
     if (!partComplete(p, k)) return false;
   auto parts = [&](const char* file) {
@@ -147,11 +169,11 @@ bool finishSplitJob(const BatchManifest& m, const BatchJob& job, const JobPaths&
     return v;
   };
   if (m.renderSpp > 0) {
-    runMerge(parts("image.exr"), p.image.string(), true);
+    runMerge(parts("image.exr"), p.image.string(), true, out.string());
     SceneDescription desc = parseSceneFile(p.scene, m.baseScene.parent_path());
     writePreviewsFromExr(p.image, p.preview, p.falsecolor, desc.camera.exposure);
   }
-  if (hasSensors(job)) runMerge(parts("sensors.json"), p.sensors.string(), true);
+  if (hasSensors(job)) runMerge(parts("sensors.json"), p.sensors.string(), true, out.string());
   markComplete(m, job, p);
   return true;
 }
@@ -160,20 +182,20 @@ bool finishSplitJob(const BatchManifest& m, const BatchJob& job, const JobPaths&
 int runJob(const BatchManifest& m, const BatchJob& job, const fs::path& out, const BatchCommandOptions& o,
            std::optional<int> onlyPart = std::nullopt) {
   JobPaths p = pathsOf(out, job);
-  writeJobScene(job, p);
+  writeJobScene(job, p, out);
   if (m.parts == 1) {
-    int code = renderSamples(m, job, p, p.dir, 0, o);
+    int code = renderSamples(m, job, p, p.dir, 0, out, o);
     if (code != 0) return code;
     markComplete(m, job, p);
     return 0;
   }
   for (int k = 0; k < m.parts; ++k) {
     if ((onlyPart && k != *onlyPart) || partComplete(p, k)) continue;
-    int code = renderSamples(m, job, p, partDir(p, k), k, o);
+    int code = renderSamples(m, job, p, partDir(p, k), k, out, o);
     if (code != 0) return code;
     writeTextAtomically(partDir(p, k) / "complete.json", fmt::format("{{\"part\": {}}}\n", k));
   }
-  if (!onlyPart) finishSplitJob(m, job, p);
+  if (!onlyPart) finishSplitJob(m, job, p, out);
   return 0;
 }
 
@@ -311,6 +333,20 @@ fs::path writeSlurmScript(const BatchManifest& m, std::size_t tasks, const fs::p
   return path;
 }
 
+// The files the batch writes in --output itself replace no input: not the
+// manifest, the base scene or a file a parameter names.
+void checkReportFiles(const BatchManifest& m, const fs::path& out) {
+  OutputFiles files;
+  for (const char* name : {"report.csv", "report.html", "batch.sbatch", "report.sbatch"})
+    files.add(std::string("--output's ") + name, out / name);
+  files.protect("the manifest", m.file);
+  files.protect("the base scene", m.baseScene);
+  for (const BatchParameter& p : m.parameters)
+    for (const nlohmann::json& v : p.values)
+      if (v.is_string()) files.protect("a file of parameter '" + p.name + "'", v.get<std::string>());
+  if (fs::is_directory(out)) files.check();
+}
+
 std::string runCommand(const std::string& command) {
   std::FILE* pipe = ::popen(command.c_str(), "r");
   if (!pipe) throw std::runtime_error("cannot run: " + command);
@@ -327,8 +363,11 @@ std::string runCommand(const std::string& command) {
 int runBatch(const BatchCommandOptions& o) {
   if (o.output.empty()) throw std::runtime_error("no output folder (--output DIR)");
   BatchManifest m = readBatchManifest(o.manifest);
-  std::vector<BatchJob> jobs = m.jobs();
+  std::vector<BatchJob> jobs = jobsOf(m);
   fs::path out = fs::absolute(o.output);
+  if (fs::exists(out) && !fs::is_directory(out))
+    throw std::runtime_error("--output " + o.output + " is a file, not a folder");
+  checkReportFiles(m, out);
   fs::create_directories(out);
   if (o.job && (*o.job < 0 || *o.job >= int(jobs.size())))
     throw std::runtime_error(fmt::format("--job {} is not a job of {} (0 to {})", *o.job, o.manifest, jobs.size() - 1));
@@ -340,7 +379,7 @@ int runBatch(const BatchCommandOptions& o) {
     // Split jobs whose parts all finished (array tasks) are merged here.
     if (m.parts > 1)
       for (const BatchJob& job : jobs)
-        if (!isComplete(m, job, pathsOf(out, job))) finishSplitJob(m, job, pathsOf(out, job));
+        if (!isComplete(m, job, pathsOf(out, job))) finishSplitJob(m, job, pathsOf(out, job), out);
     writeReport(m, jobs, out);
     if (!o.quiet) fmt::print(stderr, "phosphor: report -> {}\n", (out / "report.html").string());
     return 0;

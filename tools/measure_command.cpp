@@ -9,17 +9,39 @@
 
 #include "core/scene.h"
 #include "core/scene_parser.h"
+#include "core/setting_ranges.h"
+#include "command_limits.h"
 #include "integrators/irradiance/irradiance_measurement.h"
 #include "integrators/irradiance/irradiance_report.h"
+#include "output_paths.h"
 
 namespace phosphor {
 
-void writeIrradianceReports(const std::string& output, const IrradianceResults& res, bool quiet) {
-  std::filesystem::path json = output, stem = json;
-  stem.replace_extension();
-  writeIrradianceJson(json, res);
-  writeIrradianceCsv(stem.string() + ".csv", res);
-  for (const IrradianceGrid& g : res.grids) writeGridFalseColor(stem.string() + "-" + g.name + ".png", res, g);
+namespace {
+
+std::filesystem::path reportStem(const std::string& output) {
+  std::filesystem::path stem = output;
+  return stem.replace_extension();
+}
+
+std::filesystem::path gridImage(const std::string& output, const std::string& grid) {
+  return reportStem(output).string() + "-" + safeFileName(grid) + ".png";
+}
+
+}  // namespace
+
+void addIrradianceReports(OutputFiles& files, const std::string& output, const std::vector<std::string>& grids) {
+  files.add("-o", output);
+  files.add("-o's CSV", reportStem(output).string() + ".csv");
+  for (const std::string& g : grids) files.add("-o's image of grid '" + g + "'", gridImage(output, g));
+}
+
+void writeIrradianceReports(const OutputFiles& files, const std::string& output, const IrradianceResults& res,
+                            bool quiet) {
+  writeIrradianceJson(files.stagingPath(output), res);
+  writeIrradianceCsv(files.stagingPath(reportStem(output).string() + ".csv"), res);
+  for (const IrradianceGrid& g : res.grids)
+    writeGridFalseColor(files.stagingPath(gridImage(output, g.name)), res, g);
   if (quiet) return;
   for (const IrradianceGrid& g : res.grids) {
     GridSummary e = summarizeGrid(res, g), m = summarizeGrid(res, g, 4);
@@ -35,17 +57,34 @@ void writeIrradianceReports(const std::string& output, const IrradianceResults& 
                  res.ediError(r, 4));
 }
 
-int runMeasure(const MeasureCommandOptions& o) {
+void checkMeasureFlags(const MeasureCommandOptions& o) {
   if (o.output.empty() || std::filesystem::path(o.output).extension() != ".json")
     throw std::runtime_error("-o must name a .json file (the CSV and grid images go beside it)");
-  if (o.spp && *o.spp < 1) throw std::runtime_error("--spp must be at least 1, got " + std::to_string(*o.spp));
+  if (o.spp) checkFlagRange("--spp", *o.spp, kSppRange);
+  if (o.maxDepth) checkFlagRange("--max-depth", *o.maxDepth, kMaxDepthRange);
   if (o.threads && *o.threads < 1) throw std::runtime_error("--threads must be at least 1");
-  std::filesystem::path dir = std::filesystem::absolute(o.output).parent_path();
-  if (!std::filesystem::is_directory(dir))
-    throw std::runtime_error(o.output + ": the folder " + dir.string() + " does not exist");
+}
+
+int runMeasure(const MeasureCommandOptions& o) {
+  checkMeasureFlags(o);
+  // Fail before measuring, not after, when a report could not be written
+  // (the grids' images are checked once the scene names them).
+  OutputFiles files;
+  files.add("-o", o.output);
+  files.protect("the scene", o.scene);
+  if (!o.outputRoot.empty()) files.confineTo(o.outputRoot);
+  files.check();
   SceneDescription desc =
       o.sceneBaseDir.empty() ? parseSceneFile(o.scene) : parseSceneFile(o.scene, o.sceneBaseDir);
   if (desc.sensors.empty()) throw std::runtime_error(o.scene + ": the scene has no \"sensors\" block");
+  OutputFiles reports;
+  std::vector<std::string> grids;
+  for (const IrradianceGridDesc& g : desc.sensors.grids) grids.push_back(g.name);
+  addIrradianceReports(reports, o.output, grids);
+  protectSceneFiles(reports, o.scene,
+                    o.sceneBaseDir.empty() ? desc.file.parent_path() : std::filesystem::path(o.sceneBaseDir));
+  if (!o.outputRoot.empty()) reports.confineTo(o.outputRoot);
+  reports.check();
   Scene scene(desc);
   IrradianceOptions options;
   options.path.maxDepth = o.maxDepth.value_or(desc.render.maxDepth);
@@ -58,7 +97,8 @@ int runMeasure(const MeasureCommandOptions& o) {
   std::unique_ptr<tbb::global_control> limit;
   if (o.threads) limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, *o.threads);
   IrradianceResults res = measureIrradiance(scene, desc, options);
-  writeIrradianceReports(o.output, res, o.quiet);
+  writeIrradianceReports(reports, o.output, res, o.quiet);
+  reports.commit();  // all or nothing: an earlier OUT.json stays until every report is written
   fmt::print(stderr, "phosphor: {} sensor points, {} spp in {:.2f} s -> {}\n", res.readings.size(), res.spp,
              res.seconds, o.output);
   return 0;

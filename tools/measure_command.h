@@ -7,15 +7,18 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "core/scene_description.h"
 #include "integrators/irradiance/irradiance_results.h"
+#include "output_paths.h"
 
 namespace phosphor {
 
 struct MeasureCommandOptions {
   std::string scene, output;
   std::string sceneBaseDir;  // relative paths in the scene resolve here (default: its folder)
+  std::string outputRoot;    // when set, every output must lie under this folder (batch jobs)
   std::optional<int> spp, threads, maxDepth;
   std::uint32_t firstSample = 0;
   std::optional<std::uint32_t> seed;
@@ -24,11 +27,17 @@ struct MeasureCommandOptions {
   bool quiet = false;
 };
 
+// The checks of the options that touch no file (ranges, -o's extension).
+void checkMeasureFlags(const MeasureCommandOptions& options);
 int runMeasure(const MeasureCommandOptions& options);
 
-// Writes the three kinds of report for `output` (a .json path) and prints
-// the grid summaries unless quiet; shared with `render` for scenes with
-// sensors.
-void writeIrradianceReports(const std::string& output, const IrradianceResults& results, bool quiet);
+// The reports for `output` (a .json path): the JSON, OUT.csv beside it and
+// OUT-<grid>.png per grid (the grid's name made a safe file name,
+// output_paths.h), added to `files` to be checked before any work.
+void addIrradianceReports(OutputFiles& files, const std::string& output, const std::vector<std::string>& grids);
+// Writes them (to their staging paths in `files`; the caller commits) and
+// prints the grid summaries unless quiet. Shared with `merge`.
+void writeIrradianceReports(const OutputFiles& files, const std::string& output, const IrradianceResults& results,
+                            bool quiet);
 
 }  // namespace phosphor

@@ -3,7 +3,6 @@
 #include <OpenImageIO/imageio.h>
 #include <fmt/core.h>
 #include <fmt/format.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -11,6 +10,7 @@
 
 #include "integrators/irradiance/irradiance_merge.h"
 #include "measure_command.h"
+#include "output_paths.h"
 
 namespace phosphor {
 namespace {
@@ -50,7 +50,7 @@ ExrPart readPart(const std::string& path) {
   return p;
 }
 
-void mergeImages(const std::vector<std::string>& paths, const std::string& output, bool quiet) {
+void mergeImages(const std::vector<std::string>& paths, const std::string& output, OutputFiles& files, bool quiet) {
   std::vector<ExrPart> parts;
   for (const std::string& p : paths) parts.push_back(readPart(p));
   const ExrPart& a = parts[0];
@@ -96,16 +96,14 @@ void mergeImages(const std::vector<std::string>& paths, const std::string& outpu
   for (const ExrPart& p : parts) names.push_back(fs::path(p.path).filename().string());
   spec.attribute("phosphor:mergedFrom", fmt::format("{}", fmt::join(names, ", ")));
 
-  fs::path tmp = output;
-  tmp += ".tmp-" + std::to_string(::getpid()) + ".exr";
+  fs::path staging = files.stagingPath(output);
   auto out = OIIO::ImageOutput::create("openexr");
-  if (!out || !out->open(tmp.string(), spec) || !out->write_image(OIIO::TypeDesc::FLOAT, merged.data()) || !out->close()) {
+  if (!out || !out->open(staging.string(), spec) || !out->write_image(OIIO::TypeDesc::FLOAT, merged.data()) ||
+      !out->close()) {
     std::string why = out ? out->geterror() : OIIO::geterror();
-    std::error_code ec;
-    fs::remove(tmp, ec);
-    throw std::runtime_error(output + ": cannot write: " + why);
+    throw std::runtime_error(output + ": cannot write: " + why);  // files removes the staged file
   }
-  fs::rename(tmp, output);
+  files.commit();
   if (!quiet)
     fmt::print(stderr, "phosphor: merged {} parts, {} spp (samples {}–{}) -> {}\n", parts.size(), total,
                parts[order[0]].first, parts[order[0]].first + total - 1, output);
@@ -113,21 +111,39 @@ void mergeImages(const std::vector<std::string>& paths, const std::string& outpu
 
 }  // namespace
 
-int runMerge(const std::vector<std::string>& parts, const std::string& output, bool quiet) {
+int runMerge(const std::vector<std::string>& parts, const std::string& output, bool quiet,
+             const std::string& outputRoot) {
   if (parts.size() < 2) throw std::runtime_error("merge needs at least two parts");
   fs::path ext = fs::path(output).extension();
   for (const std::string& p : parts)
     if (fs::path(p).extension() != ext)
       throw std::runtime_error(p + ": every part and the output must be of one kind (.exr images or .json sensors)");
+  if (ext != ".exr" && ext != ".json")
+    throw std::runtime_error(output + ": merge writes .exr images or .json sensor results");
+  // -o checked before any part is read: never one of the parts.
+  OutputFiles files;
+  if (ext == ".exr") files.add("-o", output);
+  else addIrradianceReports(files, output, {});
+  for (std::size_t k = 0; k < parts.size(); ++k) files.protect(fmt::format("part {}", k + 1), parts[k]);
+  if (!outputRoot.empty()) files.confineTo(outputRoot);
+  files.check();
   if (ext == ".exr") {
-    mergeImages(parts, output, quiet);
+    mergeImages(parts, output, files, quiet);
     return 0;
   }
-  if (ext != ".json") throw std::runtime_error(output + ": merge writes .exr images or .json sensor results");
   std::vector<IrradianceResults> results;
   for (const std::string& p : parts) results.push_back(readIrradianceJson(p));
   IrradianceResults merged = mergeIrradiance(results, parts);
-  writeIrradianceReports(output, merged, quiet);
+  // The grid images' names come from the parts.
+  OutputFiles reports;
+  std::vector<std::string> grids;
+  for (const IrradianceGrid& g : merged.grids) grids.push_back(g.name);
+  addIrradianceReports(reports, output, grids);
+  for (std::size_t k = 0; k < parts.size(); ++k) reports.protect(fmt::format("part {}", k + 1), parts[k]);
+  if (!outputRoot.empty()) reports.confineTo(outputRoot);
+  reports.check();
+  writeIrradianceReports(reports, output, merged, quiet);
+  reports.commit();
   if (!quiet) fmt::print(stderr, "phosphor: merged {} sensor parts, {} spp -> {}\n", parts.size(), merged.spp, output);
   return 0;
 }

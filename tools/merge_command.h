@@ -14,6 +14,9 @@
 
 namespace phosphor {
 
-int runMerge(const std::vector<std::string>& parts, const std::string& output, bool quiet);
+// -o is checked before any part is read (output_paths.h): never one of the
+// parts; with `outputRoot`, it must lie under that folder (batch jobs).
+int runMerge(const std::vector<std::string>& parts, const std::string& output, bool quiet,
+             const std::string& outputRoot = "");
 
 }  // namespace phosphor

@@ -3,8 +3,7 @@
 #include <fmt/core.h>
 #include <oneapi/tbb/global_control.h>
 
-#include <unistd.h>
-
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -20,14 +19,23 @@
 #include "core/render_progress.h"
 #include "core/scene.h"
 #include "core/scene_parser.h"
+#include "core/setting_ranges.h"
 #include "core/version.h"
 #include "integrators/path/path_integrator.h"
 #include "integrators/reuse/reuse_integrator.h"
-#include "resume_render.h"
 #include "integrators/wavelength_samplers.h"
+#include "command_limits.h"
+#include "output_paths.h"
+#include "resume_render.h"
 
 namespace phosphor {
 namespace {
+
+bool hasExtension(const std::string& path, const char* extension) {
+  std::string e = std::filesystem::path(path).extension().string();
+  for (char& c : e) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return e == extension;
+}
 
 std::string nowUtc() {
   std::time_t t = std::time(nullptr);
@@ -38,24 +46,48 @@ std::string nowUtc() {
 
 }  // namespace
 
-int runRender(const RenderCommandOptions& o) {
-  if (o.spp && *o.spp < 1) throw std::runtime_error("--spp must be at least 1, got " + std::to_string(*o.spp));
+void checkRenderFlags(const RenderCommandOptions& o) {
+  // The scene's rules for the same settings (core/setting_ranges.h).
+  if (o.spp) checkFlagRange("--spp", *o.spp, kSppRange);
   if (o.seconds && !(*o.seconds > 0.0)) throw std::runtime_error("--time must be positive (seconds)");
   if (o.threads && *o.threads < 1) throw std::runtime_error("--threads must be at least 1");
-  if (o.maxDepth && *o.maxDepth < 0) throw std::runtime_error("--max-depth must be 0 or more");
+  if (o.maxDepth) checkFlagRange("--max-depth", *o.maxDepth, kMaxDepthRange);
+  if (o.reuseBlock) checkFlagRange("--reuse-block", *o.reuseBlock, kReuseBlockRange);
+  if (o.spectralBins) checkFlagRange("--spectral-bins", *o.spectralBins, kSpectralBinsRange);
+  if (!o.resolution.empty()) {
+    if (o.resolution.size() != 2) throw std::runtime_error("--resolution takes a width and a height");
+    checkFlagRange("--resolution width", o.resolution[0], kResolutionRange);
+    checkFlagRange("--resolution height", o.resolution[1], kResolutionRange);
+  }
   if (o.exposure && !std::isfinite(*o.exposure))
     throw std::runtime_error("--exposure must be a finite number of stops");
   if (o.output.empty()) throw std::runtime_error("no output file (-o OUT.exr)");
 
-  // Fail before rendering, not after, when an image could not be written.
-  bool pngOnly = std::filesystem::path(o.output).extension() == ".png";
+  bool pngOnly = hasExtension(o.output, ".png");
+  if (!pngOnly && !hasExtension(o.output, ".exr"))
+    throw std::runtime_error("-o " + o.output + ": name an .exr image (or a .png for the preview alone)");
+  for (const auto& [flag, path] : {std::pair{"--preview", o.preview}, std::pair{"--falsecolor", o.falsecolor}})
+    if (!path.empty() && !hasExtension(path, ".png"))
+      throw std::runtime_error(std::string(flag) + " " + path + ": name a .png image");
+  if (pngOnly && !o.preview.empty())
+    throw std::runtime_error("-o " + o.output + " is the preview already; drop --preview or name an .exr with -o");
+}
+
+int runRender(const RenderCommandOptions& o) {
+  checkRenderFlags(o);
+  // Every output resolved and checked before anything else (output_paths.h):
+  // its folder, and that it replaces no input and no other output.
+  bool pngOnly = hasExtension(o.output, ".png");
   std::string previewPath = pngOnly ? o.output : o.preview;
-  for (const std::string& out : {o.output, o.preview, o.falsecolor}) {
-    if (out.empty()) continue;
-    std::filesystem::path dir = std::filesystem::absolute(out).parent_path();
-    if (!std::filesystem::is_directory(dir) || ::access(dir.c_str(), W_OK) != 0)
-      throw std::runtime_error(out + ": the folder " + dir.string() + " does not exist or is not writable");
-  }
+  OutputFiles files;
+  if (!pngOnly) files.add("-o", o.output);
+  if (!previewPath.empty()) files.add(pngOnly ? "-o" : "--preview", previewPath);
+  if (!o.falsecolor.empty()) files.add("--falsecolor", o.falsecolor);
+  files.protect("the scene", o.scene);
+  if (o.resume) files.protect("the image to resume", o.output, "-o");
+  if (!o.outputRoot.empty()) files.confineTo(o.outputRoot);
+  files.check();
+
   PreviewOptions preview;
   if (o.ocioConfig) preview.config = *o.ocioConfig;
   if (o.display) preview.display = *o.display;
@@ -89,16 +121,17 @@ int runRender(const RenderCommandOptions& o) {
   if (o.dispersion) r.dispersion = *o.dispersion;
   if (o.seed) r.seed = *o.seed;
   if (o.maxDepth) r.maxDepth = *o.maxDepth;
+  // The files the scene reads are inputs too (a mesh, a spectrum CSV).
+  protectSceneFiles(files, o.scene,
+                    o.sceneBaseDir.empty() ? desc.file.parent_path() : std::filesystem::path(o.sceneBaseDir));
+  files.check();
   if (!o.resolution.empty()) {
-    if (o.resolution.size() != 2 || o.resolution[0] < 1 || o.resolution[1] < 1)
-      throw std::runtime_error("--resolution takes a positive width and height");
     desc.camera.width = o.resolution[0];
     desc.camera.height = o.resolution[1];
     desc.camera.crop = {0, 0, 0, 0};
   }
   if (r.integrator != "path" && r.integrator != "reuse")
     throw std::runtime_error("unknown integrator '" + r.integrator + "' (available: path, reuse)");
-  if (r.reuseBlock < 1 || r.reuseBlock > 8) throw std::runtime_error("--reuse-block must be 1 to 8 pixels");
 
   PathRenderOptions options;
   options.path.maxDepth = r.maxDepth;
@@ -115,17 +148,21 @@ int runRender(const RenderCommandOptions& o) {
   options.exposure = desc.camera.exposure;
   options.showProgress = !o.quiet && stderrIsTerminal();
 
-  if (o.spectralBins != 0) {
+  if (o.spectralBins) {
     double lo = 0, hi = 0;
     if (std::sscanf(o.spectralRange.c_str(), "%lf:%lf", &lo, &hi) != 2 || !(lo < hi))
       throw std::runtime_error("--spectral-range takes LO:HI in nm, for example 380:780");
-    if (o.spectralBins < 1 || o.spectralBins > 400) throw std::runtime_error("--spectral-bins must be 1 to 400");
     // Within the colour sensor's range, where every sampler looks.
     if (lo < desc.sensor.minLambda() || hi > desc.sensor.maxLambda())
       throw std::runtime_error(fmt::format("--spectral-range {}:{} must lie within the sensor's {}:{} nm", lo, hi,
                                            desc.sensor.minLambda(), desc.sensor.maxLambda()));
-    desc.sensor = withSpectralBins(desc.sensor, o.spectralBins, lo, hi);
+    desc.sensor = withSpectralBins(desc.sensor, *o.spectralBins, lo, hi);
   }
+  // Refuse a render that cannot fit before allocating it (not std::bad_alloc).
+  checkRenderMemory(o.resolution.empty() ? fmt::format("{}:{}: camera resolution [{}, {}]", desc.camera.where.file,
+                                                       desc.camera.where.line, desc.camera.width, desc.camera.height)
+                                         : fmt::format("--resolution {} {}", desc.camera.width, desc.camera.height),
+                    desc.camera.width, desc.camera.height, desc.sensor.size());
   Scene scene(desc);
   if (scene.droppedTriangles() > 0)
     fmt::print(stderr, "phosphor: warning: dropped {} degenerate triangles\n", scene.droppedTriangles());
@@ -172,6 +209,13 @@ int runRender(const RenderCommandOptions& o) {
                           ? renderWithReuse(scene, wavelengths, options, ReuseSettings{r.reuseBlock})
                           : renderPathTraced(scene, wavelengths, options);
 
+  if (out.interrupted && out.passes == 0) {
+    // Not one whole pass: an existing image (a finished render, or the one
+    // resumed) is worth more than this one, so every output stays as it was.
+    fmt::print(stderr, "phosphor: interrupted before the first pass finished; nothing written{}\n",
+               std::filesystem::exists(o.output) ? ", " + o.output + " left as it was" : "");
+    return 130;
+  }
   const std::uint32_t before = resumed ? resumed->samples : 0;
   ImageMetadata meta(identity.begin(), identity.end());
   meta.insert(meta.begin(), {"phosphor:version", version()});
@@ -188,14 +232,16 @@ int runRender(const RenderCommandOptions& o) {
       {"phosphor:date", nowUtc()},
   };
   meta.insert(meta.end(), std::begin(run), std::end(run));
-  if (!pngOnly) writeExr(o.output, exrImageFromFilm(out.film, exrColor), meta, storage);
-  // The EXR first: a preview that fails must not cost the render.
-  if (!previewPath.empty()) writePreviewPng(previewPath, out.film, preview);
+  // Every output to its hidden temporary first; the outputs are replaced
+  // only once all are written, so a preview that fails costs nothing.
+  if (!pngOnly) writeExr(files.stagingPath(o.output), exrImageFromFilm(out.film, exrColor), meta, storage);
+  if (!previewPath.empty()) writePreviewPng(files.stagingPath(previewPath), out.film, preview);
   if (!o.falsecolor.empty()) {
     falsecolor.luminanceScale = 1.0 / desc.camera.exposure;
-    std::string warning = writeFalseColorPng(o.falsecolor, out.film, falsecolor);
+    std::string warning = writeFalseColorPng(files.stagingPath(o.falsecolor), out.film, falsecolor);
     if (!warning.empty()) fmt::print(stderr, "phosphor: warning: {}: {}\n", o.falsecolor, warning);
   }
+  files.commit();
 
   double rate = out.seconds > 0 ? out.paths / out.seconds : 0.0;
   fmt::print(stderr, "phosphor: {}x{}, {} spp in {:.2f} s, {:.3f} Msamples/s, {:.3f} Mrays/s{}{} -> {}\n",

@@ -12,6 +12,7 @@ struct RenderCommandOptions {
   std::string scene;
   std::string sceneBaseDir;  // relative paths in the scene resolve here (default: its folder)
   std::string output;
+  std::string outputRoot;    // when set, every output must lie under this folder (batch jobs)
   std::optional<int> spp;
   std::uint32_t firstSample = 0;  // a part of a split render (phosphor merge)
   std::optional<double> seconds;
@@ -33,14 +34,20 @@ struct RenderCommandOptions {
   std::string falsecolorMap = "turbo";
   std::string compression = "zip";
   bool half = false;
-  int spectralBins = 0;
+  std::optional<int> spectralBins;  // none: no spectral channels
   std::string spectralRange = "360:830";
   bool quiet = false;
   bool resume = false;  // continue the render in `output` to the sample budget
 };
 
-// Returns the process exit code: 0, or 130 after an interrupted render whose
-// finished passes were written.
+// The checks of the options that touch no file: ranges (the scene's own,
+// core/setting_ranges.h) and the outputs' extensions. runRender does them
+// first; throws std::runtime_error.
+void checkRenderFlags(const RenderCommandOptions& options);
+
+// Every output is checked before the render (output_paths.h) and replaced
+// only once all are written. Returns the process exit code: 0, or 130
+// after an interrupt (the finished passes written; with none, nothing).
 int runRender(const RenderCommandOptions& options);
 
 }  // namespace phosphor

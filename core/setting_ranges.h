@@ -1,0 +1,19 @@
+#pragma once
+// The allowed ranges of the settings that a scene file and the command line
+// both set, in one place: the scene parser checks "render.max_depth"
+// against kMaxDepthRange and `phosphor render --max-depth` checks against
+// the same, so a value one of them refuses the other refuses too, with the
+// same words ("must be at least 1, found 0").
+
+#include "core/param_range.h"
+
+namespace phosphor {
+
+inline constexpr Interval kSppRange = atLeast(1);              // render.spp, --spp
+inline constexpr Interval kMaxDepthRange = atLeast(1);         // render.max_depth, --max-depth
+inline constexpr Interval kSeedRange = closedInterval(0.0, 4294967295.0);  // render.seed, --seed
+inline constexpr Interval kReuseBlockRange = closedInterval(1, 8);         // render.reuse_block, --reuse-block
+inline constexpr Interval kResolutionRange = atLeast(1);       // camera.resolution, --resolution
+inline constexpr Interval kSpectralBinsRange = closedInterval(1, 400);     // sensors.spectral_bins.count, --spectral-bins
+
+}  // namespace phosphor

@@ -1,0 +1,45 @@
+#include "command_limits.h"
+
+#include <fmt/core.h>
+#include <unistd.h>
+
+#include <stdexcept>
+
+namespace phosphor {
+
+void checkFlagRange(std::string_view flag, double value, const Interval& allowed) {
+  if (!allowed.contains(value))
+    throw std::runtime_error(fmt::format("{} must be {}, found {}", flag, allowed.describe(), formatNumber(value)));
+}
+
+std::uint64_t renderBytes(int width, int height, std::size_t channels) {
+  // Per pixel: the film's sums (8 bytes a channel) and count (4); at the
+  // end the mean image (4 a channel), the EXR's pixels and the writer's
+  // copy of them (4 a channel each, plus RGB, XYZ and the count: 28), and
+  // a preview's RGB (12).
+  const std::uint64_t perPixel = 8 * channels + 4 + 3 * 4 * channels + 2 * 28 + 12;
+  return std::uint64_t(width) * std::uint64_t(height) * perPixel;
+}
+
+std::string formatBytes(double bytes) {
+  const char* units[] = {"bytes", "KiB", "MiB", "GiB", "TiB", "PiB", "EiB"};
+  int u = 0;
+  while (bytes >= 1024.0 && u < 6) {
+    bytes /= 1024.0;
+    ++u;
+  }
+  return u == 0 ? fmt::format("{:.0f} bytes", bytes) : fmt::format("{:.3g} {}", bytes, units[u]);
+}
+
+void checkRenderMemory(const std::string& what, int width, int height, std::size_t channels) {
+  long pages = ::sysconf(_SC_PHYS_PAGES), pageSize = ::sysconf(_SC_PAGESIZE);
+  if (pages <= 0 || pageSize <= 0) return;  // unknown: let the allocation decide
+  double available = double(pages) * double(pageSize);
+  double needed = double(renderBytes(width, height, channels));
+  if (needed > available)
+    throw std::runtime_error(fmt::format(
+        "{}: the render would need about {} of memory ({}x{} pixels, {} channels), more than this machine's {}",
+        what, formatBytes(needed), width, height, channels, formatBytes(available)));
+}
+
+}  // namespace phosphor

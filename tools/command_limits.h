@@ -1,0 +1,32 @@
+#pragma once
+// Checks of command-line values shared by the commands: ranges taken from
+// the scene rules (core/setting_ranges.h), so that `--max-depth 0` is
+// refused with the words a scene's "max_depth": 0 gets, and the memory a
+// render needs, estimated before anything is allocated.
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+#include "core/param_range.h"
+
+namespace phosphor {
+
+// Throws std::runtime_error "FLAG must be RANGE, found VALUE".
+void checkFlagRange(std::string_view flag, double value, const Interval& allowed);
+
+// Bytes a render of width × height pixels with `channels` film channels
+// needs at its peak (the film's double sums and counts, then the float
+// copies made to write the EXR and the previews); an estimate, within
+// some ten per cent.
+std::uint64_t renderBytes(int width, int height, std::size_t channels);
+
+// Throws std::runtime_error "WHAT: the render would need about 1.09 TiB of
+// memory (...), more than this machine's 23.5 GiB" when it does; `what`
+// names the flag or the scene key that set the resolution.
+void checkRenderMemory(const std::string& what, int width, int height, std::size_t channels);
+
+// "1.5 GiB", "512 MiB".
+std::string formatBytes(double bytes);
+
+}  // namespace phosphor

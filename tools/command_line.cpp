@@ -1,0 +1,161 @@
+#include "command_line.h"
+
+#include <fmt/core.h>
+
+#include "core/version.h"
+#include "spectrum_commands.h"
+#include "merge_command.h"
+
+namespace phosphor {
+
+CommandLine::CommandLine() {
+  app_.set_version_flag("--version", [] {
+    return std::string("phosphor ") + version() + "\n" + dependencyVersions();
+  });
+  app_.require_subcommand(0, 1);
+
+  spectraCmd_ = app_.add_subcommand("spectra", "List the built-in spectra and sensors");
+  spectraCmd_->add_option("--kind", kind_, "Only this kind (illuminant, observer, camera, ...)");
+
+  infoCmd_ = app_.add_subcommand("info", "Describe a spectrum: range, rows, XYZ, chromaticity");
+  infoCmd_->add_option("spectrum", spectrum_, "A built-in name (see 'spectra') or a CSV file")->required();
+  infoCmd_->add_option("--observer", observer_, "Observer for the colorimetry")->capture_default_str();
+
+  renderCmd_ = app_.add_subcommand("render", "Render a scene file to an EXR");
+  renderCmd_->add_option("scene", renderOptions_.scene, "Scene file (JSON, see docs/scene-format.md)")->required();
+  renderCmd_->add_option("-o,--output", renderOptions_.output, "Output EXR (or a .png: the preview only)")->required();
+  renderCmd_->add_option("--preview", renderOptions_.preview, "Also write a display-referred PNG through OpenColorIO");
+  renderCmd_->add_option("--ocio-config", renderOptions_.ocioConfig, "OpenColorIO config (default: $OCIO, else Phosphor's)");
+  renderCmd_->add_option("--colorspace", renderOptions_.colorspace, "Scene-linear OCIO colour space of the EXR's R, G, B (default ACEScg)");
+  renderCmd_->add_option("--compression", renderOptions_.compression, "EXR compression: zip, piz, dwaa or none")
+      ->capture_default_str();
+  renderCmd_->add_flag("--half", renderOptions_.half, "Half-float EXR pixels (default float)");
+  renderCmd_->add_option("--spectral-bins", renderOptions_.spectralBins, "Also write N spectral channels (JCGT 2021 layout)");
+  renderCmd_->add_option("--spectral-range", renderOptions_.spectralRange, "Range of the spectral bins, LO:HI nm")
+      ->capture_default_str();
+  renderCmd_->add_option("--display", renderOptions_.display, "OCIO display of the preview (default sRGB)");
+  renderCmd_->add_option("--view", renderOptions_.view, "OCIO view of the preview (default 'ACES 1.0 - SDR Video')");
+  renderCmd_->add_option("--exposure", renderOptions_.exposure, "Preview exposure in stops (default: automatic)");
+  renderCmd_->add_option("--falsecolor", renderOptions_.falsecolor, "Also write a false-colour luminance PNG (log cd/m^2, with legend)");
+  renderCmd_->add_option("--falsecolor-range", renderOptions_.falsecolorRange, "Luminance range of the false colour, LO:HI cd/m^2 (default: from the image)");
+  renderCmd_->add_option("--falsecolor-map", renderOptions_.falsecolorMap, "Colour map: turbo, viridis, inferno, magma or plasma")
+      ->capture_default_str();
+  renderCmd_->add_option("--spp", renderOptions_.spp, "Samples per pixel (default: the scene's)");
+  renderCmd_->add_option("--first-sample", renderOptions_.firstSample,
+                         "Sample index of the first pass, for a part of a split render (see merge)");
+  renderCmd_->add_option("--time", renderOptions_.seconds, "Time budget in seconds (with --spp: whichever ends first)");
+  renderCmd_->add_option("--threads", renderOptions_.threads, "Worker threads (default: all cores)");
+  renderCmd_->add_option("--seed", renderOptions_.seed, "Seed of the sampler");
+  renderCmd_->add_option("--integrator", renderOptions_.integrator, "Integrator: path or reuse");
+  renderCmd_->add_option("--reuse-block", renderOptions_.reuseBlock, "Pixels per side of a path-reuse block, 1 to 8 (default 3)");
+  renderCmd_->add_option("--wavelengths", renderOptions_.wavelengths, "Wavelength sampler: hero, visible or cmis");
+  renderCmd_->add_option("--max-depth", renderOptions_.maxDepth, "Maximum number of bounces");
+  renderCmd_->add_option("--dispersion", renderOptions_.dispersion, "mis (default) or terminate");
+  renderCmd_->add_option("--technique", renderOptions_.technique,
+                        "Diagnostic: mis (default), or one technique alone, bsdf or nee (same image, more noise)");
+  renderCmd_->add_option("--resolution", renderOptions_.resolution, "Override the camera resolution: WIDTH HEIGHT")->expected(2);
+  renderCmd_->add_option("--cmis-epsilon", renderOptions_.cmisEpsilon, "Defensive fraction of the cmis pdf (default 0.05)");
+  renderCmd_->add_flag("-q,--quiet", renderOptions_.quiet, "No progress line");
+  renderCmd_->add_flag("--resume", renderOptions_.resume, "Continue the render in -o (interrupted or shorter) to the budget");
+
+  measureCmd_ = app_.add_subcommand("measure", "Measure the scene's irradiance sensors (lighting studies)");
+  measureCmd_->add_option("scene", measureOptions_.scene, "Scene file with a \"sensors\" block")->required();
+  measureCmd_->add_option("-o,--output", measureOptions_.output, "Results JSON (the CSV and grid PNGs go beside it)")
+      ->required();
+  measureCmd_->add_option("--spp", measureOptions_.spp, "Samples per sensor point (default: the scene's sensors.spp)");
+  measureCmd_->add_option("--threads", measureOptions_.threads, "Worker threads (default: all cores)");
+  measureCmd_->add_option("--first-sample", measureOptions_.firstSample, "Index of the first sample, for a part (see merge)");
+  measureCmd_->add_option("--seed", measureOptions_.seed, "Seed of the sampler");
+  measureCmd_->add_option("--wavelengths", measureOptions_.wavelengths, "Wavelength sampler: hero, visible or cmis");
+  measureCmd_->add_option("--max-depth", measureOptions_.maxDepth, "Maximum number of bounces");
+  measureCmd_->add_option("--technique", measureOptions_.technique,
+                         "Diagnostic: mis (default), or one technique alone, bsdf or nee");
+  measureCmd_->add_flag("-q,--quiet", measureOptions_.quiet, "No summary lines");
+
+  batchCmd_ = app_.add_subcommand("batch", "Run a sweep of jobs from a manifest (images, sensors, report)");
+  batchCmd_->add_option("manifest", batchOptions_.manifest, "Batch manifest (JSON)")->required();
+  batchCmd_->add_option("--output", batchOptions_.output, "Output folder")->required();
+  batchCmd_->add_option("--job", batchOptions_.job, "Run only this job");
+  batchCmd_->add_option("--task", batchOptions_.task, "Run only this part of a job (a Slurm array index)");
+  batchCmd_->add_option("--threads", batchOptions_.threads, "Worker threads per job (default: all cores)");
+  batchCmd_->add_flag("--report-only", batchOptions_.reportOnly, "Only rebuild the report from finished jobs");
+  batchCmd_->add_flag("--slurm", batchOptions_.slurm, "Write a Slurm array script instead of running");
+  batchCmd_->add_flag("--submit", batchOptions_.submit, "With --slurm: submit it with sbatch");
+  batchCmd_->add_flag("-q,--quiet", batchOptions_.quiet, "No progress lines");
+
+  mergeCmd_ = app_.add_subcommand("merge", "Combine the parts of a split render (.exr) or measurement (.json)");
+  mergeCmd_->add_option("parts", mergeParts_, "The parts (rendered with --first-sample)")->required();
+  mergeCmd_->add_option("-o,--output", mergeOutput_, "The merged image or results")->required();
+  mergeCmd_->add_flag("-q,--quiet", mergeQuiet_, "No summary line");
+
+  compareCmd_ = app_.add_subcommand("compare", "Error metrics of an EXR against a reference EXR");
+  compareCmd_->add_option("image", compareOptions_.image, "The image")->required();
+  compareCmd_->add_option("reference", compareOptions_.reference, "The reference")->required();
+  compareCmd_->add_option("--channel", compareOptions_.channel, "Luminance channel")->capture_default_str();
+  compareCmd_->add_option("--white", compareOptions_.whiteLuminance,
+                         "Luminance of CIELAB white for CIEDE2000 (default: the reference's 99th percentile)");
+  compareCmd_->add_flag("--json", compareOptions_.json, "JSON instead of a table");
+
+}
+
+void CommandLine::parse(int argc, const char* const* argv) { app_.parse(argc, argv); }
+
+void CommandLine::checkFlags() const {
+  if (*renderCmd_) checkRenderFlags(renderOptions_);
+  if (*measureCmd_) checkMeasureFlags(measureOptions_);
+}
+
+int CommandLine::run() const {
+  if (*renderCmd_) return runRender(renderOptions_);
+  if (*compareCmd_) return runCompare(compareOptions_);
+  if (*measureCmd_) return runMeasure(measureOptions_);
+  if (*batchCmd_) return runBatch(batchOptions_);
+  if (*mergeCmd_) return runMerge(mergeParts_, mergeOutput_, mergeQuiet_);
+  if (*spectraCmd_) return listSpectra(kind_);
+  if (*infoCmd_) return describeSpectrum(spectrum_, observer_);
+  fmt::print("{}", app_.help());
+  return 0;
+}
+
+namespace {
+
+// CLI11's type names as words.
+std::string expected(const std::string& type) {
+  std::string base = type.substr(0, type.find(' '));  // "INT x 2" -> "INT"
+  if (base == "INT") return "a whole number";
+  if (base == "UINT") return "a whole number in [0, 4294967295]";
+  if (base == "FLOAT") return "a number";
+  return "a " + type;
+}
+
+}  // namespace
+
+std::string CommandLine::message(const CLI::ParseError& e) const {
+  std::string text = e.what();
+  for (char& c : text)
+    if (c == '\n' || c == '\r' || c == '\t') c = ' ';
+  while (!text.empty() && text.back() == ' ') text.pop_back();
+  if (text.empty()) text = e.get_name();
+  std::vector<CLI::App*> chosen = app_.get_subcommands();
+  const CLI::App* sub = chosen.empty() ? &app_ : chosen.front();
+  // "Could not convert: --spp = 1.5" -> "--spp 1.5 is not a whole number".
+  const std::string conversion = "Could not convert: ";
+  if (text.rfind(conversion, 0) == 0) {
+    std::string rest = text.substr(conversion.size());
+    std::size_t eq = rest.find(" = ");
+    if (eq != std::string::npos) {
+      std::string name = rest.substr(0, eq), value = rest.substr(eq + 3);
+      if (const CLI::Option* opt = sub->get_option_no_throw(name)) {
+        if (opt->get_items_expected_max() > 1)
+          for (char& c : value)
+            if (c == ',') c = ' ';
+        text = name + " " + value + ": expected " + expected(opt->get_type_name());
+      }
+    }
+  }
+  std::string command = sub == &app_ ? "" : sub->get_name() + " ";
+  return command.empty() ? text + " (see phosphor --help)"
+                         : sub->get_name() + ": " + text + " (see phosphor " + command + "--help)";
+}
+
+}  // namespace phosphor
