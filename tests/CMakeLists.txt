@@ -59,6 +59,12 @@ target_compile_definitions(phosphor_scene_tests PRIVATE
   PHOSPHOR_SOURCE_DATA_DIR="${PHOSPHOR_SOURCE_DATA_DIR}")
 gtest_discover_tests(phosphor_scene_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
+# Unit tests of the command-line program's own parts (tools/): output
+# paths checked and committed, safe file names, temporary names.
+add_executable(phosphor_cli_tests unit/output_paths_test.cpp)
+target_link_libraries(phosphor_cli_tests PRIVATE phosphor_cli phosphor_test_support GTest::gtest_main)
+gtest_discover_tests(phosphor_cli_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
 # Statistical tests: chi-square and z-tests with fixed seeds (support/).
 add_executable(phosphor_stat_tests
   stat/bsdf_chi_square_test.cpp
@@ -126,11 +132,11 @@ add_test(NAME cli.render_line_lamps
 add_test(NAME cli.rejects_zero_spp
   COMMAND phosphor render ${CMAKE_SOURCE_DIR}/data/scenes/cornell-fl11.json -o unused.exr --spp 0)
 set_tests_properties(cli.rejects_zero_spp PROPERTIES
-  PASS_REGULAR_EXPRESSION "phosphor: error: --spp must be at least 1")
+  PASS_REGULAR_EXPRESSION "phosphor: error: --spp must be at least 1, found 0")
 add_test(NAME cli.rejects_an_unwritable_output_before_rendering
   COMMAND phosphor render ${CMAKE_SOURCE_DIR}/data/scenes/cornell-fl11.json -o /nonexistent-folder/x.exr)
 set_tests_properties(cli.rejects_an_unwritable_output_before_rendering PROPERTIES
-  PASS_REGULAR_EXPRESSION "does not exist or is not writable")
+  PASS_REGULAR_EXPRESSION "the folder /nonexistent-folder does not exist")
 add_test(NAME cli.measure_the_office_desk
   COMMAND phosphor measure ${CMAKE_SOURCE_DIR}/data/scenes/office-desk.json --spp 16
           -o ${CMAKE_CURRENT_BINARY_DIR}/cli_office_desk.json)
@@ -206,6 +212,10 @@ add_test(NAME cli.resume_equals_the_uninterrupted_render
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/batch/resume_render_test.sh $<TARGET_FILE:phosphor>
           ${CMAKE_SOURCE_DIR}/data/scenes/cornell-fl11.json ${CMAKE_CURRENT_BINARY_DIR}/resume-render)
 set_tests_properties(cli.resume_equals_the_uninterrupted_render PROPERTIES LABELS render)
+add_test(NAME cli.outputs_stay_under_the_output_and_existing_images_survive
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/batch/output_safety_test.sh $<TARGET_FILE:phosphor>
+          ${CMAKE_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/output-safety)
+set_tests_properties(cli.outputs_stay_under_the_output_and_existing_images_survive PROPERTIES LABELS render)
 set_tests_properties(cli.batch_resumes_to_the_same_report cli.merge_of_parts_equals_the_unsplit_render
   PROPERTIES LABELS render)
 

@@ -362,11 +362,11 @@ std::string runCommand(const std::string& command) {
 
 int runBatch(const BatchCommandOptions& o) {
   if (o.output.empty()) throw std::runtime_error("no output folder (--output DIR)");
-  BatchManifest m = readBatchManifest(o.manifest);
-  std::vector<BatchJob> jobs = jobsOf(m);
   fs::path out = fs::absolute(o.output);
   if (fs::exists(out) && !fs::is_directory(out))
     throw std::runtime_error("--output " + o.output + " is a file, not a folder");
+  BatchManifest m = readBatchManifest(o.manifest);
+  std::vector<BatchJob> jobs = jobsOf(m);
   checkReportFiles(m, out);
   fs::create_directories(out);
   if (o.job && (*o.job < 0 || *o.job >= int(jobs.size())))

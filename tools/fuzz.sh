@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Runs the libFuzzer targets (tests/fuzz/) under AddressSanitizer + UBSan:
-# the spectrum CSV reader, the OBJ reader and the scene parser with its scene
-# build. Builds them first (./setup.sh --fuzz, clang from Debian).
+# the spectrum CSV reader, the OBJ reader, the scene parser with its scene
+# build, and the command line (parsed and checked, never run). Builds them
+# first (./setup.sh --fuzz, clang from Debian).
 #
 #   tools/fuzz.sh                       every target for 60 s (what CI runs)
 #   tools/fuzz.sh --time 3600 --jobs 2  an hour each, two targets at a time
@@ -30,7 +31,7 @@ while (($#)); do
     *) targets+=("$1"); shift ;;
   esac
 done
-all=(spectrum_csv_fuzzer obj_mesh_fuzzer scene_fuzzer)
+all=(spectrum_csv_fuzzer obj_mesh_fuzzer scene_fuzzer command_line_fuzzer)
 ((${#targets[@]})) || targets=("${all[@]}")
 for t in "${targets[@]}"; do
   [[ " ${all[*]} " == *" $t "* ]] || { echo "fuzz.sh: no target '$t' (have: ${all[*]})" >&2; exit 2; }
@@ -50,6 +51,17 @@ seed() {  # seed TARGET FILE...
 seed spectrum_csv_fuzzer $(find data/spectra tests/bad_inputs/csv -name '*.csv')
 seed obj_mesh_fuzzer $(find data tests/bad_inputs -name '*.obj')
 seed scene_fuzzer data/scenes/*.json tests/bad_inputs/scene/*.json tests/bad_inputs/mesh/*.json
+# Command lines: every case of the bad-input catalogue and the README's
+# commands, as words separated by NUL bytes.
+rm -rf "$out/seeds/command_line_fuzzer"; mkdir -p "$out/seeds/command_line_fuzzer"
+n=0
+{
+  sed -n 's/^[a-z_0-9]* | \(.*\) | .*/\1/p' tests/bad_inputs/cases.txt
+  grep -ohE '^ *phosphor (render|measure|merge|batch|compare|info|spectra) [^`#]*' README.md | sed 's/^ *phosphor //'
+} | while IFS= read -r line; do
+  n=$((n + 1))
+  printf '%s' "$line" | tr ' ' '\0' > "$out/seeds/command_line_fuzzer/$n"
+done
 
 # Dictionaries: the tokens each format is made of. The scene's keys are
 # gathered from the shipped scenes and the format documentation, so new keys
@@ -64,6 +76,11 @@ printf '"v "\n"vn "\n"vt "\n"f "\n"/"\n"//"\n"o "\n"g "\n"s 1"\n"mtllib x.mtl"\n
   grep -ohE '"[a-z_0-9]+"' data/scenes/*.json docs/scene-format.md | sort -u
   printf '"{"\n"}"\n"["\n"]"\n":"\n"null"\n"true"\n"-1e38"\n"1e-300"\n'
 } > "$out/dict/scene_fuzzer.dict"
+{
+  grep -oE 'add_(option|flag)\("-[^"]*"' tools/command_line.cpp | sed 's/.*("//; s/"$//' | tr ',' '\n' |
+    sed 's/.*/"&"/' | sort -u
+  printf '"render"\n"measure"\n"merge"\n"batch"\n"compare"\n"info"\n"spectra"\n"\\x00"\n"-1"\n"1.5"\n"4294967296"\n"1e400"\n"nan"\n"out.exr"\n"out.png"\n"x.json"\n'
+} > "$out/dict/command_line_fuzzer.dict"
 
 run_one() {  # run_one TARGET: fuzz it, then print one summary line
   local t=$1 log=$out/logs/$1.log

@@ -1,4 +1,4 @@
-# libFuzzer targets, one per reader users feed by hand. Built by
+# libFuzzer targets, one per reader users feed by hand, and the command line. Built by
 # `./setup.sh --fuzz` into build-fuzz/, run by tools/fuzz.sh.
 add_custom_target(phosphor_fuzzers)
 function(phosphor_fuzzer name)
@@ -12,3 +12,4 @@ endfunction()
 phosphor_fuzzer(spectrum_csv_fuzzer phosphor_spectral)
 phosphor_fuzzer(obj_mesh_fuzzer phosphor_core)
 phosphor_fuzzer(scene_fuzzer phosphor_core)
+phosphor_fuzzer(command_line_fuzzer phosphor_cli)
