@@ -9,6 +9,11 @@
 // colour side by side with every job's sensor summaries) is rebuilt from
 // the jobs' files, so a resumed batch writes the same report.
 //
+// Job folder names are the manifest's names made safe file names
+// (output_paths.h: a parameter named "../../x" or "/abs" cannot leave
+// DIR), and every file a job writes must lie under DIR by its real path:
+// a job folder or output that is a symbolic link out of DIR is refused.
+//
 // "parts": P in the manifest splits every job by sample range into P
 // parts (DIR/<job>/part-K/), merged (phosphor merge) when all are done.
 // --job K runs job K only and --task T one part of one job (a Slurm array

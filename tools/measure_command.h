@@ -3,6 +3,9 @@
 // (lighting studies) without an image. Writes OUT.json (every reading and
 // the grids' summaries), OUT.csv (a row per sensor point) and, per grid,
 // OUT-<grid>.png (illuminance in false colour), and prints the summaries.
+// The outputs are checked before the scene is measured (output_paths.h:
+// none may be the scene or a file it reads, such as a spectrum CSV named
+// like OUT.csv) and replaced together once all are written.
 
 #include <cstdint>
 #include <optional>
