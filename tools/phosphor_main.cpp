@@ -5,6 +5,7 @@
 #include <fmt/core.h>
 
 #include <exception>
+#include <new>
 
 #include "command_line.h"
 
@@ -17,6 +18,9 @@ int main(int argc, char** argv) {
     // --help and --version are "errors" that exit 0.
     if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return cli.exitFor(e);
     fmt::print(stderr, "phosphor: error: {}\n", cli.message(e));
+    return 1;
+  } catch (const std::bad_alloc&) {
+    fmt::print(stderr, "phosphor: error: out of memory (a smaller --resolution or fewer spectral bins needs less)\n");
     return 1;
   } catch (const std::exception& e) {
     fmt::print(stderr, "phosphor: error: {}\n", e.what());

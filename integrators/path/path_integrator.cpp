@@ -27,7 +27,10 @@ struct ThreadState {
 
 RenderOutcome renderPathTraced(const Scene& scene, const WavelengthDistribution& wavelengths,
                                const PathRenderOptions& options) {
-  const auto [x0, y0, x1, y1] = pixelWindow(scene.cameraDesc());
+  // Plain ints, not a structured binding: clang 14 (the fuzz build) cannot
+  // capture bindings in the lambdas below.
+  const PixelWindow window = pixelWindow(scene.cameraDesc());
+  const int x0 = window.x0, y0 = window.y0, x1 = window.x1, y1 = window.y1;
   RenderOutcome outcome = startingOutcome(scene, options);
 
   PathTracer tracer(scene, options.path);

@@ -39,7 +39,10 @@ RenderOutcome renderWithReuse(const Scene& scene, const WavelengthDistribution& 
     throw std::runtime_error("the reuse block must be 1 to 8 pixels wide, got " + std::to_string(b));
   if (options.path.russianRouletteDepth < 2)
     throw std::logic_error("reuse needs the first bounce free of Russian roulette");
-  const auto [x0, y0, x1, y1] = pixelWindow(scene.cameraDesc());
+  // Plain ints, not a structured binding: clang 14 (the fuzz build) cannot
+  // capture bindings in the lambdas below.
+  const PixelWindow window = pixelWindow(scene.cameraDesc());
+  const int x0 = window.x0, y0 = window.y0, x1 = window.x1, y1 = window.y1;
   RenderOutcome outcome = startingOutcome(scene, options);
 
   PathTracer tracer(scene, options.path);
