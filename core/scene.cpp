@@ -147,8 +147,9 @@ std::optional<SurfaceHit> Scene::intersect(const Vec3& origin, const Vec3& direc
 //   error bound (twice: the other surface's is not known, the target's
 //   stands for it) and the rounding of d and of o + t·d (a few ε of the
 //   coordinates), all across the target's plane and so divided by the
-//   cosine there, plus a few ε of the length along the ray. Anything farther in front than
-//   the band blocks the ray, so occluders are found at every scale.
+//   cosine there, plus a few ε of the length along the ray. Anything
+//   farther in front than the band blocks the ray, so occluders are found
+//   at every scale.
 bool Scene::visible(const SurfacePoint& from, const SurfacePoint& to) const {
   Vec3 origin = offsetRayOrigin(from, to.position - from.position);
   Vec3 d = to.position - origin;
