@@ -11,6 +11,7 @@ add_library(phosphor_scene STATIC
   param_json.cpp
   param_range.cpp
   param_set.cpp
+  scene_inputs.cpp
   scene_objects.cpp
   scene_parser.cpp
   spectrum_value.cpp

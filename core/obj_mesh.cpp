@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "spectral/input_error.h"
+#include "spectral/input_files.h"
 
 namespace phosphor {
 namespace {
@@ -122,14 +123,13 @@ TriangleMesh readObjMesh(const std::filesystem::path& file, const SourceLocation
   std::error_code ec;
   if (!std::filesystem::exists(file, ec))
     throw InputError(where.file, where.line, "mesh file '" + file.string() + "' does not exist");
-  if (!std::filesystem::is_regular_file(file, ec))
-    throw InputError(where.file, where.line, "mesh file '" + file.string() + "' is not a regular file");
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (!in)
-    throw InputError(where.file, where.line, "cannot read mesh file '" + file.string() + "'");
-  return parseObjMesh(text.str(), file.string(), where);
+  std::string text;
+  try {
+    text = readInputFile(file, "mesh file", kMaxMeshBytes);
+  } catch (const InputError& e) {
+    throw InputError(where.file, where.line, "mesh file: " + std::string(e.what()));
+  }
+  return parseObjMesh(text, file.string(), where);
 }
 
 }  // namespace phosphor

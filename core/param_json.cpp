@@ -215,7 +215,12 @@ class TreeBuilder {
   }
   // Containers stay on the stack while open. Only the innermost open
   // container gains children, so pointers to the ones below stay valid.
-  void open(ParamKind kind) { stack_.push_back(&place(kind)); }
+  void open(ParamKind kind) {
+    if (stack_.size() >= std::size_t(kMaxParamDepth))
+      throw InputError(tree_.file, counter_.tokenLine,
+                       "objects and arrays nest deeper than " + std::to_string(kMaxParamDepth) + " levels");
+    stack_.push_back(&place(kind));
+  }
 
   ParamTree& tree_;
   const LineCounter& counter_;
@@ -226,6 +231,25 @@ class TreeBuilder {
 };
 
 }  // namespace
+
+ParamNode::~ParamNode() {
+  if (elements.empty() && members.empty()) return;
+  // Children move to a work list and are emptied there before they die, so
+  // no destructor below this one has children left to recurse into.
+  std::vector<ParamNode> pending;
+  auto adopt = [&pending](ParamNode& n) {
+    for (ParamNode& e : n.elements) pending.push_back(std::move(e));
+    for (ParamMember& m : n.members) pending.push_back(std::move(m.value));
+    n.elements.clear();
+    n.members.clear();
+  };
+  adopt(*this);
+  while (!pending.empty()) {
+    ParamNode n = std::move(pending.back());
+    pending.pop_back();
+    adopt(n);
+  }
+}
 
 std::shared_ptr<const ParamTree> parseParamTree(std::string_view text, std::string file) {
   auto tree = std::make_shared<ParamTree>();

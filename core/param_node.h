@@ -19,7 +19,20 @@ enum class ParamKind { kNull, kBool, kNumber, kString, kArray, kObject };
 
 struct ParamMember;
 
+// The parser refuses deeper nesting (objects and arrays), so that nothing
+// recursive over a tree (a copy, nlohmann's dump of a batch scene) can
+// overflow the stack; real scenes nest under 10.
+inline constexpr int kMaxParamDepth = 64;
+
 struct ParamNode {
+  ParamNode() = default;
+  ParamNode(const ParamNode&) = default;
+  ParamNode(ParamNode&&) noexcept = default;
+  ParamNode& operator=(const ParamNode&) = default;
+  ParamNode& operator=(ParamNode&&) noexcept = default;
+  // Iterative: a tree built by hand can be deeper than the parser allows.
+  ~ParamNode();
+
   ParamKind kind = ParamKind::kNull;
   int line = 0;  // the line of the value's first token ('{' and '[' for containers)
   bool boolean = false;
@@ -47,7 +60,9 @@ struct ParamTree {
 
 // Parses strict JSON (plus // and /* */ comments). Throws InputError(file,
 // line, message) for a syntax error (the line of the last token read when it
-// was detected), a duplicate key (its line), or an empty document (line 0).
+// was detected), a duplicate key (its line), nesting deeper than
+// kMaxParamDepth (the line of the '{' or '[' too many), or an empty document
+// (line 0).
 std::shared_ptr<const ParamTree> parseParamTree(std::string_view text, std::string file);
 
 }  // namespace phosphor

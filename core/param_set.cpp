@@ -8,6 +8,7 @@
 #include <system_error>
 
 #include "spectral/input_error.h"
+#include "spectral/input_files.h"
 
 namespace phosphor {
 namespace {
@@ -297,16 +298,7 @@ ParamDocument ParamDocument::parse(std::string_view text, std::string file) {
 }
 
 ParamDocument ParamDocument::read(const std::filesystem::path& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw InputError(path.string(), 0, "is a directory, not a scene file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-    throw InputError(path.string(), 0,
-                     std::filesystem::exists(path, ec) ? "cannot be read" : "no such file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse(text.str(), path.string());
+  return parse(readInputFile(path, "JSON file", kMaxJsonBytes), path.string());
 }
 
 ParamValue ParamDocument::root() const {

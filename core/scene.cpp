@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 #include <limits>
 
 #include "core/shape_builder.h"
@@ -44,6 +46,40 @@ double emissionScale(const EmissionDesc& e, double geometry, const SpectrumTable
   }
 }
 
+namespace {
+
+std::string shortNumber(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4g", v);
+  return text;
+}
+
+const char* emissionKey(EmissionUnit u) {
+  switch (u) {
+    case EmissionUnit::kLuminousFlux: return "flux_lm";
+    case EmissionUnit::kLuminance: return "luminance";
+    case EmissionUnit::kLuminousIntensity: return "intensity_cd";
+    default: return "scale";
+  }
+}
+
+// The renderer carries emission, powers and path weights in float lanes:
+// an emission whose table or power leaves this range would overflow to
+// infinity (or flush to zero) after rendering, so it is refused before.
+SpectrumTable scaledEmission(const EmissionDesc& e, double scale, double powerFactor, const SourceLocation& where) {
+  constexpr double kLargest = 1e30, kSmallest = 1e-30;
+  SpectrumTable t = e.spectrum.scaled(scale);
+  double peak = t.maxValue(), power = peak * powerFactor;
+  if (!(peak <= kLargest && power <= kLargest) || !(peak >= kSmallest))
+    throw InputError(where.file, where.line,
+                     "key '" + std::string(emissionKey(e.unit)) + "': " + shortNumber(e.amount) +
+                         " gives an emission peak of " + shortNumber(peak) +
+                         " per nm, outside the 1e-30 to 1e30 that the renderer's floats hold");
+  return t;
+}
+
+}  // namespace
+
 Scene::Scene(const SceneDescription& desc)
     : cameraDesc_(desc.camera), camera_(desc.camera), sensor_(desc.sensor) {
   SpectrumCatalog catalog = SpectrumCatalog::load(dataDirectory());
@@ -71,15 +107,17 @@ Scene::Scene(const SceneDescription& desc)
       for (std::size_t t = 0; t < meshes_.back().triangleCount(); ++t) a.area += meshes_.back().triangleArea(t);
       if (!(a.area > 0.0f))
         throw InputError(s.where.file, s.where.line, "emitting shape has zero area");
-      double scale = emissionScale(*s.emission, powerFactor(Light{a}), photopic, true, s.where);
-      a.radiance = s.emission->spectrum.scaled(scale);
+      double factor = powerFactor(Light{a});
+      double scale = emissionScale(*s.emission, factor, photopic, true, s.where);
+      a.radiance = scaledEmission(*s.emission, scale, factor, s.where);
       lights.push_back(std::move(a));
     }
   }
   for (const PointLightDesc& p : desc.pointLights) {
     PointLight l{p.position, {}};
-    double scale = emissionScale(p.emission, powerFactor(Light{l}), photopic, false, p.where);
-    l.intensity = p.emission.spectrum.scaled(scale);
+    double factor = powerFactor(Light{l});
+    double scale = emissionScale(p.emission, factor, photopic, false, p.where);
+    l.intensity = scaledEmission(p.emission, scale, factor, p.where);
     lights.push_back(std::move(l));
   }
   for (const SpotLightDesc& s : desc.spotLights) {
@@ -88,8 +126,9 @@ Scene::Scene(const SceneDescription& desc)
     l.frame = Frame::fromNormal(glm::normalize(s.direction));
     l.cosCone = std::cos(s.coneAngleDeg * kPi / 180.0f);
     l.cosFalloffStart = std::cos(std::min(s.falloffStartDeg, s.coneAngleDeg) * kPi / 180.0f);
-    double scale = emissionScale(s.emission, powerFactor(Light{l}), photopic, false, s.where);
-    l.intensity = s.emission.spectrum.scaled(scale);
+    double factor = powerFactor(Light{l});
+    double scale = emissionScale(s.emission, factor, photopic, false, s.where);
+    l.intensity = scaledEmission(s.emission, scale, factor, s.where);
     lights.push_back(std::move(l));
   }
   lights_ = LightSet(std::move(lights), meshes_);

@@ -145,6 +145,10 @@ struct SceneDescription {
   std::vector<PointLightDesc> pointLights;
   std::vector<SpotLightDesc> spotLights;
   IrradianceSensorsDesc sensors;  // lighting-study sensors, if any
+  // The scene file (when read from one) and every file it reads: spectrum
+  // CSVs, meshes, textures. Absolute, in first-read order, each once; what
+  // core/scene_inputs.h hashes.
+  std::vector<std::filesystem::path> inputFiles;
 };
 
 }  // namespace phosphor

@@ -9,6 +9,8 @@
 #include "core/name_suggestions.h"
 #include "core/param_range.h"
 #include "core/transform_value.h"
+#include "spectral/input_error.h"
+#include "spectral/input_files.h"
 
 namespace phosphor {
 namespace {
@@ -34,6 +36,15 @@ int findMaterial(const ParamValue& name, const std::vector<MaterialDesc>& materi
             "; defined: " + joinNames(names));
 }
 
+// A FIFO or device would block or never end when read; blamed on the key.
+void requireInput(const ParamValue& file, const std::filesystem::path& path, const char* what, std::uintmax_t limit) {
+  try {
+    requireInputFile(path, what, limit);
+  } catch (const InputError& e) {
+    file.fail(file.label() + ": " + e.what());
+  }
+}
+
 std::filesystem::path meshFile(const ParamValue& file, const SpectrumResolver& spectra) {
   std::filesystem::path path = spectra.resolvePath(file.asString());
   std::string ext = path.extension().string();
@@ -41,9 +52,10 @@ std::filesystem::path meshFile(const ParamValue& file, const SpectrumResolver& s
   if (ext != ".obj")
     file.fail(file.label() + ": '" + file.asString() + "' is not an OBJ file (.obj)");
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
+  if (!std::filesystem::exists(path, ec))
     file.fail(file.label() + ": mesh file '" + file.asString() + "' not found (looked for " +
               path.string() + ")");
+  requireInput(file, path, "mesh file", kMaxMeshBytes);
   return path;
 }
 
@@ -52,9 +64,10 @@ std::filesystem::path meshFile(const ParamValue& file, const SpectrumResolver& s
 std::filesystem::path textureFile(const ParamValue& file, const SpectrumResolver& spectra) {
   std::filesystem::path path = spectra.resolvePath(file.asString());
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
+  if (!std::filesystem::exists(path, ec))
     file.fail(file.label() + ": texture file '" + file.asString() + "' not found (looked for " +
               path.string() + ")");
+  requireInput(file, path, "texture", kMaxImageBytes);
   return path;
 }
 

@@ -1,5 +1,6 @@
 #include "core/scene_parser.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -124,6 +125,18 @@ RenderSettingsDesc parseRender(const ParamSet& r) {
   return s;
 }
 
+std::vector<std::filesystem::path> inputFilesOf(const SceneDescription& scene, const SpectrumResolver& spectra) {
+  std::vector<std::filesystem::path> files = spectra.filesRead();
+  auto add = [&files](const std::filesystem::path& f) {
+    if (std::find(files.begin(), files.end(), f) == files.end()) files.push_back(f);
+  };
+  for (const ShapeDesc& s : scene.shapes)
+    if (const auto* mesh = std::get_if<MeshFileShape>(&s.geometry)) add(mesh->file);
+  for (const MaterialDesc& m : scene.materials)
+    if (const auto* d = std::get_if<DiffuseDesc>(&m.model); d && d->texture) add(d->texture->file);
+  return files;
+}
+
 SceneDescription parseScene(const ParamDocument& doc, const std::filesystem::path& file,
                             const std::filesystem::path& baseDir, const SpectrumCatalog& catalog) {
   ParamSet root = doc.rootObject();
@@ -155,6 +168,7 @@ SceneDescription parseScene(const ParamDocument& doc, const std::filesystem::pat
   if (std::optional<ParamSet> sensors = root.getObject("sensors")) scene.sensors = parseIrradianceSensors(*sensors);
 
   root.finish();
+  scene.inputFiles = inputFilesOf(scene, spectra);
   return scene;
 }
 
@@ -180,7 +194,9 @@ SceneDescription parseSceneFile(const std::filesystem::path& path, const std::fi
   ParamDocument doc = ParamDocument::read(path);  // messages name the path as given
   std::filesystem::path absolute = std::filesystem::absolute(path).lexically_normal();
   SpectrumCatalog catalog = SpectrumCatalog::load(dataDirectory());
-  return parseScene(doc, absolute, baseDir, catalog);
+  SceneDescription scene = parseScene(doc, absolute, baseDir, catalog);
+  scene.inputFiles.insert(scene.inputFiles.begin(), absolute);
+  return scene;
 }
 
 }  // namespace phosphor

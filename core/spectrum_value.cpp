@@ -132,7 +132,9 @@ SpectrumTable SpectrumResolver::csvFile(const ParamValue& where, const std::stri
                                         const std::optional<std::string>& column) const {
   SpectrumFile f;
   try {
-    f = readSpectrumCsv(resolvePath(file));
+    std::filesystem::path path = resolvePath(file);
+    f = readSpectrumCsv(path);
+    if (std::find(filesRead_.begin(), filesRead_.end(), path) == filesRead_.end()) filesRead_.push_back(path);
   } catch (const InputError& e) {
     where.fail(where.label() + ": " + e.what());
   }

@@ -55,6 +55,8 @@ class SpectrumResolver {
   std::filesystem::path resolvePath(const std::string& relative) const;
 
   const SpectrumCatalog& catalog() const { return catalog_; }
+  // The CSV files read so far (absolute), each once.
+  const std::vector<std::filesystem::path>& filesRead() const { return filesRead_; }
   // V(λ), for the luminous content of lights (loaded on first use).
   const SpectrumTable& photopic() const;
   // D65 with the CIE 1931 observer (built on first use).
@@ -75,6 +77,7 @@ class SpectrumResolver {
   mutable std::optional<SpectrumTable> photopic_;
   mutable std::optional<RgbUpsampler> upsampler_;
   mutable std::optional<SrgbBasis> srgbBasis_;
+  mutable std::vector<std::filesystem::path> filesRead_;
 };
 
 }  // namespace phosphor

@@ -7,6 +7,7 @@ add_library(phosphor_spectral STATIC
   blackbody.cpp
   colorimetry.cpp
   data_directory.cpp
+  input_files.cpp
   piecewise_quadratic_distribution.cpp
   rgb_color_space.cpp
   rgb_upsampling.cpp

@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cctype>
 #include <fstream>
+#include <sstream>
 
 #include "input_error.h"
+#include "input_files.h"
 
 namespace phosphor {
 namespace {
@@ -38,8 +40,7 @@ SpectrumCatalog SpectrumCatalog::load(const std::filesystem::path& dataDir) {
   catalog.spectraDir_ = dataDir / "spectra";
   catalog.indexPath_ = (catalog.spectraDir_ / "index.csv").string();
   const std::string& origin = catalog.indexPath_;
-  std::ifstream in(catalog.indexPath_);
-  if (!in) throw InputError(origin, 0, "no such file");
+  std::istringstream in(readInputFile(catalog.indexPath_, "catalogue index", kMaxCsvBytes));
   std::string line;
   int lineNo = 0;
   bool header = false;

@@ -9,6 +9,7 @@
 #include <system_error>
 
 #include "input_error.h"
+#include "input_files.h"
 #include "table_rules.h"
 
 namespace phosphor {
@@ -171,18 +172,7 @@ SpectrumFile parseSpectrumCsv(const std::string& text, const std::string& origin
 }
 
 SpectrumFile readSpectrumCsv(const std::filesystem::path& path, SpectrumCsvOptions options) {
-  std::error_code dirError;
-  if (std::filesystem::is_directory(path, dirError))
-    throw InputError(path.string(), 0, "is a directory, not a spectrum file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    std::error_code ec;
-    bool exists = std::filesystem::exists(path, ec);
-    throw InputError(path.string(), 0, exists ? "cannot be read" : "no such file");
-  }
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  return parseSpectrumCsv(buffer.str(), path.string(), options);
+  return parseSpectrumCsv(readInputFile(path, "spectrum file", kMaxCsvBytes), path.string(), options);
 }
 
 SpectrumTable readSpectrumCsvSingle(const std::filesystem::path& path, SpectrumCsvOptions options) {

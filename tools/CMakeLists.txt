@@ -1,8 +1,10 @@
 # The command-line program.
 add_executable(phosphor
   batch_command.cpp
+  batch_inputs.cpp
   batch_manifest.cpp
   compare_command.cpp
+  input_image.cpp
   measure_command.cpp
   merge_command.cpp
   phosphor_main.cpp

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "batch_inputs.h"
 #include "batch_manifest.h"
 #include "core/atomic_file.h"
 #include "core/irradiance_sensors.h"
@@ -16,6 +17,7 @@
 #include "merge_command.h"
 #include "preview_from_exr.h"
 #include "render_command.h"
+#include "spectral/input_files.h"
 
 namespace phosphor {
 namespace {
@@ -41,11 +43,22 @@ std::vector<fs::path> outputsOf(const BatchManifest& m, const BatchJob& job, con
   return out;
 }
 
-bool isComplete(const BatchManifest& m, const BatchJob& job, const JobPaths& p) {
+nlohmann::json readJson(const fs::path& path);
+
+// A marker counts only if it records the inputs as they are now.
+bool markerCurrent(const fs::path& marker, const nlohmann::json& inputs, const std::string& job, bool quiet) {
+  if (!fs::exists(marker)) return false;
+  std::string change = batchInputsChange(readJson(marker), inputs);
+  if (change.empty()) return true;
+  if (!quiet) fmt::print(stderr, "phosphor: {}: {}; rendering it again\n", job, change);
+  return false;
+}
+
+bool isComplete(const BatchManifest& m, const BatchJob& job, const JobPaths& p, bool quiet) {
   if (!fs::exists(p.complete)) return false;
   for (const fs::path& f : outputsOf(m, job, p))
     if (!fs::exists(f)) return false;
-  return true;
+  return markerCurrent(p.complete, batchJobInputs(m, job), job.name, quiet);
 }
 
 // Parses every job's scene before anything renders, so a bad value (a
@@ -130,17 +143,21 @@ void markComplete(const BatchManifest& m, const BatchJob& job, const JobPaths& p
   done["parts"] = m.parts;
   for (std::size_t k = 0; k < m.parameters.size(); ++k) done["parameters"][m.parameters[k].name] = job.valueLabels[k];
   for (const fs::path& f : outputsOf(m, job, p)) done["outputs"].push_back(f.filename().string());
+  done["inputs"] = batchJobInputs(m, job);
   writeTextAtomically(p.complete, done.dump(2) + "\n");  // last: the job is complete
 }
 
-bool partComplete(const JobPaths& p, int part) { return fs::exists(partDir(p, part) / "complete.json"); }
+bool partComplete(const BatchManifest& m, const BatchJob& job, const JobPaths& p, int part) {
+  return markerCurrent(partDir(p, part) / "complete.json", batchJobInputs(m, job),
+                       fmt::format("{} part {}", job.name, part), true);
+}
 
 // Merges a split job's parts into its outputs once every part is done
 // (phosphor merge, then the previews from the merged image). Returns false
 // while parts are missing.
 bool finishSplitJob(const BatchManifest& m, const BatchJob& job, const JobPaths& p) {
   for (int k = 0; k < m.parts; ++k)
-    if (!partComplete(p, k)) return false;
+    if (!partComplete(m, job, p, k)) return false;
   auto parts = [&](const char* file) {
     std::vector<std::string> v;
     for (int k = 0; k < m.parts; ++k) v.push_back((partDir(p, k) / file).string());
@@ -168,21 +185,20 @@ int runJob(const BatchManifest& m, const BatchJob& job, const fs::path& out, con
     return 0;
   }
   for (int k = 0; k < m.parts; ++k) {
-    if ((onlyPart && k != *onlyPart) || partComplete(p, k)) continue;
+    if ((onlyPart && k != *onlyPart) || partComplete(m, job, p, k)) continue;
     int code = renderSamples(m, job, p, partDir(p, k), k, o);
     if (code != 0) return code;
-    writeTextAtomically(partDir(p, k) / "complete.json", fmt::format("{{\"part\": {}}}\n", k));
+    nlohmann::json marker = {{"part", k}, {"inputs", batchJobInputs(m, job)}};
+    writeTextAtomically(partDir(p, k) / "complete.json", marker.dump(2) + "\n");
   }
   if (!onlyPart) finishSplitJob(m, job, p);
   return 0;
 }
 
 nlohmann::json readJson(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
+  std::string text = readInputFile(path, "JSON file", kMaxJsonBytes);
   try {
-    return nlohmann::json::parse(text.str());
+    return nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(path.string() + ": not valid JSON: " + e.what());
   }
@@ -210,7 +226,7 @@ void writeReport(const BatchManifest& m, const std::vector<BatchJob>& jobs, cons
   int missing = 0;
   for (const BatchJob& job : jobs) {
     JobPaths p = pathsOf(out, job);
-    if (!isComplete(m, job, p)) {
+    if (!isComplete(m, job, p, true)) {
       ++missing;
       continue;
     }
@@ -264,7 +280,7 @@ void writeReport(const BatchManifest& m, const std::vector<BatchJob>& jobs, cons
   html += "</table>\n";
   for (const BatchJob& job : jobs) {
     JobPaths p = pathsOf(out, job);
-    if (!isComplete(m, job, p)) continue;
+    if (!isComplete(m, job, p, true)) continue;
     html += fmt::format("<h2>{}</h2>\n<p>", htmlEscape(job.name));
     std::vector<std::string> images;
     if (m.renderSpp > 0) images = {"preview.png", "falsecolor.png"};
@@ -340,7 +356,7 @@ int runBatch(const BatchCommandOptions& o) {
     // Split jobs whose parts all finished (array tasks) are merged here.
     if (m.parts > 1)
       for (const BatchJob& job : jobs)
-        if (!isComplete(m, job, pathsOf(out, job))) finishSplitJob(m, job, pathsOf(out, job));
+        if (!isComplete(m, job, pathsOf(out, job), true)) finishSplitJob(m, job, pathsOf(out, job));
     writeReport(m, jobs, out);
     if (!o.quiet) fmt::print(stderr, "phosphor: report -> {}\n", (out / "report.html").string());
     return 0;
@@ -371,7 +387,7 @@ int runBatch(const BatchCommandOptions& o) {
   int ran = 0, skipped = 0;
   for (const BatchJob& job : jobs) {
     if (o.job && job.index != *o.job) continue;
-    if (isComplete(m, job, pathsOf(out, job))) {
+    if (isComplete(m, job, pathsOf(out, job), o.quiet)) {
       ++skipped;
       if (!o.quiet) fmt::print(stderr, "phosphor: job {}/{} {}: complete, skipped\n", job.index + 1, jobs.size(), job.name);
       continue;

@@ -9,6 +9,7 @@
 #include "core/param_range.h"
 #include "core/param_set.h"
 #include "spectral/input_error.h"
+#include "spectral/input_files.h"
 
 namespace phosphor {
 namespace {
@@ -45,12 +46,19 @@ std::string slug(const nlohmann::json& v) {
   return out.substr(0, 40);
 }
 
+// Whether setting `outer` also sets `inner` ("a.b" contains "a.b[2].c").
+bool keyContains(const std::string& outer, const std::string& inner) {
+  return inner.compare(0, outer.size(), outer) == 0 &&
+         (inner.size() == outer.size() || inner[outer.size()] == '.' || inner[outer.size()] == '[');
+}
+
 std::string label(const nlohmann::json& v) { return v.is_string() ? v.get<std::string>() : v.dump(); }
 
 }  // namespace
 
 BatchManifest readBatchManifest(const std::filesystem::path& path) {
-  ParamDocument doc = ParamDocument::read(path);
+  const std::string manifestText = readInputFile(path, "manifest", kMaxJsonBytes);
+  ParamDocument doc = ParamDocument::parse(manifestText, path.string());
   ParamSet root = doc.rootObject();
   BatchManifest m;
   m.file = std::filesystem::absolute(path);
@@ -60,11 +68,12 @@ BatchManifest readBatchManifest(const std::filesystem::path& path) {
   m.baseScene = (dir / sceneValue.asString()).lexically_normal();
   if (!std::filesystem::exists(m.baseScene)) sceneValue.fail("the base scene '" + m.baseScene.string() + "' does not exist");
   {
-    std::ifstream in(m.baseScene);
-    std::stringstream text;
-    text << in.rdbuf();
+    // Through the scene reader first: its errors have lines, and it limits
+    // the nesting that nlohmann's recursive dump() would overflow on.
+    std::string text = readInputFile(m.baseScene, "scene file", kMaxJsonBytes);
+    ParamDocument::parse(text, m.baseScene.string());
     try {
-      m.base = nlohmann::json::parse(text.str(), nullptr, true, true);
+      m.base = nlohmann::json::parse(text, nullptr, true, true);
     } catch (const nlohmann::json::exception& e) {
       sceneValue.fail("the base scene is not valid JSON: " + std::string(e.what()));
     }
@@ -88,18 +97,27 @@ BatchManifest readBatchManifest(const std::filesystem::path& path) {
     root.fail("the manifest asks for neither images (\"render\") nor sensors, and the base scene has none");
 
   // Parameters, with their values also read by nlohmann (any JSON value).
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  nlohmann::json raw = nlohmann::json::parse(text.str(), nullptr, true, true);
+  nlohmann::json raw = nlohmann::json::parse(manifestText, nullptr, true, true);
   ParamValue vary = root.require("vary");
   if (vary.size() == 0) vary.fail("key 'vary' is empty: a batch needs at least one parameter");
+  std::vector<std::pair<std::string, int>> keysSeen, namesSeen;  // with their lines
   for (std::size_t i = 0; i < vary.size(); ++i) {
     ParamSet p = vary.at(i).asObject();
     BatchParameter bp;
     bp.name = p.requireString("name");
     ParamValue key = p.require("key");
     bp.key = key.asString();
+    // Two entries on one key (or one inside the other) would let the last
+    // win while the report shows both; two names would make one column.
+    for (const auto& [seen, line] : keysSeen)
+      if (keyContains(seen, bp.key) || keyContains(bp.key, seen))
+        key.fail("key '" + bp.key + "' is already varied on line " + std::to_string(line) +
+                 (seen == bp.key ? "" : " (as '" + seen + "')") + "; give all its values in one entry");
+    keysSeen.push_back({bp.key, key.line()});
+    for (const auto& [seen, line] : namesSeen)
+      if (seen == bp.name)
+        p.require("name").fail("parameter name '" + bp.name + "' is already used on line " + std::to_string(line));
+    namesSeen.push_back({bp.name, p.require("name").line()});
     if (!m.base.contains(pointerOf(bp.key)))
       key.fail("the base scene has no '" + bp.key + "' (" + m.baseScene.filename().string() + ")");
     ParamValue values = p.require("values");

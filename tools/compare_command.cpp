@@ -10,13 +10,13 @@
 #include <vector>
 
 #include "core/image_metrics.h"
+#include "input_image.h"
 
 namespace phosphor {
 namespace {
 
 FloatImage readImage(const std::string& path) {
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) throw std::runtime_error(path + ": cannot open the image: " + OIIO::geterror());
+  auto in = openInputImage(path);
   FloatImage img;
   const OIIO::ImageSpec& spec = in->spec();
   img.width = spec.width;

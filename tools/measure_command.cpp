@@ -8,6 +8,8 @@
 #include <stdexcept>
 
 #include "core/scene.h"
+#include "core/sample_range.h"
+#include "core/scene_inputs.h"
 #include "core/scene_parser.h"
 #include "integrators/irradiance/irradiance_measurement.h"
 #include "integrators/irradiance/irradiance_report.h"
@@ -46,6 +48,7 @@ int runMeasure(const MeasureCommandOptions& o) {
   SceneDescription desc =
       o.sceneBaseDir.empty() ? parseSceneFile(o.scene) : parseSceneFile(o.scene, o.sceneBaseDir);
   if (desc.sensors.empty()) throw std::runtime_error(o.scene + ": the scene has no \"sensors\" block");
+  requireSampleRange(o.firstSample, std::uint64_t(o.spp.value_or(desc.sensors.spp)), "--first-sample with --spp");
   Scene scene(desc);
   IrradianceOptions options;
   options.path.maxDepth = o.maxDepth.value_or(desc.render.maxDepth);
@@ -58,6 +61,7 @@ int runMeasure(const MeasureCommandOptions& o) {
   std::unique_ptr<tbb::global_control> limit;
   if (o.threads) limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, *o.threads);
   IrradianceResults res = measureIrradiance(scene, desc, options);
+  res.inputs = hashSceneInputs(desc);
   writeIrradianceReports(o.output, res, o.quiet);
   fmt::print(stderr, "phosphor: {} sensor points, {} spp in {:.2f} s -> {}\n", res.readings.size(), res.spp,
              res.seconds, o.output);

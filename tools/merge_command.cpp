@@ -9,6 +9,9 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "core/sample_range.h"
+#include "core/scene_inputs.h"
+#include "input_image.h"
 #include "integrators/irradiance/irradiance_merge.h"
 #include "measure_command.h"
 
@@ -35,8 +38,7 @@ std::uint64_t number(const ExrPart& p, const char* name) {
 }
 
 ExrPart readPart(const std::string& path) {
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) throw std::runtime_error(path + ": cannot open: " + OIIO::geterror());
+  auto in = openInputImage(path);
   ExrPart p;
   p.path = path;
   p.spec = in->spec();
@@ -47,6 +49,7 @@ ExrPart readPart(const std::string& path) {
     throw std::runtime_error(path + ": an interrupted render (pixels have n or n + 1 samples); render the part again");
   p.spp = number(p, "phosphor:spp");
   p.first = number(p, "phosphor:firstSample");
+  requireSampleRange(p.first, p.spp, path);
   return p;
 }
 
@@ -57,6 +60,12 @@ void mergeImages(const std::vector<std::string>& paths, const std::string& outpu
   for (const ExrPart& p : parts) {
     if (p.spec.width != a.spec.width || p.spec.height != a.spec.height || p.spec.channelnames != a.spec.channelnames)
       throw std::runtime_error(p.path + ": its size or channels differ from " + a.path + "'s");
+    // Parts of one render read the same scene and files, byte for byte.
+    std::string change = describeInputChange(attribute(p.spec, kInputsAttribute), attribute(a.spec, kInputsAttribute),
+                                             "in " + p.path, "in " + a.path);
+    if (change.empty() && attribute(a.spec, kInputsAttribute).empty())
+      change = "no content hashes of the inputs are recorded (an older Phosphor?)";
+    if (!change.empty()) throw std::runtime_error(p.path + ": cannot merge: " + change);
     for (const char* key : {"phosphor:scene", "phosphor:seed", "phosphor:integrator", "phosphor:wavelengths",
                             "phosphor:cmisEpsilon", "phosphor:maxDepth", "phosphor:dispersion", "phosphor:technique", "phosphor:reuseBlock"})
       if (attribute(p.spec, key) != attribute(a.spec, key))

@@ -8,14 +8,14 @@
 #include <vector>
 
 #include "core/color_preview.h"
+#include "input_image.h"
 #include "core/falsecolor_preview.h"
 
 namespace phosphor {
 
 void writePreviewsFromExr(const std::filesystem::path& exr, const std::filesystem::path& preview,
                           const std::filesystem::path& falsecolor, double exposure) {
-  auto in = OIIO::ImageInput::open(exr.string());
-  if (!in) throw std::runtime_error(exr.string() + ": cannot open: " + OIIO::geterror());
+  auto in = openInputImage(exr);
   const OIIO::ImageSpec& spec = in->spec();
   std::vector<float> px(std::size_t(spec.width) * spec.height * spec.nchannels);
   if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, px.data()))

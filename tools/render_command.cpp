@@ -19,6 +19,8 @@
 #include "core/falsecolor_preview.h"
 #include "core/render_progress.h"
 #include "core/scene.h"
+#include "core/sample_range.h"
+#include "core/scene_inputs.h"
 #include "core/scene_parser.h"
 #include "core/version.h"
 #include "integrators/path/path_integrator.h"
@@ -135,6 +137,7 @@ int runRender(const RenderCommandOptions& o) {
   double epsilon = o.cmisEpsilon.value_or(kDefaultCmisEpsilon);
   WavelengthDistribution wavelengths = makeWavelengthSampler(r.wavelengths, scene.sensor(), scene.lights(), epsilon);
 
+  const InputHashes inputs = hashSceneInputs(desc);
   // What makes two renders the same render: a resume must match them all.
   const std::map<std::string, std::string> identity = {
       {"phosphor:scene", std::filesystem::absolute(o.scene).string()},
@@ -147,6 +150,8 @@ int runRender(const RenderCommandOptions& o) {
       {"phosphor:seed", std::to_string(r.seed)},
       {"phosphor:maxDepth", std::to_string(r.maxDepth)},
       {"phosphor:sensor", scene.sensor().name()},
+      {kInputsAttribute, encodeInputHashes(inputs)},
+      {kSceneHashAttribute, combinedInputHash(inputs)},
   };
   std::optional<ResumedRender> resumed;
   if (o.resume) {
@@ -163,6 +168,9 @@ int runRender(const RenderCommandOptions& o) {
     options.budget.firstSample = resumed->firstSample + resumed->samples;
     options.budget.samplesPerPixel = target - int(resumed->samples);
   }
+
+  requireSampleRange(options.budget.firstSample, std::uint64_t(options.budget.samplesPerPixel),
+                     resumed ? o.output : "--first-sample with --spp");
 
   std::unique_ptr<tbb::global_control> threadLimit;
   if (o.threads)

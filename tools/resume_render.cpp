@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "core/exr_layers.h"
+#include "core/scene_inputs.h"
+#include "input_image.h"
 #include "integrators/render_passes.h"
 
 namespace phosphor {
@@ -16,13 +18,18 @@ ResumedRender readRenderToResume(const std::filesystem::path& exr, const Scene& 
                                  const std::map<std::string, std::string>& settings) {
   const std::string name = exr.string();
   if (!std::filesystem::exists(exr)) throw std::runtime_error(name + ": no such image to resume");
-  auto in = OIIO::ImageInput::open(name);
-  if (!in) throw std::runtime_error(name + ": cannot open: " + OIIO::geterror());
+  auto in = openInputImage(exr);
   const OIIO::ImageSpec& spec = in->spec();
-  for (const auto& [key, value] : settings)
+  for (const auto& [key, value] : settings) {
+    if (key == kInputsAttribute) {
+      std::string change = describeInputChange(spec.get_string_attribute(key), value);
+      if (!change.empty()) throw std::runtime_error(name + ": cannot resume: " + change);
+      continue;
+    }
     if (spec.get_string_attribute(key) != value)
       throw std::runtime_error(fmt::format("{}: cannot resume: {} is '{}' there and '{}' here", name, key,
                                            spec.get_string_attribute(key), value));
+  }
   for (int c = 0; c < spec.nchannels; ++c)
     if (spec.channelformat(c) != OIIO::TypeDesc::FLOAT)
       throw std::runtime_error(name + ": cannot resume a half-float image (render without --half)");

@@ -15,6 +15,8 @@
 #include <system_error>
 
 #include "spectral/data_directory.h"
+#include "spectral/input_error.h"
+#include "spectral/input_files.h"
 
 namespace OCIO = OCIO_NAMESPACE;
 
@@ -28,20 +30,10 @@ std::invalid_argument failure(const std::filesystem::path& file, const std::stri
   return std::invalid_argument("texture '" + file.string() + "': " + why);
 }
 
-// FNV-1a (64 bit) of the file's bytes and the cache version.
+// FNV-1a (64 bit) of the cache version and of the file's hash.
 std::uint64_t contentHash(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw failure(file, "cannot open the file");
-  std::uint64_t h = 14695981039346656037ull;
-  auto mix = [&h](unsigned char c) { h = (h ^ c) * 1099511628211ull; };
-  for (const char* p = kCacheVersion; *p; ++p) mix(static_cast<unsigned char>(*p));
-  char buffer[1 << 16];
-  while (in) {
-    in.read(buffer, sizeof buffer);
-    for (std::streamsize i = 0; i < in.gcount(); ++i) mix(static_cast<unsigned char>(buffer[i]));
-  }
-  if (in.bad()) throw failure(file, "cannot read the file");
-  return h;
+  std::string bytes = hashHex(hashInputFile(file, "texture", kMaxImageBytes));
+  return fnv1a64(bytes, fnv1a64(kCacheVersion));
 }
 
 std::filesystem::path cacheFolder() {
@@ -136,9 +128,15 @@ RgbTexture::~RgbTexture() = default;
 
 std::shared_ptr<const RgbTexture> RgbTexture::load(const std::filesystem::path& file) {
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec)) throw failure(file, "file not found");
+  if (!std::filesystem::exists(file, ec)) throw failure(file, "file not found");
+  std::uint64_t hash = 0;
+  try {
+    hash = contentHash(file);
+  } catch (const InputError& e) {
+    throw failure(file, e.what());
+  }
   char name[32];
-  std::snprintf(name, sizeof name, "%016llx.exr", static_cast<unsigned long long>(contentHash(file)));
+  std::snprintf(name, sizeof name, "%016llx.exr", static_cast<unsigned long long>(hash));
   std::shared_ptr<RgbTexture> t(new RgbTexture());
   t->source_ = file;
   t->cacheFile_ = cacheFolder() / name;
@@ -147,6 +145,11 @@ std::shared_ptr<const RgbTexture> RgbTexture::load(const std::filesystem::path& 
   std::unique_ptr<OIIO::ImageInput> probe = OIIO::ImageInput::open(file.string());
   if (!probe) throw failure(file, "cannot read the image: " + OIIO::geterror());
   t->decodedFromSrgb_ = isIntegerFormat(probe->spec().format);
+  try {
+    requireImageSize(file, probe->spec().width, probe->spec().height, probe->spec().nchannels);
+  } catch (const InputError& e) {
+    throw failure(file, e.what());
+  }
   probe->close();
   if (!std::filesystem::is_regular_file(t->cacheFile_, ec)) convert(file, t->cacheFile_);
 

@@ -9,23 +9,24 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/sample_range.h"
 #include "spectral/alpha_opic.h"
+#include "spectral/input_files.h"
 
 namespace phosphor {
 
 IrradianceResults readIrradianceJson(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path.string() + ": cannot read the sensor results");
-  std::stringstream text;
-  text << in.rdbuf();
+  std::string text = readInputFile(path, "sensor results file", kMaxJsonBytes);
   IrradianceResults res;
   try {
-    nlohmann::ordered_json j = nlohmann::ordered_json::parse(text.str());
+    nlohmann::ordered_json j = nlohmann::ordered_json::parse(text);
     res.spp = j.at("spp");
     res.firstSample = j.at("firstSample");
     res.seed = j.at("seed");
     res.seconds = j.at("seconds");
     res.wavelengths = j.at("wavelengths");
+    if (j.contains("inputs"))
+      for (const auto& f : j.at("inputs")) res.inputs.push_back({f.at("file"), f.at("fnv1a64")});
     for (int a = 0; a < 5; ++a) res.daylightEfficacy[a] = j.at("alphaOpicDaylightEfficacy_W_per_lm").at(kAlphaOpicChannels[a]);
     for (const auto& r : j.at("readings")) {
       IrradianceReading reading;
@@ -81,12 +82,18 @@ IrradianceResults mergeIrradiance(const std::vector<IrradianceResults>& parts, c
     const IrradianceResults& r = parts[p];
     if (r.channels != out.channels || r.readings.size() != out.readings.size())
       throw std::runtime_error(names[p] + ": its sensors or channels differ from " + names[0] + "'s");
+    // Parts of one measurement read the same scene and files, byte for byte.
+    std::string change = out.inputs.empty()
+                             ? "no content hashes of the inputs are recorded in " + names[0] + " (an older Phosphor?)"
+                             : describeInputChange(r.inputs, out.inputs, "in " + names[p], "in " + names[0]);
+    if (!change.empty()) throw std::runtime_error(names[p] + ": cannot merge: " + change);
     if (r.seed != out.seed || r.wavelengths != out.wavelengths)
       throw std::runtime_error(names[p] + ": seed or wavelength sampler differ from " + names[0] + "'s");
     for (std::size_t i = 0; i < r.readings.size(); ++i)
       if (r.readings[i].sensor != out.readings[i].sensor || r.readings[i].row != out.readings[i].row ||
           r.readings[i].column != out.readings[i].column)
         throw std::runtime_error(names[p] + ": its sensor points differ from " + names[0] + "'s");
+    requireSampleRange(r.firstSample, std::uint64_t(std::max(r.spp, 0)), names[p]);
     ranges.push_back({r.firstSample, r.firstSample + std::uint64_t(r.spp)});
   }
   std::vector<std::size_t> order(parts.size());

@@ -21,6 +21,10 @@ double valueOf(const IrradianceResults& res, const IrradianceReading& r, int alp
 std::string jsonString(const std::string& s) {
   std::string out = "\"";
   for (char c : s) {
+    if (static_cast<unsigned char>(c) < 0x20) {  // a file name may hold any byte
+      out += fmt::format("\\u{:04x}", static_cast<unsigned char>(c));
+      continue;
+    }
     if (c == '"' || c == '\\') out += '\\';
     out += c;
   }
@@ -71,6 +75,11 @@ void writeIrradianceJson(const std::filesystem::path& path, const IrradianceResu
   t += fmt::format("  \"spp\": {},\n  \"firstSample\": {},\n  \"seed\": {},\n  \"seconds\": {:.3f},\n"
                    "  \"wavelengths\": {},\n",
                    res.spp, res.firstSample, res.seed, res.seconds, jsonString(res.wavelengths));
+  t += fmt::format("  \"sceneHash\": {},\n  \"inputs\": [", jsonString(combinedInputHash(res.inputs)));
+  for (std::size_t i = 0; i < res.inputs.size(); ++i)
+    t += fmt::format("{}\n    {{\"file\": {}, \"fnv1a64\": {}}}", i ? "," : "", jsonString(res.inputs[i].file),
+                     jsonString(res.inputs[i].hash));
+  t += "\n  ],\n";
   t += "  \"alphaOpicDaylightEfficacy_W_per_lm\": {";
   for (int a = 0; a < 5; ++a)
     t += fmt::format("{}{}: {:.17g}", a ? ", " : "", jsonString(kAlphaOpicChannels[a]), res.daylightEfficacy[a]);
