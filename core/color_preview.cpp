@@ -84,7 +84,17 @@ std::vector<float> previewPixels(const Film& film, const PreviewOptions& o) {
       logSum += std::log(1e-6 + std::max(0.0, film.mean(x, y, cy)));
     }
   double scale = o.stops ? std::exp2(*o.stops) : 0.18 / std::exp(logSum / double(n));
-  for (float& v : rgb) v = float(v * scale);
+  // The ACES view is not monotone far past white: there OCIO returns
+  // near-black (issue 15: +20 stops darkened the preview instead).
+  // Every display view is saturated long before kBrightest, so a pixel
+  // brighter than that is scaled down to it, keeping its chromaticity.
+  constexpr double kBrightest = 1e4;
+  for (std::size_t p = 0; p < n; ++p) {
+    float* v = &rgb[3 * p];
+    double peak = std::max({double(v[0]), double(v[1]), double(v[2])}) * scale;
+    double s = peak > kBrightest ? kBrightest / std::max({double(v[0]), double(v[1]), double(v[2])}) : scale;
+    for (int c = 0; c < 3; ++c) v[c] = float(v[c] * s);
+  }
 
   OCIO::DisplayViewTransformRcPtr t = OCIO::DisplayViewTransform::Create();
   t->setSrc("CIE-XYZ-D65");

@@ -99,3 +99,30 @@ TEST(ColorPreview, BadNamesAreErrorsListingTheValidOnes) {
 
 }  // namespace
 }  // namespace phosphor
+
+namespace phosphor {
+namespace {
+
+// More exposure never darkens a pixel (issue 15: beyond about +20 stops the
+// ACES view turned bright pixels black): from -10 to +120 stops, for grey
+// and saturated colours, every channel is non-decreasing and ends at white.
+TEST(ColorPreview, MoreExposureNeverDarkensAndSaturatesToWhite) {
+  Film f(3, 1, {"X", "Y", "Z"});
+  const double xyz[3][3] = {{0.95047, 1.0, 1.08883}, {0.41, 0.21, 0.02}, {0.18, 0.07, 0.95}};
+  for (int i = 0; i < 3; ++i) f.add(i, 0, xyz[i]);
+  for (const char* view : {"ACES 1.0 - SDR Video", "Un-tone-mapped"}) {
+    PreviewOptions o;
+    o.view = view;
+    std::vector<float> last(9, 0.0f);
+    for (int stops = -10; stops <= 120; stops += 2) {
+      o.stops = stops;
+      std::vector<float> px = previewPixels(f, o);
+      for (int k = 0; k < 9; ++k) EXPECT_GE(px[k], last[k] - 2e-3f) << view << ", " << stops << " stops, value " << k;
+      last = px;
+    }
+    EXPECT_GT(last[0], 0.99f) << view;  // grey ends white
+  }
+}
+
+}  // namespace
+}  // namespace phosphor
