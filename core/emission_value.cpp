@@ -28,6 +28,7 @@ EmissionDesc parseEmission(const ParamValue& value, EmitterKind kind,
     amount.fail("key 'intensity_cd' is for point and spot lights; an area light takes flux_lm, "
                 "luminance or scale");
   e.amount = numberIn(amount, kPositive);
+  e.amountWhere = {amount.file(), amount.line()};
   e.unit = unit == "flux_lm"        ? EmissionUnit::kLuminousFlux
            : unit == "luminance"    ? EmissionUnit::kLuminance
            : unit == "intensity_cd" ? EmissionUnit::kLuminousIntensity

@@ -66,7 +66,8 @@ const char* emissionKey(EmissionUnit u) {
 // The renderer carries emission, powers and path weights in float lanes:
 // an emission whose table or power leaves this range would overflow to
 // infinity (or flush to zero) after rendering, so it is refused before.
-SpectrumTable scaledEmission(const EmissionDesc& e, double scale, double powerFactor, const SourceLocation& where) {
+SpectrumTable scaledEmission(const EmissionDesc& e, double scale, double powerFactor, SourceLocation where) {
+  if (e.amountWhere.line > 0) where = e.amountWhere;
   constexpr double kLargest = 1e30, kSmallest = 1e-30;
   SpectrumTable t = e.spectrum.scaled(scale);
   double peak = t.maxValue(), power = peak * powerFactor;

@@ -74,6 +74,7 @@ struct EmissionDesc {
   SpectrumTable spectrum;  // the SPD's shape
   EmissionUnit unit = EmissionUnit::kRadiometric;
   double amount = 1.0;     // the scale (radiometric) or the photometric value
+  SourceLocation amountWhere;  // its key's line, for errors found when scaling
   bool twoSided = false;   // area lights: emit from both faces
 };
 

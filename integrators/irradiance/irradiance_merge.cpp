@@ -83,9 +83,10 @@ IrradianceResults mergeIrradiance(const std::vector<IrradianceResults>& parts, c
     if (r.channels != out.channels || r.readings.size() != out.readings.size())
       throw std::runtime_error(names[p] + ": its sensors or channels differ from " + names[0] + "'s");
     // Parts of one measurement read the same scene and files, byte for byte.
-    std::string change = out.inputs.empty()
-                             ? "no content hashes of the inputs are recorded in " + names[0] + " (an older Phosphor?)"
-                             : describeInputChange(r.inputs, out.inputs, "in " + names[p], "in " + names[0]);
+    std::string change =
+        r.inputs.empty() || out.inputs.empty()
+            ? "no content hashes of the inputs are recorded in " + names[r.inputs.empty() ? p : 0] + " (an older Phosphor?)"
+            : describeInputChange(r.inputs, out.inputs, "in " + names[p], "in " + names[0]);
     if (!change.empty()) throw std::runtime_error(names[p] + ": cannot merge: " + change);
     if (r.seed != out.seed || r.wavelengths != out.wavelengths)
       throw std::runtime_error(names[p] + ": seed or wavelength sampler differ from " + names[0] + "'s");
