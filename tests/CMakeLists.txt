@@ -43,6 +43,7 @@ gtest_discover_tests(phosphor_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOU
 # OCIO: each ctest entry starts in milliseconds instead of 0.15 s.
 add_executable(phosphor_scene_tests
   unit/blackbody_test.cpp
+  unit/hostile_input_test.cpp
   unit/irradiance_sensors_test.cpp
   unit/param_set_test.cpp
   unit/rgb_upsampling_test.cpp
@@ -219,6 +220,7 @@ set_tests_properties(slurm.four_task_array_then_merge PROPERTIES LABELS slurm SK
 # The bad-input catalogue (tests/bad_inputs/cases.txt): one ctest per
 # malformed input, through the real CLI (run_case.sh says what it asserts).
 file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs/cases.txt bad_input_cases)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS bad_inputs/cases.txt)  # new cases reconfigure
 foreach(line IN LISTS bad_input_cases)
   if(line MATCHES "^#" OR line STREQUAL "")
     continue()
@@ -231,7 +233,7 @@ foreach(line IN LISTS bad_input_cases)
   add_test(NAME bad_input.${name}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs/run_case.sh $<TARGET_FILE:phosphor>
             ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs ${CMAKE_SOURCE_DIR}/data "${expected}" ${arguments})
-  set_tests_properties(bad_input.${name} PROPERTIES LABELS unit)
+  set_tests_properties(bad_input.${name} PROPERTIES LABELS unit TIMEOUT 60)  # a hang fails
 endforeach()
 
 # Numerical guards: 20 shipped scenes, hard cases among them, rendered with
@@ -286,3 +288,10 @@ add_executable(phosphor_validation_tests
 target_include_directories(phosphor_validation_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(phosphor_validation_tests PRIVATE phosphor_integrators phosphor_test_support GTest::gtest_main)
 gtest_discover_tests(phosphor_validation_tests PROPERTIES LABELS validation DISCOVERY_TIMEOUT 60)
+
+# Hostile inputs (issue 15) that take several steps: FIFOs, and edits
+# between a render and its resume, merge or batch rerun.
+add_test(NAME cli.edited_inputs_are_noticed
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/batch/input_change_test.sh $<TARGET_FILE:phosphor>
+          ${CMAKE_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/input-change)
+set_tests_properties(cli.edited_inputs_are_noticed PROPERTIES LABELS render TIMEOUT 300)
