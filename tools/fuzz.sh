@@ -30,7 +30,7 @@ while (($#)); do
     *) targets+=("$1"); shift ;;
   esac
 done
-all=(spectrum_csv_fuzzer obj_mesh_fuzzer scene_fuzzer)
+all=(spectrum_csv_fuzzer obj_mesh_fuzzer scene_fuzzer batch_manifest_fuzzer)
 ((${#targets[@]})) || targets=("${all[@]}")
 for t in "${targets[@]}"; do
   [[ " ${all[*]} " == *" $t "* ]] || { echo "fuzz.sh: no target '$t' (have: ${all[*]})" >&2; exit 2; }
@@ -48,8 +48,12 @@ seed() {  # seed TARGET FILE...
   cp "$@" "$dir"/
 }
 seed spectrum_csv_fuzzer $(find data/spectra tests/bad_inputs/csv -name '*.csv')
-seed obj_mesh_fuzzer $(find data tests/bad_inputs -name '*.obj')
-seed scene_fuzzer data/scenes/*.json tests/bad_inputs/scene/*.json tests/bad_inputs/mesh/*.json
+seed obj_mesh_fuzzer $(find data tests/bad_inputs -type f -name '*.obj')
+seed scene_fuzzer data/scenes/*.json tests/bad_inputs/scene/*.json tests/bad_inputs/mesh/*.json \
+  $(find tests/bad_inputs/hostile -type f -name "*.json")  # not its links to /dev/zero
+# Manifests name scenes beside them: the shipped ones by their file names.
+seed batch_manifest_fuzzer data/batches/*.json tests/bad_inputs/manifest/*.json tests/bad_inputs/hostile/vary-*.json
+sed -i 's#"scene": *"[^"]*/\([^"/]*\.json\)"#"scene": "\1"#' "$out"/seeds/batch_manifest_fuzzer/*.json
 
 # Dictionaries: the tokens each format is made of. The scene's keys are
 # gathered from the shipped scenes and the format documentation, so new keys
@@ -64,6 +68,10 @@ printf '"v "\n"vn "\n"vt "\n"f "\n"/"\n"//"\n"o "\n"g "\n"s 1"\n"mtllib x.mtl"\n
   grep -ohE '"[a-z_0-9]+"' data/scenes/*.json docs/scene-format.md | sort -u
   printf '"{"\n"}"\n"["\n"]"\n":"\n"null"\n"true"\n"-1e38"\n"1e-300"\n'
 } > "$out/dict/scene_fuzzer.dict"
+{
+  cat "$out/dict/scene_fuzzer.dict"
+  printf '"vary"\n"key"\n"values"\n"parts"\n"base.json"\n"\\x0a---\\x0a"\n"shapes[7].emission"\n"[0]"\n"."\n'
+} > "$out/dict/batch_manifest_fuzzer.dict"
 
 run_one() {  # run_one TARGET: fuzz it, then print one summary line
   local t=$1 log=$out/logs/$1.log
