@@ -9,6 +9,7 @@
 
 #include "core/png_output.h"
 #include "spectral/data_directory.h"
+#include "spectral/input_files.h"
 
 namespace OCIO = OCIO_NAMESPACE;
 
@@ -16,6 +17,7 @@ namespace phosphor {
 namespace {
 
 OCIO::ConstConfigRcPtr loadConfig(const std::filesystem::path& path) {
+  requireInputFile(path, "OpenColorIO config", kMaxJsonBytes);  // a FIFO would block OCIO
   try {
     OCIO::ConstConfigRcPtr config = OCIO::Config::CreateFromFile(path.c_str());
     config->validate();

@@ -1,9 +1,22 @@
 #include "core/emission_value.h"
 
 #include "core/param_range.h"
+#include "spectral/colorimetry.h"
+
+#include <cstdio>
 #include "spectral/spectrum_integral.h"
 
 namespace phosphor {
+
+std::string emissionRangeError(const std::string& key, double amount, double peak, double power) {
+  if (peak <= kLargestEmissionPeak && power <= kLargestEmissionPeak && peak >= kSmallestEmissionPeak) return "";
+  char text[200];
+  std::snprintf(text, sizeof text,
+                "key '%s': %.4g gives an emission peak of %.4g per nm, outside the %.0e to %.0e that the "
+                "renderer's floats hold",
+                key.c_str(), amount, peak, kSmallestEmissionPeak, kLargestEmissionPeak);
+  return text;
+}
 
 EmissionDesc parseEmission(const ParamValue& value, EmitterKind kind,
                            const SpectrumResolver& spectra) {
@@ -38,6 +51,17 @@ EmissionDesc parseEmission(const ParamValue& value, EmitterKind kind,
                   "' has no luminous content (its integral against V(lambda) is 0), so its "
                   "strength cannot be given in photometric units ('" + unit +
                   "'); use 'scale' (radiometric)");
+
+  // Checked here where the geometry does not matter (flux_lm is checked when
+  // the scene is built), so that a batch refuses the job before any renders.
+  if (e.unit != EmissionUnit::kLuminousFlux) {
+    double perTable = e.unit == EmissionUnit::kRadiometric
+                          ? e.amount
+                          : e.amount / (kKm * integrateProduct(e.spectrum, spectra.photopic()));
+    double peak = perTable * e.spectrum.maxValue();
+    std::string why = emissionRangeError(unit, e.amount, peak, peak);
+    if (!why.empty()) amount.fail(why);
+  }
 
   if (kind == EmitterKind::kArea) {
     e.twoSided = object.getBool("two_sided", false);

@@ -22,4 +22,14 @@ enum class EmitterKind { kArea, kPoint, kSpot };
 EmissionDesc parseEmission(const ParamValue& value, EmitterKind kind,
                            const SpectrumResolver& spectra);
 
+// The renderer carries emission, powers and pixels in floats. With a scaled
+// SPD's peak (per nm) and a camera exposure inside these ranges, a pixel
+// (at most 683 lm/W x 470 nm x peak x exposure, with headroom for
+// interreflection) neither overflows nor flushes to zero.
+inline constexpr double kLargestEmissionPeak = 1e20, kSmallestEmissionPeak = 1e-20;
+inline constexpr double kLargestExposure = 1e12, kSmallestExposure = 1e-12;
+// Empty when `peak` (and `power`, the peak times the light's power factor)
+// is in range; else the message for key `key` given as `amount`.
+std::string emissionRangeError(const std::string& key, double amount, double peak, double power);
+
 }  // namespace phosphor

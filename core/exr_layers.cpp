@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "spectral/data_directory.h"
+#include "spectral/input_files.h"
 
 namespace OCIO = OCIO_NAMESPACE;
 
@@ -23,6 +24,7 @@ std::filesystem::path configPath(const ExrColorOptions& o) {
 OCIO::ConstConfigRcPtr loadConfig(const ExrColorOptions& o) {
   std::filesystem::path path = configPath(o);
   if (!std::filesystem::exists(path)) throw std::runtime_error(path.string() + ": no such OpenColorIO config");
+  requireInputFile(path, "OpenColorIO config", kMaxJsonBytes);  // a FIFO would block OCIO
   OCIO::ConstConfigRcPtr config;
   try {
     config = OCIO::Config::CreateFromFile(path.c_str());

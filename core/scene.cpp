@@ -6,6 +6,7 @@
 #include <string>
 #include <limits>
 
+#include "core/emission_value.h"
 #include "core/shape_builder.h"
 #include "spectral/colorimetry.h"
 #include "spectral/data_directory.h"
@@ -48,12 +49,6 @@ double emissionScale(const EmissionDesc& e, double geometry, const SpectrumTable
 
 namespace {
 
-std::string shortNumber(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.4g", v);
-  return text;
-}
-
 const char* emissionKey(EmissionUnit u) {
   switch (u) {
     case EmissionUnit::kLuminousFlux: return "flux_lm";
@@ -63,19 +58,13 @@ const char* emissionKey(EmissionUnit u) {
   }
 }
 
-// The renderer carries emission, powers and path weights in float lanes:
-// an emission whose table or power leaves this range would overflow to
-// infinity (or flush to zero) after rendering, so it is refused before.
+// The range check of core/emission_value.h, with the light's geometry
+// (flux_lm depends on its area), before anything renders.
 SpectrumTable scaledEmission(const EmissionDesc& e, double scale, double powerFactor, SourceLocation where) {
   if (e.amountWhere.line > 0) where = e.amountWhere;
-  constexpr double kLargest = 1e30, kSmallest = 1e-30;
   SpectrumTable t = e.spectrum.scaled(scale);
-  double peak = t.maxValue(), power = peak * powerFactor;
-  if (!(peak <= kLargest && power <= kLargest) || !(peak >= kSmallest))
-    throw InputError(where.file, where.line,
-                     "key '" + std::string(emissionKey(e.unit)) + "': " + shortNumber(e.amount) +
-                         " gives an emission peak of " + shortNumber(peak) +
-                         " per nm, outside the 1e-30 to 1e30 that the renderer's floats hold");
+  std::string why = emissionRangeError(emissionKey(e.unit), e.amount, t.maxValue(), t.maxValue() * powerFactor);
+  if (!why.empty()) throw InputError(where.file, where.line, why);
   return t;
 }
 

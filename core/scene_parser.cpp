@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/emission_value.h"
 #include "core/irradiance_sensor_parser.h"
 #include "core/name_suggestions.h"
 #include "core/param_range.h"
@@ -106,6 +107,8 @@ CameraDesc parseCamera(const ParamSet& c) {
                 "' is for thin_lens cameras; this camera is a pinhole (set \"type\": \"thin_lens\")");
   }
   cam.exposure = getFloatIn(c, "exposure", 1.0, kPositive);
+  if (cam.exposure < kSmallestExposure || cam.exposure > kLargestExposure)  // beyond, pixels leave float
+    c.require("exposure").fail("key 'exposure' must be in [1e-12, 1e12], found " + formatNumber(cam.exposure));
   return cam;
 }
 

@@ -39,6 +39,12 @@ class InputError : public std::runtime_error {
       else if (u < 0x20 || u == 0x7f) out += {'\\', 'x', kHex[u >> 4], kHex[u & 15]};
       else out += c;
     }
+    // A quoted cell or line can be a whole file (a megabyte of JSON read as
+    // a CSV header): keep both ends, the file:line and the hint.
+    constexpr std::size_t kLongest = 1000;
+    if (out.size() > kLongest)
+      out = out.substr(0, 700) + " [... " + std::to_string(out.size() - 950) + " characters ...] " +
+            out.substr(out.size() - 250);
     return out;
   }
   std::string file_;

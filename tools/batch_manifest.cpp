@@ -19,7 +19,9 @@ nlohmann::json::json_pointer pointerOf(const std::string& key) {
   std::string p;
   std::string part;
   auto flush = [&] {
-    if (!part.empty()) p += "/" + part;
+    if (part.empty()) return;
+    p += "/";
+    for (char c : part) p += c == '~' ? "~0" : c == '/' ? "~1" : std::string(1, c);  // RFC 6901 escapes
     part.clear();
   };
   for (char c : key) {
@@ -46,11 +48,13 @@ std::string slug(const nlohmann::json& v) {
   return out.substr(0, 40);
 }
 
-// Whether setting `outer` also sets `inner` ("a.b" contains "a.b[2].c").
+// Whether setting JSON pointer `outer` also sets `inner` ("/a/b" contains
+// "/a/b/2/c").
 bool keyContains(const std::string& outer, const std::string& inner) {
-  return inner.compare(0, outer.size(), outer) == 0 &&
-         (inner.size() == outer.size() || inner[outer.size()] == '.' || inner[outer.size()] == '[');
+  return inner.compare(0, outer.size(), outer) == 0 && (inner.size() == outer.size() || inner[outer.size()] == '/');
 }
+
+std::string seenPointer(const std::string& key) { return pointerOf(key).to_string(); }
 
 std::string label(const nlohmann::json& v) { return v.is_string() ? v.get<std::string>() : v.dump(); }
 
@@ -109,8 +113,11 @@ BatchManifest readBatchManifest(const std::filesystem::path& path) {
     bp.key = key.asString();
     // Two entries on one key (or one inside the other) would let the last
     // win while the report shows both; two names would make one column.
+    // Compared as JSON pointers: "shapes.7" and "shapes[7]" are one key.
+    const std::string pointer = pointerOf(bp.key).to_string();
+    if (pointer.empty()) key.fail("key '" + bp.key + "' names no part of the scene (it would replace all of it)");
     for (const auto& [seen, line] : keysSeen)
-      if (keyContains(seen, bp.key) || keyContains(bp.key, seen))
+      if (keyContains(seenPointer(seen), pointer) || keyContains(pointer, seenPointer(seen)))
         key.fail("key '" + bp.key + "' is already varied on line " + std::to_string(line) +
                  (seen == bp.key ? "" : " (as '" + seen + "')") + "; give all its values in one entry");
     keysSeen.push_back({bp.key, key.line()});

@@ -1,5 +1,7 @@
 #include "input_image.h"
 
+#include <cmath>
+#include <cstdlib>
 #include <stdexcept>
 
 #include "spectral/input_files.h"
@@ -18,6 +20,26 @@ std::unique_ptr<OIIO::ImageInput> openInputImage(const std::filesystem::path& pa
   const OIIO::ImageSpec& spec = in->spec();
   requireImageSize(path, spec.width, spec.height, spec.nchannels);
   return in;
+}
+
+double headerNumber(const OIIO::ImageSpec& spec, const std::filesystem::path& path, const char* key,
+                    const char* fallback) {
+  std::string text = spec.get_string_attribute(key, fallback ? fallback : "");
+  if (text.empty() && !fallback)
+    throw std::runtime_error(path.string() + ": no " + key + " in its header (not a Phosphor render?)");
+  char* end = nullptr;
+  double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(v) || v < 0.0)
+    throw std::runtime_error(path.string() + ": " + key + " '" + text.substr(0, 40) + "' in its header is not a number");
+  return v;
+}
+
+std::uint64_t headerCount(const OIIO::ImageSpec& spec, const std::filesystem::path& path, const char* key,
+                          const char* fallback) {
+  double v = headerNumber(spec, path, key, fallback);
+  if (v != std::floor(v) || v > 9007199254740992.0)
+    throw std::runtime_error(path.string() + ": " + key + " in its header is not a count");
+  return std::uint64_t(v);
 }
 
 }  // namespace phosphor

@@ -6,6 +6,7 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 
@@ -13,5 +14,14 @@ namespace phosphor {
 
 // Never null: a failure throws, naming the file.
 std::unique_ptr<OIIO::ImageInput> openInputImage(const std::filesystem::path& path);
+
+// A number of a render's header (phosphor:spp, phosphor:seconds, ...);
+// `fallback` when the key is absent (nullptr: an error). A malformed value
+// (a hand-edited header) is an error naming the file and the key.
+double headerNumber(const OIIO::ImageSpec& spec, const std::filesystem::path& path, const char* key,
+                    const char* fallback = nullptr);
+// The same, a count: a whole number in [0, 2^53].
+std::uint64_t headerCount(const OIIO::ImageSpec& spec, const std::filesystem::path& path, const char* key,
+                          const char* fallback = nullptr);
 
 }  // namespace phosphor

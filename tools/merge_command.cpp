@@ -31,11 +31,7 @@ std::string attribute(const OIIO::ImageSpec& spec, const char* name) {
   return spec.get_string_attribute(name);
 }
 
-std::uint64_t number(const ExrPart& p, const char* name) {
-  std::string v = attribute(p.spec, name);
-  if (v.empty()) throw std::runtime_error(p.path + ": no " + name + " in its header (not a Phosphor render?)");
-  return std::stoull(v);
-}
+std::uint64_t number(const ExrPart& p, const char* name) { return headerCount(p.spec, p.path, name); }
 
 ExrPart readPart(const std::string& path) {
   auto in = openInputImage(path);
@@ -86,8 +82,7 @@ void mergeImages(const std::vector<std::string>& paths, const std::string& outpu
   double seconds = 0.0;
   for (const ExrPart& p : parts) {
     total += p.spp;
-    std::string s = attribute(p.spec, "phosphor:seconds");
-    if (!s.empty()) seconds += std::stod(s);
+    seconds += headerNumber(p.spec, p.path, "phosphor:seconds", "0");
   }
   std::vector<float> merged(a.pixels.size());
   for (std::size_t i = 0; i < merged.size(); ++i) {

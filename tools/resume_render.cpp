@@ -4,10 +4,12 @@
 #include <fmt/core.h>
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <vector>
 
 #include "core/exr_layers.h"
+#include "core/sample_range.h"
 #include "core/scene_inputs.h"
 #include "input_image.h"
 #include "integrators/render_passes.h"
@@ -53,12 +55,15 @@ ResumedRender readRenderToResume(const std::filesystem::path& exr, const Scene& 
   int countChannel = countIt == spec.channelnames.end() ? -1 : int(countIt - spec.channelnames.begin());
   // Without a count channel every pixel has sppMin samples (an interrupt
   // that came after the last tile of a pass leaves spp one short of it).
-  std::uint32_t spp = std::stoul(spec.get_string_attribute("phosphor:sppMin", spec.get_string_attribute("phosphor:spp", "0")));
+  std::uint64_t spp = headerCount(spec, exr, spec.get_string_attribute("phosphor:sppMin").empty() ? "phosphor:spp" : "phosphor:sppMin", "0");
+  requireSampleRange(0, spp, name);
   if (countChannel < 0 && spec.get_string_attribute("phosphor:sppMin") != spec.get_string_attribute("phosphor:sppMax") &&
       spec.get_string_attribute("phosphor:sppMin") != "0")
     throw std::runtime_error(name + ": cannot resume: pixels have different sample counts and the image does not say which");
-  out.firstSample = std::stoul(spec.get_string_attribute("phosphor:firstSample", "0"));
-  out.seconds = std::stod(spec.get_string_attribute("phosphor:seconds", "0"));
+  std::uint64_t first = headerCount(spec, exr, "phosphor:firstSample", "0");
+  requireSampleRange(first, spp, name);
+  out.firstSample = std::uint32_t(first);
+  out.seconds = headerNumber(spec, exr, "phosphor:seconds", "0");
 
   const PixelWindow w = pixelWindow(cam);
   std::uint32_t fewest = ~0u;
@@ -67,7 +72,13 @@ ResumedRender readRenderToResume(const std::filesystem::path& exr, const Scene& 
     for (int x = w.x0; x < w.x1; ++x) {
       const float* p = &px[(std::size_t(y) * spec.width + x) * spec.nchannels];
       for (std::size_t c = 0; c < source.size(); ++c) means[c] = p[source[c]];
-      std::uint32_t count = countChannel >= 0 ? std::uint32_t(p[countChannel]) : spp;
+      std::uint32_t count = std::uint32_t(spp);
+      if (countChannel >= 0) {
+        float c = p[countChannel];  // a float to integer conversion out of range is undefined
+        if (!(c >= 0.0f && c <= 4294967295.0f) || c != std::floor(c))
+          throw std::runtime_error(fmt::format("{}: cannot resume: pixel ({}, {}) has a sample count of {}", name, x, y, c));
+        count = std::uint32_t(c);
+      }
       out.film.restore(x, y, means.data(), count);
       fewest = std::min(fewest, count);
     }

@@ -34,9 +34,10 @@ int listSpectra(const std::string& kind) {
 int describeSpectrum(const std::string& nameOrFile, const std::string& observerName) {
   SpectrumCatalog catalog = SpectrumCatalog::load(dataDirectory());
   // A name with a path or a .csv ending is a file (as in scene files).
+  std::error_code ec;  // a symlink loop is the reader's error, not an exception here
   bool isFile = std::filesystem::path(nameOrFile).extension() == ".csv" ||
-                nameOrFile.find('/') != std::string::npos || std::filesystem::exists(nameOrFile);
-  if (isFile && !std::filesystem::exists(nameOrFile)) throw std::runtime_error(nameOrFile + ": no such file");
+                nameOrFile.find('/') != std::string::npos || std::filesystem::symlink_status(nameOrFile, ec).type() !=
+                                                                 std::filesystem::file_type::not_found;
   SpectrumFile file = isFile ? readSpectrumCsv(nameOrFile) : catalog.loadFile(catalog.require(nameOrFile));
   Sensor observer = catalog.loadSensor(observerName);
   fmt::print("file: {}\n", file.path);
