@@ -74,6 +74,7 @@ struct EmissionDesc {
   SpectrumTable spectrum;  // the SPD's shape
   EmissionUnit unit = EmissionUnit::kRadiometric;
   double amount = 1.0;     // the scale (radiometric) or the photometric value
+  SourceLocation amountWhere;  // its key's line, for errors found when scaling
   bool twoSided = false;   // area lights: emit from both faces
 };
 
@@ -145,6 +146,10 @@ struct SceneDescription {
   std::vector<PointLightDesc> pointLights;
   std::vector<SpotLightDesc> spotLights;
   IrradianceSensorsDesc sensors;  // lighting-study sensors, if any
+  // The scene file (when read from one) and every file it reads: spectrum
+  // CSVs, meshes, textures. Absolute, in first-read order, each once; what
+  // core/scene_inputs.h hashes.
+  std::vector<std::filesystem::path> inputFiles;
 };
 
 }  // namespace phosphor

@@ -1,8 +1,10 @@
 #include "core/scene_parser.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
+#include "core/emission_value.h"
 #include "core/irradiance_sensor_parser.h"
 #include "core/name_suggestions.h"
 #include "core/param_range.h"
@@ -106,6 +108,8 @@ CameraDesc parseCamera(const ParamSet& c) {
                 "' is for thin_lens cameras; this camera is a pinhole (set \"type\": \"thin_lens\")");
   }
   cam.exposure = getFloatIn(c, "exposure", 1.0, kPositive);
+  if (cam.exposure < kSmallestExposure || cam.exposure > kLargestExposure)  // beyond, pixels leave float
+    c.require("exposure").fail("key 'exposure' must be in [1e-12, 1e12], found " + formatNumber(cam.exposure));
   return cam;
 }
 
@@ -123,6 +127,18 @@ RenderSettingsDesc parseRender(const ParamSet& r) {
   s.wavelengths = r.getChoice("wavelengths", s.wavelengths, {"hero", "visible", "cmis"});
   s.dispersion = r.getChoice("dispersion", s.dispersion, {"mis", "terminate"});
   return s;
+}
+
+std::vector<std::filesystem::path> inputFilesOf(const SceneDescription& scene, const SpectrumResolver& spectra) {
+  std::vector<std::filesystem::path> files = spectra.filesRead();
+  auto add = [&files](const std::filesystem::path& f) {
+    if (std::find(files.begin(), files.end(), f) == files.end()) files.push_back(f);
+  };
+  for (const ShapeDesc& s : scene.shapes)
+    if (const auto* mesh = std::get_if<MeshFileShape>(&s.geometry)) add(mesh->file);
+  for (const MaterialDesc& m : scene.materials)
+    if (const auto* d = std::get_if<DiffuseDesc>(&m.model); d && d->texture) add(d->texture->file);
+  return files;
 }
 
 SceneDescription parseScene(const ParamDocument& doc, const std::filesystem::path& file,
@@ -156,6 +172,7 @@ SceneDescription parseScene(const ParamDocument& doc, const std::filesystem::pat
   if (std::optional<ParamSet> sensors = root.getObject("sensors")) scene.sensors = parseIrradianceSensors(*sensors);
 
   root.finish();
+  scene.inputFiles = inputFilesOf(scene, spectra);
   return scene;
 }
 
@@ -181,7 +198,9 @@ SceneDescription parseSceneFile(const std::filesystem::path& path, const std::fi
   ParamDocument doc = ParamDocument::read(path);  // messages name the path as given
   std::filesystem::path absolute = std::filesystem::absolute(path).lexically_normal();
   SpectrumCatalog catalog = SpectrumCatalog::load(dataDirectory());
-  return parseScene(doc, absolute, baseDir, catalog);
+  SceneDescription scene = parseScene(doc, absolute, baseDir, catalog);
+  scene.inputFiles.insert(scene.inputFiles.begin(), absolute);
+  return scene;
 }
 
 }  // namespace phosphor

@@ -2,10 +2,12 @@
 # fuzz target links it too), and main.
 add_library(phosphor_cli STATIC
   batch_command.cpp
+  batch_inputs.cpp
   batch_manifest.cpp
   command_limits.cpp
   command_line.cpp
   compare_command.cpp
+  input_image.cpp
   measure_command.cpp
   merge_command.cpp
   output_paths.cpp

@@ -31,7 +31,7 @@ while (($#)); do
     *) targets+=("$1"); shift ;;
   esac
 done
-all=(spectrum_csv_fuzzer obj_mesh_fuzzer scene_fuzzer command_line_fuzzer)
+all=(spectrum_csv_fuzzer obj_mesh_fuzzer scene_fuzzer command_line_fuzzer batch_manifest_fuzzer)
 ((${#targets[@]})) || targets=("${all[@]}")
 for t in "${targets[@]}"; do
   [[ " ${all[*]} " == *" $t "* ]] || { echo "fuzz.sh: no target '$t' (have: ${all[*]})" >&2; exit 2; }
@@ -49,8 +49,6 @@ seed() {  # seed TARGET FILE...
   cp "$@" "$dir"/
 }
 seed spectrum_csv_fuzzer $(find data/spectra tests/bad_inputs/csv -name '*.csv')
-seed obj_mesh_fuzzer $(find data tests/bad_inputs -name '*.obj')
-seed scene_fuzzer data/scenes/*.json tests/bad_inputs/scene/*.json tests/bad_inputs/mesh/*.json
 # Command lines: every case of the bad-input catalogue and the README's
 # commands, as words separated by NUL bytes.
 rm -rf "$out/seeds/command_line_fuzzer"; mkdir -p "$out/seeds/command_line_fuzzer"
@@ -62,6 +60,12 @@ n=0
   n=$((n + 1))
   printf '%s' "$line" | tr ' ' '\0' > "$out/seeds/command_line_fuzzer/$n"
 done
+seed obj_mesh_fuzzer $(find data tests/bad_inputs -type f -name '*.obj')
+seed scene_fuzzer data/scenes/*.json tests/bad_inputs/scene/*.json tests/bad_inputs/mesh/*.json \
+  $(find tests/bad_inputs/hostile -type f -name "*.json")  # not its links to /dev/zero
+# Manifests name scenes beside them: the shipped ones by their file names.
+seed batch_manifest_fuzzer data/batches/*.json tests/bad_inputs/manifest/*.json tests/bad_inputs/hostile/vary-*.json
+sed -i 's#"scene": *"[^"]*/\([^"/]*\.json\)"#"scene": "\1"#' "$out"/seeds/batch_manifest_fuzzer/*.json
 
 # Dictionaries: the tokens each format is made of. The scene's keys are
 # gathered from the shipped scenes and the format documentation, so new keys
@@ -81,6 +85,9 @@ printf '"v "\n"vn "\n"vt "\n"f "\n"/"\n"//"\n"o "\n"g "\n"s 1"\n"mtllib x.mtl"\n
     sed 's/.*/"&"/' | sort -u
   printf '"render"\n"measure"\n"merge"\n"batch"\n"compare"\n"info"\n"spectra"\n"\\x00"\n"-1"\n"1.5"\n"4294967296"\n"1e400"\n"nan"\n"out.exr"\n"out.png"\n"x.json"\n'
 } > "$out/dict/command_line_fuzzer.dict"
+  cat "$out/dict/scene_fuzzer.dict"
+  printf '"vary"\n"key"\n"values"\n"parts"\n"base.json"\n"\\x0a---\\x0a"\n"shapes[7].emission"\n"[0]"\n"."\n'
+} > "$out/dict/batch_manifest_fuzzer.dict"
 
 run_one() {  # run_one TARGET: fuzz it, then print one summary line
   local t=$1 log=$out/logs/$1.log

@@ -8,6 +8,8 @@
 #include <stdexcept>
 
 #include "core/scene.h"
+#include "core/sample_range.h"
+#include "core/scene_inputs.h"
 #include "core/scene_parser.h"
 #include "core/setting_ranges.h"
 #include "command_limits.h"
@@ -77,12 +79,12 @@ int runMeasure(const MeasureCommandOptions& o) {
   SceneDescription desc =
       o.sceneBaseDir.empty() ? parseSceneFile(o.scene) : parseSceneFile(o.scene, o.sceneBaseDir);
   if (desc.sensors.empty()) throw std::runtime_error(o.scene + ": the scene has no \"sensors\" block");
+  requireSampleRange(o.firstSample, std::uint64_t(o.spp.value_or(desc.sensors.spp)), "--first-sample with --spp");
   OutputFiles reports;
   std::vector<std::string> grids;
   for (const IrradianceGridDesc& g : desc.sensors.grids) grids.push_back(g.name);
   addIrradianceReports(reports, o.output, grids);
-  protectSceneFiles(reports, o.scene,
-                    o.sceneBaseDir.empty() ? desc.file.parent_path() : std::filesystem::path(o.sceneBaseDir));
+  protectSceneFiles(reports, o.scene, desc.inputFiles);
   if (!o.outputRoot.empty()) reports.confineTo(o.outputRoot);
   reports.check();
   Scene scene(desc);
@@ -97,6 +99,7 @@ int runMeasure(const MeasureCommandOptions& o) {
   std::unique_ptr<tbb::global_control> limit;
   if (o.threads) limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, *o.threads);
   IrradianceResults res = measureIrradiance(scene, desc, options);
+  res.inputs = hashSceneInputs(desc);
   writeIrradianceReports(reports, o.output, res, o.quiet);
   reports.commit();  // all or nothing: an earlier OUT.json stays until every report is written
   fmt::print(stderr, "phosphor: {} sensor points, {} spp in {:.2f} s -> {}\n", res.readings.size(), res.spp,

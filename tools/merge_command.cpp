@@ -8,6 +8,9 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "core/sample_range.h"
+#include "core/scene_inputs.h"
+#include "input_image.h"
 #include "integrators/irradiance/irradiance_merge.h"
 #include "measure_command.h"
 #include "output_paths.h"
@@ -28,15 +31,10 @@ std::string attribute(const OIIO::ImageSpec& spec, const char* name) {
   return spec.get_string_attribute(name);
 }
 
-std::uint64_t number(const ExrPart& p, const char* name) {
-  std::string v = attribute(p.spec, name);
-  if (v.empty()) throw std::runtime_error(p.path + ": no " + name + " in its header (not a Phosphor render?)");
-  return std::stoull(v);
-}
+std::uint64_t number(const ExrPart& p, const char* name) { return headerCount(p.spec, p.path, name); }
 
 ExrPart readPart(const std::string& path) {
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) throw std::runtime_error(path + ": cannot open: " + OIIO::geterror());
+  auto in = openInputImage(path);
   ExrPart p;
   p.path = path;
   p.spec = in->spec();
@@ -47,6 +45,7 @@ ExrPart readPart(const std::string& path) {
     throw std::runtime_error(path + ": an interrupted render (pixels have n or n + 1 samples); render the part again");
   p.spp = number(p, "phosphor:spp");
   p.first = number(p, "phosphor:firstSample");
+  requireSampleRange(p.first, p.spp, path);
   return p;
 }
 
@@ -57,6 +56,12 @@ void mergeImages(const std::vector<std::string>& paths, const std::string& outpu
   for (const ExrPart& p : parts) {
     if (p.spec.width != a.spec.width || p.spec.height != a.spec.height || p.spec.channelnames != a.spec.channelnames)
       throw std::runtime_error(p.path + ": its size or channels differ from " + a.path + "'s");
+    // Parts of one render read the same scene and files, byte for byte.
+    std::string change = describeInputChange(attribute(p.spec, kInputsAttribute), attribute(a.spec, kInputsAttribute),
+                                             "in " + p.path, "in " + a.path);
+    if (change.empty() && attribute(a.spec, kInputsAttribute).empty())
+      change = "no content hashes of the inputs are recorded (an older Phosphor?)";
+    if (!change.empty()) throw std::runtime_error(p.path + ": cannot merge: " + change);
     for (const char* key : {"phosphor:scene", "phosphor:seed", "phosphor:integrator", "phosphor:wavelengths",
                             "phosphor:cmisEpsilon", "phosphor:maxDepth", "phosphor:dispersion", "phosphor:technique", "phosphor:reuseBlock"})
       if (attribute(p.spec, key) != attribute(a.spec, key))
@@ -77,8 +82,7 @@ void mergeImages(const std::vector<std::string>& paths, const std::string& outpu
   double seconds = 0.0;
   for (const ExrPart& p : parts) {
     total += p.spp;
-    std::string s = attribute(p.spec, "phosphor:seconds");
-    if (!s.empty()) seconds += std::stod(s);
+    seconds += headerNumber(p.spec, p.path, "phosphor:seconds", "0");
   }
   std::vector<float> merged(a.pixels.size());
   for (std::size_t i = 0; i < merged.size(); ++i) {

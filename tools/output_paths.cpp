@@ -10,8 +10,6 @@
 #include <sstream>
 #include <stdexcept>
 
-#include <nlohmann/json.hpp>
-
 #include "core/atomic_file.h"
 
 namespace phosphor {
@@ -126,27 +124,9 @@ void OutputFiles::commit() {
   }
 }
 
-void protectSceneFiles(OutputFiles& files, const fs::path& scene, const fs::path& baseDir) {
+void protectSceneFiles(OutputFiles& files, const fs::path& scene, const std::vector<fs::path>& inputs) {
   files.protect("the scene", scene);
-  std::ifstream in(scene, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  nlohmann::json root = nlohmann::json::parse(text.str(), nullptr, false, true);
-  if (root.is_discarded()) return;  // the scene parser has said why already
-  std::vector<const nlohmann::json*> todo = {&root};  // iterative: no recursion on deep documents
-  while (!todo.empty()) {
-    const nlohmann::json* v = todo.back();
-    todo.pop_back();
-    if (v->is_structured()) {
-      for (const nlohmann::json& child : *v) todo.push_back(&child);
-    } else if (v->is_string()) {
-      const std::string& s = v->get_ref<const std::string&>();
-      if (s.empty() || s.size() > 4096) continue;
-      std::error_code ec;
-      fs::path p = fs::path(s).is_absolute() ? fs::path(s) : baseDir / s;
-      if (fs::is_regular_file(p, ec)) files.protect("a file the scene reads", p);
-    }
-  }
+  for (const fs::path& p : inputs) files.protect("a file the scene reads", p);
 }
 
 std::string safeFileName(std::string_view name, std::size_t maxBytes) {

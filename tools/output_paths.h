@@ -70,9 +70,10 @@ class OutputFiles {
   std::filesystem::path root_;
 };
 
-// Protects the scene file and every existing file its strings name
-// (meshes, spectrum CSVs, textures), relative to `baseDir` or absolute.
-void protectSceneFiles(OutputFiles& files, const std::filesystem::path& scene, const std::filesystem::path& baseDir);
+// Protects the scene file and every file it reads (the parser's
+// SceneDescription::inputFiles: meshes, spectrum CSVs, textures).
+void protectSceneFiles(OutputFiles& files, const std::filesystem::path& scene,
+                       const std::vector<std::filesystem::path>& inputs);
 
 // `name` as one safe file or folder name: letters, digits and ". _ - + ="
 // are kept, every other byte (a '/', a '\', a space, a control character,

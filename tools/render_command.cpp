@@ -18,6 +18,8 @@
 #include "core/falsecolor_preview.h"
 #include "core/render_progress.h"
 #include "core/scene.h"
+#include "core/sample_range.h"
+#include "core/scene_inputs.h"
 #include "core/scene_parser.h"
 #include "core/setting_ranges.h"
 #include "core/version.h"
@@ -122,8 +124,7 @@ int runRender(const RenderCommandOptions& o) {
   if (o.seed) r.seed = *o.seed;
   if (o.maxDepth) r.maxDepth = *o.maxDepth;
   // The files the scene reads are inputs too (a mesh, a spectrum CSV).
-  protectSceneFiles(files, o.scene,
-                    o.sceneBaseDir.empty() ? desc.file.parent_path() : std::filesystem::path(o.sceneBaseDir));
+  protectSceneFiles(files, o.scene, desc.inputFiles);
   files.check();
   if (!o.resolution.empty()) {
     desc.camera.width = o.resolution[0];
@@ -172,6 +173,7 @@ int runRender(const RenderCommandOptions& o) {
   double epsilon = o.cmisEpsilon.value_or(kDefaultCmisEpsilon);
   WavelengthDistribution wavelengths = makeWavelengthSampler(r.wavelengths, scene.sensor(), scene.lights(), epsilon);
 
+  const InputHashes inputs = hashSceneInputs(desc);
   // What makes two renders the same render: a resume must match them all.
   const std::map<std::string, std::string> identity = {
       {"phosphor:scene", std::filesystem::absolute(o.scene).string()},
@@ -184,6 +186,8 @@ int runRender(const RenderCommandOptions& o) {
       {"phosphor:seed", std::to_string(r.seed)},
       {"phosphor:maxDepth", std::to_string(r.maxDepth)},
       {"phosphor:sensor", scene.sensor().name()},
+      {kInputsAttribute, encodeInputHashes(inputs)},
+      {kSceneHashAttribute, combinedInputHash(inputs)},
   };
   std::optional<ResumedRender> resumed;
   if (o.resume) {
@@ -200,6 +204,9 @@ int runRender(const RenderCommandOptions& o) {
     options.budget.firstSample = resumed->firstSample + resumed->samples;
     options.budget.samplesPerPixel = target - int(resumed->samples);
   }
+
+  requireSampleRange(options.budget.firstSample, std::uint64_t(options.budget.samplesPerPixel),
+                     resumed ? o.output : "--first-sample with --spp");
 
   std::unique_ptr<tbb::global_control> threadLimit;
   if (o.threads)
