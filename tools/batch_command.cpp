@@ -108,8 +108,20 @@ void checkUnder(const fs::path& dir, const fs::path& out) {
                              " (a symbolic link?); remove it or choose another --output");
 }
 
-void writeJobScene(const BatchJob& job, const JobPaths& p, const fs::path& out) {
+// Before the job writes anything: its folder, and every symbolic link
+// already inside it (an output named through a link would be written
+// where the link points), must stay under --output.
+void checkJobFolder(const JobPaths& p, const fs::path& out) {
   checkUnder(p.dir, out);
+  std::error_code ec;
+  if (!fs::is_directory(p.dir, ec)) return;
+  for (auto it = fs::recursive_directory_iterator(p.dir, ec); !ec && it != fs::recursive_directory_iterator();
+       it.increment(ec))
+    if (it->is_symlink(ec)) checkUnder(it->path(), out);
+}
+
+void writeJobScene(const BatchJob& job, const JobPaths& p, const fs::path& out) {
+  checkJobFolder(p, out);
   fs::create_directories(p.dir);
   writeTextAtomically(p.scene, job.scene.dump(2) + "\n");
 }
@@ -384,6 +396,7 @@ int runBatch(const BatchCommandOptions& o) {
   BatchManifest m = readBatchManifest(o.manifest);
   std::vector<BatchJob> jobs = jobsOf(m);
   checkReportFiles(m, out);
+  for (const BatchJob& job : jobs) checkJobFolder(pathsOf(out, job), out);  // before any job writes
   fs::create_directories(out);
   if (o.job && (*o.job < 0 || *o.job >= int(jobs.size())))
     throw std::runtime_error(fmt::format("--job {} is not a job of {} (0 to {})", *o.job, o.manifest, jobs.size() - 1));

@@ -41,7 +41,8 @@ std::string slug(const nlohmann::json& v) {
   }
   std::string out;
   for (char c : text) {
-    char k = (std::isalnum(static_cast<unsigned char>(c)) || c == '.') ? c : '-';
+    // '+' is kept: 1e+300 must not read as 1e-300 in a folder name.
+    char k = (std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '+') ? c : '-';
     if (k == '-' && !out.empty() && out.back() == '-') continue;  // one dash for a run
     out += k;
   }

@@ -4,7 +4,6 @@
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 #include <OpenImageIO/texture.h>
-
 #include <unistd.h>
 
 #include <cstdint>
@@ -14,6 +13,7 @@
 #include <string>
 #include <system_error>
 
+#include "core/atomic_file.h"
 #include "spectral/data_directory.h"
 #include "spectral/input_error.h"
 #include "spectral/input_files.h"
@@ -90,11 +90,10 @@ bool convert(const std::filesystem::path& file, const std::filesystem::path& tar
   config.format = OIIO::TypeDesc::FLOAT;
   config.tile_width = config.tile_height = 64;
   config.attribute("wrapmodes", "periodic,periodic");
-  std::string temporaryName = target.stem().string();
-  temporaryName += ".tmp";
-  temporaryName += std::to_string(::getpid());
-  temporaryName += ".exr";
-  std::filesystem::path temporary = target.parent_path() / temporaryName;
+  // A hidden temporary name with no image extension (globs for images never
+  // see it), so the writer's format is named explicitly.
+  config.attribute("maketx:fileformatname", "openexr");
+  std::filesystem::path temporary = temporaryPathFor(target);
   if (!OIIO::ImageBufAlgo::make_texture(OIIO::ImageBufAlgo::MakeTxTexture, rgb, temporary.string(),
                                         config)) {
     std::error_code ec;

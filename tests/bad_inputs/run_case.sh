@@ -12,6 +12,7 @@
 #   {dir:NAME}          makes the folder NAME
 #   {link:NAME:TARGET}  makes NAME a symbolic link to TARGET
 #   {hardlink:NAME:TARGET}  makes NAME a hard link of the file TARGET
+#   {mkdir:NAME}, {putlink:NAME:TARGET}  as {dir:} and {link:}, adding no argument
 set -uo pipefail
 phosphor=$1 in=$2 data=$3 regex=$4
 shift 4
@@ -28,6 +29,8 @@ for a in "$@"; do
     \{dir:*\})  a=${a#\{dir:}; a=${a%\}}; mkdir -p "$a"; args+=("$a") ;;
     \{link:*\}) a=${a#\{link:}; a=${a%\}}; ln -s "${a#*:}" "${a%%:*}"; args+=("${a%%:*}") ;;
     \{hardlink:*\}) a=${a#\{hardlink:}; a=${a%\}}; ln "${a#*:}" "${a%%:*}"; args+=("${a%%:*}") ;;
+    \{mkdir:*\}) a=${a#\{mkdir:}; a=${a%\}}; mkdir -p "$a" ;;
+    \{putlink:*\}) a=${a#\{putlink:}; a=${a%\}}; ln -s "${a#*:}" "${a%%:*}" ;;
     *) args+=("$a") ;;
   esac
 done

@@ -1,7 +1,7 @@
 // tools/output_paths.h: outputs checked against inputs and each other by
 // real path and inode, staged under hidden names and committed all at
 // once; safe file names for batch job folders; the temporary names of
-// core/atomic_file.h that no output glob matches.
+// core/atomic_file.h that no output glob matches; batch job folder names.
 #include "output_paths.h"
 
 #include <gtest/gtest.h>
@@ -12,6 +12,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "batch_manifest.h"
 #include "core/atomic_file.h"
 #include "support/temp_folder.h"
 
@@ -157,6 +158,24 @@ TEST(LiesUnder, ComparesRealPaths) {
   EXPECT_FALSE(liesUnder(dir.path() / "out", dir.path() / "out"));
   EXPECT_FALSE(liesUnder(dir.path() / "out" / ".." / "x", dir.path() / "out"));
   EXPECT_FALSE(liesUnder(dir.path() / "outside", dir.path() / "out"));
+}
+
+// Job folder names carry the values they were rendered with: a value's sign
+// and exponent survive (1e+300 and 1e-300 are two folders, not one name
+// that misreads the first), and a path-like value cannot leave the output.
+TEST(BatchJobNames, KeepTheValuesTheyNameAndStayOneFolder) {
+  TempFolder dir;
+  dir.write("base.json", R"({"camera": {"exposure": 1.0}})");
+  fs::path manifest = dir.write("sweep.json", R"({
+    "scene": "base.json",
+    "render": {"spp": 1},
+    "vary": [{"name": "exposure", "key": "camera.exposure", "values": [1e+300, 1e-300, "../../up"]}]
+  })");
+  std::vector<BatchJob> jobs = readBatchManifest(manifest).jobs();
+  ASSERT_EQ(jobs.size(), 3u);
+  EXPECT_EQ(safeFileName(jobs[0].name), "000_exposure-1e+300");
+  EXPECT_EQ(safeFileName(jobs[1].name), "001_exposure-1e-300");
+  EXPECT_EQ(safeFileName(jobs[2].name), "002_exposure-..-..-up");
 }
 
 }  // namespace

@@ -116,9 +116,7 @@ TEST_P(ShadowRayScale, AnOccluderJustInFrontOfTheLampBlocks) {
 }
 
 INSTANTIATE_TEST_SUITE_P(MillimetreToKilometre, ShadowRayScale, ::testing::Values(1e-3, 1e-1, 1.0, 10.0, 1e3),
-                         [](const auto& info) {
-                           return fmt::format("scale_{}", info.index);
-                         });
+                         [](const auto& param) { return fmt::format("scale_{}", param.index); });
 
 TEST(ShadowRay, OccluderNearTheReceiverBlocks) {
   // A sheet 10⁻⁴ m above a floor point, beneath the lamp: blocks all.
