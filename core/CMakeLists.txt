@@ -1,26 +1,4 @@
-# phosphor_scene: the scene file reader (JSON parameter sets, spectrum, IOR,
-# emission and transform values, the scene parser). It depends only on
-# phosphor_spectral, GLM and nlohmann-json, so programs and tests that read
-# scenes do not load Embree, OpenImageIO or OpenColorIO.
-add_library(phosphor_scene STATIC
-  emission_value.cpp
-  ior_value.cpp
-  irradiance_sensor_parser.cpp
-  irradiance_sensors.cpp
-  name_suggestions.cpp
-  param_json.cpp
-  param_range.cpp
-  param_set.cpp
-  scene_inputs.cpp
-  scene_objects.cpp
-  scene_parser.cpp
-  spectrum_value.cpp
-  transform_value.cpp
-)
-target_include_directories(phosphor_scene PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(phosphor_scene
-  PUBLIC phosphor_spectral phosphor_warnings glm::glm
-  PRIVATE nlohmann_json::nlohmann_json)
+add_subdirectory(scene)
 
 # phosphor_core: math, the sampler, shapes and OBJ meshes, the Embree scene,
 # camera, lights, materials and textures, film, EXR output and progress.

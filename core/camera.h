@@ -5,7 +5,7 @@
 // across lanes (DESIGN.md §3) and the film weights each sample by 1.
 
 #include "core/math.h"
-#include "core/scene_description.h"
+#include "core/scene/scene_description.h"
 
 namespace phosphor {
 

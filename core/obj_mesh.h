@@ -10,7 +10,7 @@
 #include <filesystem>
 #include <string>
 
-#include "core/source_location.h"
+#include "core/scene/params/source_location.h"
 #include "core/triangle_mesh.h"
 
 namespace phosphor {

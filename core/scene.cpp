@@ -6,7 +6,7 @@
 #include <string>
 #include <limits>
 
-#include "core/emission_value.h"
+#include "core/scene/emission_value.h"
 #include "core/shape_builder.h"
 #include "spectral/colorimetry.h"
 #include "spectral/data_directory.h"
@@ -58,7 +58,7 @@ const char* emissionKey(EmissionUnit u) {
   }
 }
 
-// The range check of core/emission_value.h, with the light's geometry
+// The range check of core/scene/emission_value.h, with the light's geometry
 // (flux_lm depends on its area), before anything renders.
 SpectrumTable scaledEmission(const EmissionDesc& e, double scale, double powerFactor, SourceLocation where) {
   if (e.amountWhere.line > 0) where = e.amountWhere;

@@ -13,7 +13,7 @@
 #include "core/embree_scene.h"
 #include "core/lights.h"
 #include "core/materials/material.h"
-#include "core/scene_description.h"
+#include "core/scene/scene_description.h"
 #include "core/surface_point.h"
 #include "core/triangle_mesh.h"
 

@@ -9,7 +9,7 @@
 
 #include <string>
 
-#include "core/scene_description.h"
+#include "core/scene/scene_description.h"
 #include "core/triangle_mesh.h"
 
 namespace phosphor {

@@ -1,7 +1,7 @@
 #pragma once
 // The rules every tabulated spectrum's rows obey, wherever the table is
 // written: CSV files (spectrum_csv) and inline tables in scene files
-// (core/spectrum_value). Each check returns why a row breaks a rule, or an
+// (core/scene/spectrum_value). Each check returns why a row breaks a rule, or an
 // empty string; the caller adds the file, line and column.
 
 #include <optional>

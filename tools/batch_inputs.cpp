@@ -1,7 +1,7 @@
 #include "batch_inputs.h"
 
-#include "core/scene_inputs.h"
-#include "core/scene_parser.h"
+#include "core/scene/scene_inputs.h"
+#include "core/scene/scene_parser.h"
 #include "spectral/input_files.h"
 
 namespace phosphor {

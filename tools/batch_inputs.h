@@ -2,7 +2,7 @@
 // What a batch job's outputs depend on, recorded in its complete.json (and
 // each part's): the manifest, the base scene, the job's scene as written,
 // and every file that scene reads, with content hashes
-// (core/scene_inputs.h). A rerun redoes a job whose record differs, so an
+// (core/scene/scene_inputs.h). A rerun redoes a job whose record differs, so an
 // edit to the base scene, a lamp's CSV or the manifest is never skipped as
 // complete.
 

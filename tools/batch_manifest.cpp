@@ -6,8 +6,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "core/param_range.h"
-#include "core/param_set.h"
+#include "core/scene/params/param_range.h"
+#include "core/scene/params/param_set.h"
 #include "spectral/input_error.h"
 #include "spectral/input_files.h"
 

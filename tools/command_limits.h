@@ -1,6 +1,6 @@
 #pragma once
 // Checks of command-line values shared by the commands: ranges taken from
-// the scene rules (core/setting_ranges.h), so that `--max-depth 0` is
+// the scene rules (core/scene/setting_ranges.h), so that `--max-depth 0` is
 // refused with the words a scene's "max_depth": 0 gets, and the memory a
 // render needs, estimated before anything is allocated.
 
@@ -8,7 +8,7 @@
 #include <string>
 #include <string_view>
 
-#include "core/param_range.h"
+#include "core/scene/params/param_range.h"
 
 namespace phosphor {
 

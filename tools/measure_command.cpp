@@ -9,9 +9,9 @@
 
 #include "core/scene.h"
 #include "core/sample_range.h"
-#include "core/scene_inputs.h"
-#include "core/scene_parser.h"
-#include "core/setting_ranges.h"
+#include "core/scene/scene_inputs.h"
+#include "core/scene/scene_parser.h"
+#include "core/scene/setting_ranges.h"
 #include "command_limits.h"
 #include "integrators/irradiance/irradiance_measurement.h"
 #include "integrators/irradiance/irradiance_report.h"

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "core/scene_description.h"
+#include "core/scene/scene_description.h"
 #include "integrators/irradiance/irradiance_results.h"
 #include "output_paths.h"
 

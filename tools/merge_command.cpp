@@ -9,7 +9,7 @@
 #include <stdexcept>
 
 #include "core/sample_range.h"
-#include "core/scene_inputs.h"
+#include "core/scene/scene_inputs.h"
 #include "input_image.h"
 #include "integrators/irradiance/irradiance_merge.h"
 #include "measure_command.h"

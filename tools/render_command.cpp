@@ -19,9 +19,9 @@
 #include "core/render_progress.h"
 #include "core/scene.h"
 #include "core/sample_range.h"
-#include "core/scene_inputs.h"
-#include "core/scene_parser.h"
-#include "core/setting_ranges.h"
+#include "core/scene/scene_inputs.h"
+#include "core/scene/scene_parser.h"
+#include "core/scene/setting_ranges.h"
 #include "core/version.h"
 #include "integrators/path/path_integrator.h"
 #include "integrators/reuse/reuse_integrator.h"
@@ -49,7 +49,7 @@ std::string nowUtc() {
 }  // namespace
 
 void checkRenderFlags(const RenderCommandOptions& o) {
-  // The scene's rules for the same settings (core/setting_ranges.h).
+  // The scene's rules for the same settings (core/scene/setting_ranges.h).
   if (o.spp) checkFlagRange("--spp", *o.spp, kSppRange);
   if (o.seconds && !(*o.seconds > 0.0)) throw std::runtime_error("--time must be positive (seconds)");
   if (o.threads && *o.threads < 1) throw std::runtime_error("--threads must be at least 1");

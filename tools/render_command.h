@@ -41,7 +41,7 @@ struct RenderCommandOptions {
 };
 
 // The checks of the options that touch no file: ranges (the scene's own,
-// core/setting_ranges.h) and the outputs' extensions. runRender does them
+// core/scene/setting_ranges.h) and the outputs' extensions. runRender does them
 // first; throws std::runtime_error.
 void checkRenderFlags(const RenderCommandOptions& options);
 

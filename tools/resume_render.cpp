@@ -10,7 +10,7 @@
 
 #include "core/exr_layers.h"
 #include "core/sample_range.h"
-#include "core/scene_inputs.h"
+#include "core/scene/scene_inputs.h"
 #include "input_image.h"
 #include "integrators/render_passes.h"
 

@@ -54,7 +54,7 @@
 #include "core/materials/bsdf.h"
 #include "core/materials/ior.h"
 #include "core/materials/microfacet.h"
-#include "core/scene_description.h"
+#include "core/scene/scene_description.h"
 
 namespace phosphor {
 

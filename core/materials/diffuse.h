@@ -29,7 +29,7 @@
 #include "core/lane_spectrum.h"
 #include "core/materials/bsdf.h"
 #include "core/materials/texture.h"
-#include "core/scene_description.h"
+#include "core/scene/scene_description.h"
 
 namespace phosphor {
 

@@ -1,6 +1,6 @@
 #pragma once
 // The index of refraction n(λ) of a dielectric, built from its scene
-// description (IorDesc in core/scene_description.h): a constant, Cauchy
+// description (IorDesc in core/scene/scene_description.h): a constant, Cauchy
 // n = A + B/λ² + C/λ⁴, Sellmeier n² = 1 + Σ B_i λ²/(λ² − C_i) (both with λ in
 // µm, C_i in µm²), or a measured table n(λ) with λ in nm.
 //
@@ -20,7 +20,7 @@
 
 #include <variant>
 
-#include "core/scene_description.h"
+#include "core/scene/scene_description.h"
 
 namespace phosphor {
 

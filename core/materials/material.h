@@ -21,7 +21,7 @@
 #include "core/materials/conductor.h"
 #include "core/materials/dielectric.h"
 #include "core/materials/diffuse.h"
-#include "core/scene_description.h"
+#include "core/scene/scene_description.h"
 
 namespace phosphor {
 

@@ -1,5 +1,5 @@
 #pragma once
-// Measures the scene's irradiance sensors (core/irradiance_sensors.h) with
+// Measures the scene's irradiance sensors (core/scene/irradiance_sensors.h) with
 // the spectral path tracer: at each point, a virtual white Lambertian
 // receiver facing along the normal has outgoing radiance L_o = E / π, so π
 // times the path tracer's estimate of L_o (next-event estimation and BSDF

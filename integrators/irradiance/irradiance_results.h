@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "core/math.h"
-#include "core/scene_inputs.h"
+#include "core/scene/scene_inputs.h"
 
 namespace phosphor {
 
@@ -39,7 +39,7 @@ struct IrradianceResults {
   std::uint32_t firstSample = 0, seed = 0;
   double seconds = 0.0;
   std::string wavelengths;
-  InputHashes inputs;  // the scene and the files it read (core/scene_inputs.h)
+  InputHashes inputs;  // the scene and the files it read (core/scene/scene_inputs.h)
 
   // α-opic equivalent daylight (D65) illuminance in lx, and its standard error.
   double edi(const IrradianceReading& r, int alpha) const {

@@ -13,7 +13,7 @@
 #include <optional>
 #include <string_view>
 
-#include "core/scene_parser.h"
+#include "core/scene/scene_parser.h"
 #include "fuzz_expect.h"
 #include "spectral/data_directory.h"
 #include "tools/batch_manifest.h"

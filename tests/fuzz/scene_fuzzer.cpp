@@ -9,7 +9,7 @@
 #include <string_view>
 
 #include "core/scene.h"
-#include "core/scene_parser.h"
+#include "core/scene/scene_parser.h"
 #include "fuzz_expect.h"
 #include "spectral/data_directory.h"
 

@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "core/scene.h"
-#include "core/scene_description.h"
+#include "core/scene/scene_description.h"
 #include "integrators/path/path_integrator.h"
 #include "spectral/data_directory.h"
 #include "spectral/spectrum_catalog.h"

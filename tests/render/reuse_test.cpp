@@ -15,7 +15,7 @@
 
 #include <cmath>
 
-#include "core/scene_parser.h"
+#include "core/scene/scene_parser.h"
 #include "integrators/reuse/reuse_block.h"
 #include "integrators/reuse/reuse_integrator.h"
 #include "integrators/wavelength_samplers.h"

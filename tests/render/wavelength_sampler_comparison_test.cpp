@@ -19,7 +19,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "core/scene_parser.h"
+#include "core/scene/scene_parser.h"
 #include "spectral/colorimetry.h"
 #include "spectral/spectrum_integral.h"
 #include "integrators/wavelength_samplers.h"

@@ -2,7 +2,7 @@
 // Spectral inputs shared by the material tests: tables, a glass IOR and
 // wavelength tuples. Header-only; no test logic.
 
-#include "core/scene_description.h"
+#include "core/scene/scene_description.h"
 #include "spectral/spectrum_table.h"
 #include "spectral/wavelength_distribution.h"
 

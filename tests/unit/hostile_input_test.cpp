@@ -14,10 +14,10 @@
 #include <memory>
 #include <string>
 
-#include "core/param_node.h"
-#include "core/param_set.h"
-#include "core/scene_inputs.h"
-#include "core/scene_parser.h"
+#include "core/scene/params/param_node.h"
+#include "core/scene/params/param_set.h"
+#include "core/scene/scene_inputs.h"
+#include "core/scene/scene_parser.h"
 #include "spectral/input_error.h"
 #include "spectral/input_files.h"
 

@@ -8,7 +8,7 @@
 
 #include <cmath>
 
-#include "core/scene_parser.h"
+#include "core/scene/scene_parser.h"
 #include "spectral/alpha_opic.h"
 #include "spectral/data_directory.h"
 #include "spectral/colorimetry.h"

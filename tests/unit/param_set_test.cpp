@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "core/param_set.h"
+#include "core/scene/params/param_set.h"
 #include "spectral/input_error.h"
 
 namespace phosphor {

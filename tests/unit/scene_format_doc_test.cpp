@@ -10,7 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/scene_parser.h"
+#include "core/scene/scene_parser.h"
 #include "spectral/data_directory.h"
 #include "spectral/input_error.h"
 #include "support/temp_folder.h"

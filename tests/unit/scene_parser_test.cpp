@@ -5,8 +5,8 @@
 
 #include <cmath>
 
-#include "core/ior_value.h"
-#include "core/scene_parser.h"
+#include "core/scene/ior_value.h"
+#include "core/scene/scene_parser.h"
 #include "spectral/data_directory.h"
 #include "spectral/input_error.h"
 #include "support/temp_folder.h"

@@ -14,7 +14,7 @@
 
 #include "core/sampler.h"
 #include "core/scene.h"
-#include "core/scene_parser.h"
+#include "core/scene/scene_parser.h"
 
 namespace phosphor {
 namespace {

@@ -3,8 +3,8 @@
 
 #include <gtest/gtest.h>
 
-#include "core/param_set.h"
-#include "core/spectrum_value.h"
+#include "core/scene/params/param_set.h"
+#include "core/scene/spectrum_value.h"
 #include "spectral/blackbody.h"
 #include "spectral/colorimetry.h"
 #include "spectral/data_directory.h"

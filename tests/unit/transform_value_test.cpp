@@ -4,8 +4,8 @@
 
 #include <gtest/gtest.h>
 
-#include "core/param_set.h"
-#include "core/transform_value.h"
+#include "core/scene/params/param_set.h"
+#include "core/scene/transform_value.h"
 
 namespace phosphor {
 namespace {

@@ -31,7 +31,7 @@
 #include <gtest/gtest.h>
 
 #include "core/scene.h"
-#include "core/scene_parser.h"
+#include "core/scene/scene_parser.h"
 #include "integrators/irradiance/irradiance_measurement.h"
 #include "integrators/path/path_integrator.h"
 #include "integrators/reuse/reuse_integrator.h"

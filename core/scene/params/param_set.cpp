@@ -1,4 +1,4 @@
-#include "core/param_set.h"
+#include "core/scene/params/param_set.h"
 
 #include <algorithm>
 #include <cmath>

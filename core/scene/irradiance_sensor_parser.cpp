@@ -3,8 +3,8 @@
 #include <cmath>
 #include <set>
 
-#include "core/param_range.h"
-#include "core/setting_ranges.h"
+#include "core/scene/params/param_range.h"
+#include "core/scene/setting_ranges.h"
 
 namespace phosphor {
 namespace {

@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "core/math.h"
-#include "core/source_location.h"
+#include "core/scene/params/source_location.h"
 
 namespace phosphor {
 

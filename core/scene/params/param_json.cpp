@@ -15,7 +15,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/param_node.h"
+#include "core/scene/params/param_node.h"
 #include "spectral/input_error.h"
 
 namespace phosphor {

@@ -11,7 +11,7 @@
 // A singular result is an error at the value's line.
 
 #include "core/math.h"
-#include "core/param_set.h"
+#include "core/scene/params/param_set.h"
 
 namespace phosphor {
 

@@ -1,17 +1,17 @@
-#include "core/scene_parser.h"
+#include "core/scene/scene_parser.h"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
-#include "core/emission_value.h"
-#include "core/irradiance_sensor_parser.h"
-#include "core/name_suggestions.h"
-#include "core/param_range.h"
-#include "core/param_set.h"
-#include "core/scene_objects.h"
-#include "core/setting_ranges.h"
-#include "core/spectrum_value.h"
+#include "core/scene/emission_value.h"
+#include "core/scene/irradiance_sensor_parser.h"
+#include "core/scene/params/name_suggestions.h"
+#include "core/scene/params/param_range.h"
+#include "core/scene/params/param_set.h"
+#include "core/scene/scene_objects.h"
+#include "core/scene/setting_ranges.h"
+#include "core/scene/spectrum_value.h"
 #include "spectral/data_directory.h"
 #include "spectral/input_error.h"
 

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "core/scene_description.h"
+#include "core/scene/scene_description.h"
 
 namespace phosphor {
 

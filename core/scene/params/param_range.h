@@ -7,7 +7,7 @@
 #include <string>
 #include <string_view>
 
-#include "core/param_set.h"
+#include "core/scene/params/param_set.h"
 
 namespace phosphor {
 

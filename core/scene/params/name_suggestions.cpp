@@ -1,4 +1,4 @@
-#include "core/name_suggestions.h"
+#include "core/scene/params/name_suggestions.h"
 
 #include <algorithm>
 #include <cctype>

@@ -11,9 +11,9 @@
 // here it is only validated: the amount positive, the spectrum not zero, and
 // for photometric units a spectrum with luminous content (∫ S V dλ > 0).
 
-#include "core/param_set.h"
-#include "core/scene_description.h"
-#include "core/spectrum_value.h"
+#include "core/scene/params/param_set.h"
+#include "core/scene/scene_description.h"
+#include "core/scene/spectrum_value.h"
 
 namespace phosphor {
 

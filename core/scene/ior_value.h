@@ -9,9 +9,9 @@
 // Every form must give a finite n > 0 over 360–830 nm; a Sellmeier
 // resonance (λ = √C_i) inside that range is an error.
 
-#include "core/param_set.h"
-#include "core/scene_description.h"
-#include "core/spectrum_value.h"
+#include "core/scene/params/param_set.h"
+#include "core/scene/scene_description.h"
+#include "core/scene/spectrum_value.h"
 
 namespace phosphor {
 

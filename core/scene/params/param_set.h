@@ -24,7 +24,7 @@
 #include <vector>
 
 #include "core/math.h"
-#include "core/param_node.h"
+#include "core/scene/params/param_node.h"
 
 namespace phosphor {
 

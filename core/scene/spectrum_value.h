@@ -19,7 +19,7 @@
 #include <optional>
 #include <string>
 
-#include "core/param_set.h"
+#include "core/scene/params/param_set.h"
 #include "spectral/rgb_upsampling.h"
 #include "spectral/spectrum_catalog.h"
 #include "spectral/srgb_basis.h"

@@ -1,10 +1,10 @@
-#include "core/spectrum_value.h"
+#include "core/scene/spectrum_value.h"
 
 #include <algorithm>
 #include <cctype>
 
-#include "core/name_suggestions.h"
-#include "core/param_range.h"
+#include "core/scene/params/name_suggestions.h"
+#include "core/scene/params/param_range.h"
 #include "spectral/blackbody.h"
 #include "spectral/input_error.h"
 #include "spectral/spectrum_csv.h"

@@ -13,7 +13,7 @@
 #include <string>
 #include <string_view>
 
-#include "core/scene_description.h"
+#include "core/scene/scene_description.h"
 #include "spectral/spectrum_catalog.h"
 
 namespace phosphor {

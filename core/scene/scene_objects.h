@@ -4,9 +4,9 @@
 
 #include <vector>
 
-#include "core/param_set.h"
-#include "core/scene_description.h"
-#include "core/spectrum_value.h"
+#include "core/scene/params/param_set.h"
+#include "core/scene/scene_description.h"
+#include "core/scene/spectrum_value.h"
 
 namespace phosphor {
 

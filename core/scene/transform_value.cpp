@@ -1,8 +1,8 @@
-#include "core/transform_value.h"
+#include "core/scene/transform_value.h"
 
 #include <cmath>
 
-#include "core/param_range.h"
+#include "core/scene/params/param_range.h"
 
 namespace phosphor {
 namespace {

@@ -1,14 +1,14 @@
-#include "core/scene_objects.h"
+#include "core/scene/scene_objects.h"
 
 #include <algorithm>
 #include <cctype>
 #include <system_error>
 
-#include "core/emission_value.h"
-#include "core/ior_value.h"
-#include "core/name_suggestions.h"
-#include "core/param_range.h"
-#include "core/transform_value.h"
+#include "core/scene/emission_value.h"
+#include "core/scene/ior_value.h"
+#include "core/scene/params/name_suggestions.h"
+#include "core/scene/params/param_range.h"
+#include "core/scene/transform_value.h"
 #include "spectral/input_error.h"
 #include "spectral/input_files.h"
 

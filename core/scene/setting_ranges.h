@@ -5,7 +5,7 @@
 // the same, so a value one of them refuses the other refuses too, with the
 // same words ("must be at least 1, found 0").
 
-#include "core/param_range.h"
+#include "core/scene/params/param_range.h"
 
 namespace phosphor {
 

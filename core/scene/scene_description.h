@@ -12,9 +12,9 @@
 #include <variant>
 #include <vector>
 
-#include "core/irradiance_sensors.h"
+#include "core/scene/irradiance_sensors.h"
 #include "core/math.h"
-#include "core/source_location.h"
+#include "core/scene/params/source_location.h"
 #include "spectral/sensor.h"
 #include "spectral/srgb_basis.h"
 #include "spectral/spectrum_table.h"
@@ -148,7 +148,7 @@ struct SceneDescription {
   IrradianceSensorsDesc sensors;  // lighting-study sensors, if any
   // The scene file (when read from one) and every file it reads: spectrum
   // CSVs, meshes, textures. Absolute, in first-read order, each once; what
-  // core/scene_inputs.h hashes.
+  // core/scene/scene_inputs.h hashes.
   std::vector<std::filesystem::path> inputFiles;
 };
 

@@ -1,4 +1,4 @@
-#include "core/param_range.h"
+#include "core/scene/params/param_range.h"
 
 #include <cmath>
 #include <sstream>

@@ -1,4 +1,4 @@
-#include "core/scene_inputs.h"
+#include "core/scene/scene_inputs.h"
 
 #include <algorithm>
 #include <sstream>

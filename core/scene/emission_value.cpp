@@ -1,6 +1,6 @@
-#include "core/emission_value.h"
+#include "core/scene/emission_value.h"
 
-#include "core/param_range.h"
+#include "core/scene/params/param_range.h"
 #include "spectral/colorimetry.h"
 
 #include <cstdio>
