@@ -1,20 +1,13 @@
 add_subdirectory(scene)
 
 # phosphor_core: math, the sampler, shapes and OBJ meshes, the Embree scene,
-# camera, lights, materials and textures, film, EXR output and progress.
-# Embree, OpenImageIO, OpenColorIO, OpenEXR and TBB are linked here, where
-# they are used.
-configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/core/phosphor_version.h @ONLY)
-
+# camera, lights, materials and textures, film. Embree, TBB and (for
+# textures) OpenImageIO and OpenColorIO are linked here, where they are used.
 add_library(phosphor_core STATIC
   atomic_file.cpp
   camera.cpp
   color_difference.cpp
-  color_preview.cpp
   embree_scene.cpp
-  exr_layers.cpp
-  exr_output.cpp
-  falsecolor_preview.cpp
   film.cpp
   image_metrics.cpp
   lights.cpp
@@ -28,15 +21,13 @@ add_library(phosphor_core STATIC
   materials/parameter_checks.cpp
   materials/texture.cpp
   obj_mesh.cpp
-  png_output.cpp
-  render_progress.cpp
   sampler.cpp
   scene.cpp
   shape_builder.cpp
-  version.cpp
 )
-target_include_directories(phosphor_core PUBLIC
-  ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_include_directories(phosphor_core PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(phosphor_core
   PUBLIC phosphor_scene phosphor_spectral phosphor_warnings glm::glm TBB::tbb
-  PRIVATE embree tinyobjloader::tinyobjloader PkgConfig::OIIO PkgConfig::OCIO OpenEXR::OpenEXR Imath::Imath fmt::fmt)
+  PRIVATE embree tinyobjloader::tinyobjloader PkgConfig::OIIO PkgConfig::OCIO)
+
+add_subdirectory(output)

@@ -13,4 +13,4 @@ add_library(phosphor_integrators STATIC
   wavelength_samplers.cpp
 )
 target_include_directories(phosphor_integrators PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(phosphor_integrators PUBLIC phosphor_core TBB::tbb PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(phosphor_integrators PUBLIC phosphor_core phosphor_output TBB::tbb PRIVATE fmt::fmt nlohmann_json::nlohmann_json)

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "core/render_progress.h"
+#include "core/output/render_progress.h"
 #include "integrators/path/path_integrator.h"
 #include "integrators/spectral_estimate.h"
 

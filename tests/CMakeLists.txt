@@ -32,7 +32,7 @@ add_executable(phosphor_unit_tests
   unit/spectrum_table_test.cpp
   unit/texture_test.cpp
 )
-target_link_libraries(phosphor_unit_tests PRIVATE phosphor_core phosphor_test_support
+target_link_libraries(phosphor_unit_tests PRIVATE phosphor_output phosphor_core phosphor_test_support
   GTest::gtest_main embree PkgConfig::OIIO PkgConfig::OCIO)
 target_compile_definitions(phosphor_unit_tests PRIVATE
   PHOSPHOR_SOURCE_DATA_DIR="${PHOSPHOR_SOURCE_DATA_DIR}")

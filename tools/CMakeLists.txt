@@ -17,7 +17,7 @@ add_library(phosphor_cli STATIC
   spectrum_commands.cpp
 )
 target_include_directories(phosphor_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(phosphor_cli PUBLIC phosphor_integrators phosphor_core CLI11::CLI11 fmt::fmt
+target_link_libraries(phosphor_cli PUBLIC phosphor_integrators phosphor_output phosphor_core CLI11::CLI11 fmt::fmt
   nlohmann_json::nlohmann_json
   PkgConfig::OIIO)
 add_executable(phosphor phosphor_main.cpp)

@@ -2,7 +2,7 @@
 
 #include <fmt/core.h>
 
-#include "core/version.h"
+#include "core/output/version.h"
 #include "spectrum_commands.h"
 #include "merge_command.h"
 

@@ -7,9 +7,9 @@
 #include <stdexcept>
 #include <vector>
 
-#include "core/color_preview.h"
+#include "core/output/color_preview.h"
 #include "input_image.h"
-#include "core/falsecolor_preview.h"
+#include "core/output/falsecolor_preview.h"
 
 namespace phosphor {
 

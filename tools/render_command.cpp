@@ -13,16 +13,16 @@
 #include <optional>
 #include <stdexcept>
 
-#include "core/color_preview.h"
-#include "core/exr_output.h"
-#include "core/falsecolor_preview.h"
-#include "core/render_progress.h"
+#include "core/output/color_preview.h"
+#include "core/output/exr_output.h"
+#include "core/output/falsecolor_preview.h"
+#include "core/output/render_progress.h"
 #include "core/scene.h"
 #include "core/sample_range.h"
 #include "core/scene/scene_inputs.h"
 #include "core/scene/scene_parser.h"
 #include "core/scene/setting_ranges.h"
-#include "core/version.h"
+#include "core/output/version.h"
 #include "integrators/path/path_integrator.h"
 #include "integrators/reuse/reuse_integrator.h"
 #include "integrators/wavelength_samplers.h"

@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "core/exr_layers.h"
+#include "core/output/exr_layers.h"
 #include "core/sample_range.h"
 #include "core/scene/scene_inputs.h"
 #include "input_image.h"

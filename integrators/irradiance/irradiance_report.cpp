@@ -8,7 +8,7 @@
 #include <limits>
 
 #include "core/atomic_file.h"
-#include "core/falsecolor_preview.h"
+#include "core/output/falsecolor_preview.h"
 #include "spectral/alpha_opic.h"
 
 namespace phosphor {

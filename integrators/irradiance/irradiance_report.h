@@ -21,7 +21,7 @@ GridSummary summarizeGrid(const IrradianceResults& results, const IrradianceGrid
 void writeIrradianceCsv(const std::filesystem::path& path, const IrradianceResults& results);
 void writeIrradianceJson(const std::filesystem::path& path, const IrradianceResults& results);
 // The grid's illuminance in lx on the false-colour log scale with a legend
-// (core/falsecolor_preview.h), each point a square of cellPixels.
+// (core/output/falsecolor_preview.h), each point a square of cellPixels.
 void writeGridFalseColor(const std::filesystem::path& path, const IrradianceResults& results,
                          const IrradianceGrid& grid, int cellPixels = 24);
 

@@ -14,7 +14,7 @@
 #include <string>
 
 #include "core/film.h"
-#include "core/render_progress.h"
+#include "core/output/render_progress.h"
 #include "core/scene.h"
 #include "integrators/path/path_settings.h"
 #include "spectral/wavelength_distribution.h"

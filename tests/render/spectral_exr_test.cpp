@@ -17,7 +17,7 @@
 #include <filesystem>
 #include <map>
 
-#include "core/exr_output.h"
+#include "core/output/exr_output.h"
 #include "integrators/wavelength_samplers.h"
 #include "render/render_test_scenes.h"
 #include "spectral/colorimetry.h"

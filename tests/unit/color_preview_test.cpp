@@ -11,7 +11,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include "core/color_preview.h"
+#include "core/output/color_preview.h"
 
 namespace phosphor {
 namespace {

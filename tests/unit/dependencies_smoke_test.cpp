@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "core/embree_scene.h"
-#include "core/version.h"
+#include "core/output/version.h"
 
 namespace OCIO = OCIO_NAMESPACE;
 

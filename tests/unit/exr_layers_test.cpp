@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "core/exr_layers.h"
+#include "core/output/exr_layers.h"
 
 namespace phosphor {
 namespace {

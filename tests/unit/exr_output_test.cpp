@@ -8,7 +8,7 @@
 
 #include <filesystem>
 
-#include "core/exr_output.h"
+#include "core/output/exr_output.h"
 
 namespace phosphor {
 namespace {

@@ -13,7 +13,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include "core/falsecolor_preview.h"
+#include "core/output/falsecolor_preview.h"
 
 namespace phosphor {
 namespace {

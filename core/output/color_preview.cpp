@@ -7,7 +7,7 @@
 #include <cstdlib>
 #include <stdexcept>
 
-#include "core/png_output.h"
+#include "core/output/png_output.h"
 #include "spectral/data_directory.h"
 #include "spectral/input_files.h"
 

@@ -6,7 +6,7 @@
 #include <oneapi/tbb/version.h>
 
 #include "core/embree_scene.h"
-#include "core/phosphor_version.h"
+#include "core/output/phosphor_version.h"
 
 namespace phosphor {
 

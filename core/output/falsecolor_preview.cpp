@@ -9,7 +9,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "core/png_output.h"
+#include "core/output/png_output.h"
 
 namespace phosphor {
 namespace {
