@@ -6,10 +6,8 @@ add_subdirectory(scene)
 add_library(phosphor_core STATIC
   atomic_file.cpp
   camera.cpp
-  color_difference.cpp
   embree_scene.cpp
   film.cpp
-  image_metrics.cpp
   lights.cpp
   materials/conductor.cpp
   materials/dielectric.cpp

@@ -18,7 +18,6 @@ add_executable(phosphor_unit_tests
   unit/exr_output_test.cpp
   unit/falsecolor_preview_test.cpp
   unit/fresnel_test.cpp
-  unit/image_metrics_test.cpp
   unit/ior_test.cpp
   unit/material_test.cpp
   unit/microfacet_test.cpp
@@ -61,8 +60,9 @@ target_compile_definitions(phosphor_scene_tests PRIVATE
 gtest_discover_tests(phosphor_scene_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 # Unit tests of the command-line program's own parts (tools/): output
-# paths checked and committed, safe file names, temporary names.
-add_executable(phosphor_cli_tests unit/output_paths_test.cpp)
+# paths checked and committed, safe file names, temporary names; the error
+# metrics of `phosphor compare`.
+add_executable(phosphor_cli_tests unit/image_metrics_test.cpp unit/output_paths_test.cpp)
 target_link_libraries(phosphor_cli_tests PRIVATE phosphor_cli phosphor_test_support GTest::gtest_main)
 gtest_discover_tests(phosphor_cli_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 

@@ -4,9 +4,11 @@ add_library(phosphor_cli STATIC
   batch_command.cpp
   batch_inputs.cpp
   batch_manifest.cpp
+  color_difference.cpp
   command_limits.cpp
   command_line.cpp
   compare_command.cpp
+  image_metrics.cpp
   input_image.cpp
   measure_command.cpp
   merge_command.cpp

@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "core/image_metrics.h"
+#include "image_metrics.h"
 #include "input_image.h"
 
 namespace phosphor {

@@ -1,6 +1,6 @@
 #pragma once
 // `phosphor compare IMAGE.exr REFERENCE.exr [--channel Y] [--white Y_w] [--json]`:
-// the error metrics of core/image_metrics.h on luminance (the Y channel, or
+// the error metrics of tools/image_metrics.h on luminance (the Y channel, or
 // the one named by --channel) and on every channel, the mean CIEDE2000 of
 // the colour when both have XYZ, and the count of non-finite pixels.
 // Images of different size or different channels are an error naming both

@@ -9,8 +9,8 @@
 #include <array>
 #include <cmath>
 
-#include "core/color_difference.h"
-#include "core/image_metrics.h"
+#include "color_difference.h"
+#include "image_metrics.h"
 
 namespace phosphor {
 namespace {

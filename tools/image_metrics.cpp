@@ -4,7 +4,7 @@
 #include <array>
 #include <cmath>
 
-#include "core/color_difference.h"
+#include "color_difference.h"
 
 namespace phosphor {
 namespace {
