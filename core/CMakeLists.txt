@@ -1,31 +1,8 @@
+# The core in three layers, each a folder and a library, each including
+# only the ones before it: scene/ (phosphor_scene, the scene file reader),
+# render/ (phosphor_core, the traceable scene and what paths are made of),
+# output/ (phosphor_output, images and previews of the results). math.h,
+# here, is the one header that includes GLM; every layer uses it.
 add_subdirectory(scene)
-
-# phosphor_core: math, the sampler, shapes and OBJ meshes, the Embree scene,
-# camera, lights, materials and textures, film. Embree, TBB and (for
-# textures) OpenImageIO and OpenColorIO are linked here, where they are used.
-add_library(phosphor_core STATIC
-  atomic_file.cpp
-  camera.cpp
-  embree_scene.cpp
-  film.cpp
-  lights.cpp
-  materials/conductor.cpp
-  materials/dielectric.cpp
-  materials/diffuse.cpp
-  materials/fresnel.cpp
-  materials/ior.cpp
-  materials/material.cpp
-  materials/microfacet.cpp
-  materials/parameter_checks.cpp
-  materials/texture.cpp
-  obj_mesh.cpp
-  sampler.cpp
-  scene.cpp
-  shape_builder.cpp
-)
-target_include_directories(phosphor_core PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(phosphor_core
-  PUBLIC phosphor_scene phosphor_spectral phosphor_warnings glm::glm TBB::tbb
-  PRIVATE embree tinyobjloader::tinyobjloader PkgConfig::OIIO PkgConfig::OCIO)
-
+add_subdirectory(render)
 add_subdirectory(output)

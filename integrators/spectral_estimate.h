@@ -15,7 +15,7 @@
 
 #include <array>
 
-#include "core/lane_spectrum.h"
+#include "core/render/lane_spectrum.h"
 #include "spectral/sensor.h"
 #include "spectral/wavelength_distribution.h"
 

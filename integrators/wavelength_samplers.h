@@ -18,7 +18,7 @@
 
 #include <string>
 
-#include "core/lights.h"
+#include "core/render/lights.h"
 #include "spectral/sensor.h"
 #include "spectral/wavelength_distribution.h"
 

@@ -10,7 +10,7 @@
 
 #include "batch_inputs.h"
 #include "batch_manifest.h"
-#include "core/atomic_file.h"
+#include "core/render/atomic_file.h"
 #include "core/scene/irradiance_sensors.h"
 #include "core/scene/scene_parser.h"
 #include "measure_command.h"

@@ -7,8 +7,8 @@
 #include <memory>
 #include <stdexcept>
 
-#include "core/scene.h"
-#include "core/sample_range.h"
+#include "core/render/scene.h"
+#include "core/render/sample_range.h"
 #include "core/scene/scene_inputs.h"
 #include "core/scene/scene_parser.h"
 #include "core/scene/setting_ranges.h"

@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "core/sample_range.h"
+#include "core/render/sample_range.h"
 #include "core/scene/scene_inputs.h"
 #include "input_image.h"
 #include "integrators/irradiance/irradiance_merge.h"

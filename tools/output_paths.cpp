@@ -10,7 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "core/atomic_file.h"
+#include "core/render/atomic_file.h"
 
 namespace phosphor {
 namespace {

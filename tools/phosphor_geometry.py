@@ -1,6 +1,6 @@
 """Phosphor's shapes as world-space triangle meshes, for the Mitsuba comparison.
 
-Phosphor renders every shape as triangles (core/shape_builder.cpp): disks as
+Phosphor renders every shape as triangles (core/render/shape_builder.cpp): disks as
 96-gons and spheres as 64 × 128 latitude-longitude meshes. Mitsuba's analytic
 disk and sphere differ from those by about 0.1 % in area, a bias the
 comparison is meant to see at 0.5 %, so the same polygons are handed to
@@ -116,7 +116,7 @@ def read_obj(path, key):
     """Positions and normals of an OBJ file, its faces triangulated as
     tinyobjloader does for Phosphor: a quad along its shorter diagonal,
     larger (convex) polygons as a fan. Normals are kept only if every
-    corner has one (core/obj_mesh.cpp)."""
+    corner has one (core/render/obj_mesh.cpp)."""
     v, vn, corners = [], [], []
     with open(path) as f:
         for line in f:
@@ -163,7 +163,7 @@ def read_obj(path, key):
 
 
 def place(mesh, to_world, flip_normals):
-    """Object space → world (core/shape_builder.cpp placeMesh): a mirroring
+    """Object space → world (core/render/shape_builder.cpp placeMesh): a mirroring
     transform or flip_normals reverses the winding (both cancel), normals go
     through the inverse transpose; degenerate triangles are dropped."""
     lin = to_world[:3, :3]

@@ -4,7 +4,7 @@ A Phosphor spectrum is a table: linear between its rows, exactly zero outside
 them (docs/spectrum-csv.md). This module resolves every SPECTRUM form of
 docs/scene-format.md that has a closed definition (built-in names, CSV files,
 inline tables, constants, black bodies, scaling) into such a table, and
-reproduces the photometric scaling of core/scene.cpp `emissionScale`.
+reproduces the photometric scaling of core/render/scene.cpp `emissionScale`.
 RGB colours are refused: their spectra come from Phosphor's own fit.
 """
 
@@ -157,7 +157,7 @@ class SpectrumResolver:
 
 
 def emission_scale(amount_key, amount, spectrum, photopic, area_factor):
-    """The factor Phosphor multiplies an emission table by (core/scene.cpp
+    """The factor Phosphor multiplies an emission table by (core/render/scene.cpp
     `emissionScale`): radiometric `scale` as given; photometric amounts
     divided by K_m ∫ S V dλ (and, for flux, by the light's power factor:
     π A per emitting face of an area light, 4π for a point light)."""

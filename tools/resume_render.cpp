@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "core/output/exr_layers.h"
-#include "core/sample_range.h"
+#include "core/render/sample_range.h"
 #include "core/scene/scene_inputs.h"
 #include "input_image.h"
 #include "integrators/render_passes.h"

@@ -7,8 +7,8 @@
 #include <map>
 #include <string>
 
-#include "core/film.h"
-#include "core/scene.h"
+#include "core/render/film.h"
+#include "core/render/scene.h"
 
 namespace phosphor {
 

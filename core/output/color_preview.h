@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "core/film.h"
+#include "core/render/film.h"
 
 namespace phosphor {
 

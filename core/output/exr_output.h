@@ -11,8 +11,8 @@
 #include <utility>
 #include <vector>
 
-#include "core/film.h"
 #include "core/output/exr_layers.h"
+#include "core/render/film.h"
 
 namespace phosphor {
 

@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "core/atomic_file.h"
+#include "core/render/atomic_file.h"
 
 namespace phosphor {
 

@@ -5,8 +5,8 @@
 #include <OpenImageIO/imageio.h>
 #include <oneapi/tbb/version.h>
 
-#include "core/embree_scene.h"
 #include "core/output/phosphor_version.h"
+#include "core/render/embree_scene.h"
 
 namespace phosphor {
 

@@ -8,8 +8,8 @@
 #include <memory>
 #include <stdexcept>
 
-#include "core/embree_scene.h"
-#include "core/sampling.h"
+#include "core/render/embree_scene.h"
+#include "core/render/sampling.h"
 #include "integrators/path/path_tracer.h"
 #include "integrators/spectral_estimate.h"
 #include "integrators/wavelength_samplers.h"

@@ -15,7 +15,7 @@
 
 #include <string>
 
-#include "core/scene.h"
+#include "core/render/scene.h"
 #include "integrators/irradiance/irradiance_results.h"
 #include "integrators/path/path_settings.h"
 

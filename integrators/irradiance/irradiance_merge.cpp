@@ -9,7 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "core/sample_range.h"
+#include "core/render/sample_range.h"
 #include "spectral/alpha_opic.h"
 #include "spectral/input_files.h"
 

@@ -7,8 +7,8 @@
 #include <cmath>
 #include <limits>
 
-#include "core/atomic_file.h"
 #include "core/output/falsecolor_preview.h"
+#include "core/render/atomic_file.h"
 #include "spectral/alpha_opic.h"
 
 namespace phosphor {

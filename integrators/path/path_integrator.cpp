@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <memory>
 
-#include "core/embree_scene.h"
+#include "core/render/embree_scene.h"
 #include "integrators/path/path_tracer.h"
 #include "integrators/render_passes.h"
 #include "integrators/spectral_estimate.h"

@@ -13,9 +13,9 @@
 #include <cstdint>
 #include <string>
 
-#include "core/film.h"
 #include "core/output/render_progress.h"
-#include "core/scene.h"
+#include "core/render/film.h"
+#include "core/render/scene.h"
 #include "integrators/path/path_settings.h"
 #include "spectral/wavelength_distribution.h"
 

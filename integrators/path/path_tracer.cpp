@@ -4,7 +4,7 @@
 #include <cmath>
 #include <variant>
 
-#include "core/frame.h"
+#include "core/render/frame.h"
 
 namespace phosphor {
 

@@ -20,11 +20,11 @@
 
 #include <cstdint>
 
-#include "core/camera.h"
-#include "core/lane_spectrum.h"
-#include "core/lights.h"
-#include "core/sampler.h"
-#include "core/scene.h"
+#include "core/render/camera.h"
+#include "core/render/lane_spectrum.h"
+#include "core/render/lights.h"
+#include "core/render/sampler.h"
+#include "core/render/scene.h"
 #include "integrators/path/path_settings.h"
 #include "integrators/reuse/reuse_vertices.h"
 

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <variant>
 
-#include "core/frame.h"
-#include "core/sampling.h"
+#include "core/render/frame.h"
+#include "core/render/sampling.h"
 
 namespace phosphor {
 

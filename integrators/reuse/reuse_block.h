@@ -33,7 +33,7 @@
 #include <cstdint>
 #include <span>
 
-#include "core/scene.h"
+#include "core/render/scene.h"
 #include "integrators/path/path_tracer.h"
 #include "integrators/reuse/reuse_vertices.h"
 

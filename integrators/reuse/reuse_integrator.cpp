@@ -9,7 +9,7 @@
 #include <memory>
 #include <stdexcept>
 
-#include "core/embree_scene.h"
+#include "core/render/embree_scene.h"
 #include "integrators/path/path_tracer.h"
 #include "integrators/render_passes.h"
 #include "integrators/reuse/reuse_block.h"

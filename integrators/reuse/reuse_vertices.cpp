@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "core/sampling.h"
+#include "core/render/sampling.h"
 
 namespace phosphor {
 

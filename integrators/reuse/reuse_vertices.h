@@ -11,9 +11,9 @@
 // same side, exactly. Glossy, specular and dispersive vertices do neither,
 // and their pixels keep their own path (see reuse_integrator.h).
 
-#include "core/lane_spectrum.h"
 #include "core/math.h"
-#include "core/surface_point.h"
+#include "core/render/lane_spectrum.h"
+#include "core/render/surface_point.h"
 
 namespace phosphor {
 

@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <string>
 
-#include "core/obj_mesh.h"
-#include "core/shape_builder.h"
+#include "core/render/obj_mesh.h"
+#include "core/render/shape_builder.h"
 #include "fuzz_expect.h"
 
 using namespace phosphor;

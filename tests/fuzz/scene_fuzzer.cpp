@@ -8,7 +8,7 @@
 #include <optional>
 #include <string_view>
 
-#include "core/scene.h"
+#include "core/render/scene.h"
 #include "core/scene/scene_parser.h"
 #include "fuzz_expect.h"
 #include "spectral/data_directory.h"

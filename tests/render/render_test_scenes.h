@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "core/scene.h"
+#include "core/render/scene.h"
 #include "core/scene/scene_description.h"
 #include "integrators/path/path_integrator.h"
 #include "spectral/data_directory.h"

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "core/materials/local_directions.h"
+#include "core/render/materials/local_directions.h"
 #include "support/material_fixtures.h"
 #include "support/sphere_chi_square.h"
 

@@ -9,7 +9,7 @@
 #include <algorithm>
 #include <vector>
 
-#include "core/lights.h"
+#include "core/render/lights.h"
 #include "integrators/wavelength_samplers.h"
 #include "spectral/data_directory.h"
 #include "spectral/spectrum_catalog.h"

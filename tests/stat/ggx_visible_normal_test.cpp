@@ -11,7 +11,7 @@
 #include <ostream>
 #include <string>
 
-#include "core/materials/microfacet.h"
+#include "core/render/materials/microfacet.h"
 #include "support/sphere_chi_square.h"
 
 namespace phosphor {

@@ -7,8 +7,8 @@
 
 #include <vector>
 
-#include "core/lights.h"
-#include "core/shape_builder.h"
+#include "core/render/lights.h"
+#include "core/render/shape_builder.h"
 #include "support/chi_square.h"
 
 namespace phosphor {

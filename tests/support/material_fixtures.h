@@ -7,7 +7,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/materials/material.h"
+#include "core/render/materials/material.h"
 #include "support/chi_square.h"
 #include "support/spectrum_fixtures.h"
 

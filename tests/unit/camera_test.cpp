@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "core/camera.h"
+#include "core/render/camera.h"
 
 namespace phosphor {
 namespace {

@@ -12,8 +12,8 @@
 #include <limits>
 #include <vector>
 
-#include "core/embree_scene.h"
 #include "core/output/version.h"
+#include "core/render/embree_scene.h"
 
 namespace OCIO = OCIO_NAMESPACE;
 

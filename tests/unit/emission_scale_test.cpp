@@ -4,8 +4,8 @@
 
 #include <gtest/gtest.h>
 
-#include "core/lights.h"
-#include "core/scene.h"
+#include "core/render/lights.h"
+#include "core/render/scene.h"
 #include "spectral/colorimetry.h"
 #include "spectral/data_directory.h"
 #include "spectral/input_error.h"

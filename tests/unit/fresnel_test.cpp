@@ -1,4 +1,4 @@
-// Fresnel reflectance (core/materials/fresnel.h) against closed forms:
+// Fresnel reflectance (core/render/materials/fresnel.h) against closed forms:
 // normal incidence, Brewster's angle, total internal reflection, and the
 // conductor formula written independently in real arithmetic.
 
@@ -7,7 +7,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/materials/fresnel.h"
+#include "core/render/materials/fresnel.h"
 
 namespace phosphor {
 namespace {

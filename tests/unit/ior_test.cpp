@@ -1,4 +1,4 @@
-// The IOR evaluator (core/materials/ior.h): closed forms for Cauchy and
+// The IOR evaluator (core/render/materials/ior.h): closed forms for Cauchy and
 // Sellmeier, tables, validation and the dispersive() flag.
 
 #include <gtest/gtest.h>
@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "core/materials/ior.h"
+#include "core/render/materials/ior.h"
 #include "support/spectrum_fixtures.h"
 
 namespace phosphor {

@@ -1,4 +1,4 @@
-// The Material wrapper (core/materials/material.h): sides and the two-sided
+// The Material wrapper (core/render/materials/material.h): sides and the two-sided
 // flag, and makeMaterial's construction and error reporting.
 
 #include <gtest/gtest.h>
@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "core/materials/local_directions.h"
+#include "core/render/materials/local_directions.h"
 #include "spectral/input_error.h"
 #include "support/material_fixtures.h"
 

@@ -1,4 +1,4 @@
-// GGX (core/materials/microfacet.h): normalisation of D and of the visible
+// GGX (core/render/materials/microfacet.h): normalisation of D and of the visible
 // normal density by adaptive cubature, Smith Λ closed forms, and the two
 // height-correlated G2 forms.
 
@@ -7,7 +7,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/materials/microfacet.h"
+#include "core/render/materials/microfacet.h"
 #include "support/sphere_chi_square.h"
 
 namespace phosphor {

@@ -7,7 +7,7 @@
 #include <set>
 #include <vector>
 
-#include "core/sampler.h"
+#include "core/render/sampler.h"
 
 namespace phosphor {
 namespace {

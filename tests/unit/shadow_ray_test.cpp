@@ -12,8 +12,8 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
-#include "core/sampler.h"
-#include "core/scene.h"
+#include "core/render/sampler.h"
+#include "core/render/scene.h"
 #include "core/scene/scene_parser.h"
 
 namespace phosphor {

@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "core/shape_builder.h"
+#include "core/render/shape_builder.h"
 #include "spectral/input_error.h"
 
 namespace phosphor {

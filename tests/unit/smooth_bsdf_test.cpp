@@ -7,7 +7,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/materials/fresnel.h"
+#include "core/render/materials/fresnel.h"
 #include "support/material_fixtures.h"
 
 namespace phosphor {

@@ -1,4 +1,4 @@
-// Diffuse image textures (core/materials/texture.h, diffuse.h): 8-bit PNGs
+// Diffuse image textures (core/render/materials/texture.h, diffuse.h): 8-bit PNGs
 // are sRGB-decoded by OpenColorIO, EXRs are linear; the reflectance of a
 // texel is the basis combination of its linear colour; uv (0, 0) is the
 // bottom-left of the image and lookups wrap; unreadable files are
@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "core/materials/material.h"
+#include "core/render/materials/material.h"
 #include "spectral/data_directory.h"
 #include "spectral/input_error.h"
 #include "support/material_fixtures.h"

@@ -5,7 +5,7 @@
 // it; the whole configuration at 1 mm, 1 m and 1 km (irradiance at a fixed
 // luminance does not depend on scale). The disk is compared with the
 // polygon Phosphor actually renders: kDiskSegments segments
-// (core/shape_builder.h). max_depth 1 is direct lighting (the sensor's
+// (core/render/shape_builder.h). max_depth 1 is direct lighting (the sensor's
 // own vertex does next-event estimation and one BSDF sample; the vertex
 // that sample reaches contributes only its emission: path_tracer.cpp), so
 // the box's grey walls add nothing and only occlude.
@@ -23,7 +23,7 @@
 #include <string>
 #include <vector>
 
-#include "core/shape_builder.h"
+#include "core/render/shape_builder.h"
 #include "render/render_test_scenes.h"
 #include "validation/lambert_polygon.h"
 #include "validation/seed_statistics.h"

@@ -30,7 +30,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
-#include "core/scene.h"
+#include "core/render/scene.h"
 #include "core/scene/scene_parser.h"
 #include "integrators/irradiance/irradiance_measurement.h"
 #include "integrators/path/path_integrator.h"

@@ -35,7 +35,7 @@
 #include <string>
 #include <vector>
 
-#include "core/shape_builder.h"
+#include "core/render/shape_builder.h"
 #include "render/render_test_scenes.h"
 #include "validation/lambert_polygon.h"
 #include "validation/seed_statistics.h"
@@ -46,7 +46,7 @@ namespace {
 constexpr double kPiD = 3.14159265358979323846;
 
 // The triangles of a latitude-longitude sphere of radius r about c with
-// kSphereRings × kSphereSegments cells (core/shape_builder.h), each cell a
+// kSphereRings × kSphereSegments cells (core/render/shape_builder.h), each cell a
 // planar isosceles trapezoid (a triangle at the poles, where one side
 // shrinks to the pole), outward-wound.
 std::vector<Polygon> sphereCells(double r, const DVec3& c) {

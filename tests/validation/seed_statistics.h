@@ -21,7 +21,7 @@
 #include <string>
 #include <vector>
 
-#include "core/scene.h"
+#include "core/render/scene.h"
 #include "integrators/irradiance/irradiance_measurement.h"
 #include "support/z_test.h"
 

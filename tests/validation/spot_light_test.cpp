@@ -1,7 +1,7 @@
 // A spot light against its closed form E = I(θ) cos θ_r / d²: I(θ) = I₀
 // inside falloff_start, 0 beyond cone_angle, and between them the smooth
 // falloff, a smoothstep in cos θ, t = (cos θ − cos θ_cone)/(cos θ_start −
-// cos θ_cone), I/I₀ = t²(3 − 2t) (the contract stated in core/lights.h;
+// cos θ_cone), I/I₀ = t²(3 − 2t) (the contract stated in core/render/lights.h;
 // docs/scene-format.md says only "smooth falloff"). I₀ is the luminous
 // intensity on the axis, so E is in lx. Receivers on the floor under the
 // spot, in the ramp, tilted, outside the cone (exactly 0), at 1 mm, 1 m

@@ -9,8 +9,8 @@
 
 #include <string>
 
+#include "core/render/triangle_mesh.h"
 #include "core/scene/scene_description.h"
-#include "core/triangle_mesh.h"
 
 namespace phosphor {
 

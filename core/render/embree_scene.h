@@ -5,7 +5,7 @@
 // per-thread rtcIntersect1 / rtcOccluded1.
 //
 // Self-intersection: callers offset ray origins along the geometric normal
-// by the point's error bound (core/surface_point.h); tnear stays 0. Shadow
+// by the point's error bound (core/render/surface_point.h); tnear stays 0. Shadow
 // rays also name the triangles at their two ends, which the occlusion query
 // ignores (a context filter function): a triangle cannot block a segment
 // that starts or ends on it.
@@ -17,8 +17,8 @@
 #include <vector>
 
 #include "core/math.h"
-#include "core/surface_point.h"
-#include "core/triangle_mesh.h"
+#include "core/render/surface_point.h"
+#include "core/render/triangle_mesh.h"
 
 namespace phosphor {
 

@@ -11,7 +11,7 @@
 //
 //   eval   R(λ_j) cos θ_i / π per lane.
 //   pdf    cos θ_i / π on every lane (sampling does not depend on λ).
-//   sample cosine-weighted hemisphere (core/sampling.h); f and pdf are the
+//   sample cosine-weighted hemisphere (core/render/sampling.h); f and pdf are the
 //          values eval() and pdf() return at the returned wi, exactly.
 //          std::nullopt when wo.z ≤ 0 or the sample lands on the horizon.
 //
@@ -26,9 +26,9 @@
 #include <memory>
 #include <optional>
 
-#include "core/lane_spectrum.h"
-#include "core/materials/bsdf.h"
-#include "core/materials/texture.h"
+#include "core/render/lane_spectrum.h"
+#include "core/render/materials/bsdf.h"
+#include "core/render/materials/texture.h"
 #include "core/scene/scene_description.h"
 
 namespace phosphor {

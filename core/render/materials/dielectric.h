@@ -50,10 +50,10 @@
 
 #include <optional>
 
-#include "core/lane_spectrum.h"
-#include "core/materials/bsdf.h"
-#include "core/materials/ior.h"
-#include "core/materials/microfacet.h"
+#include "core/render/lane_spectrum.h"
+#include "core/render/materials/bsdf.h"
+#include "core/render/materials/ior.h"
+#include "core/render/materials/microfacet.h"
 #include "core/scene/scene_description.h"
 
 namespace phosphor {

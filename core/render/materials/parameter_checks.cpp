@@ -1,4 +1,4 @@
-#include "core/materials/parameter_checks.h"
+#include "core/render/materials/parameter_checks.h"
 
 #include <cmath>
 #include <sstream>

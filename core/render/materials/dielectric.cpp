@@ -1,10 +1,10 @@
-#include "core/materials/dielectric.h"
+#include "core/render/materials/dielectric.h"
 
 #include <cmath>
 
-#include "core/materials/fresnel.h"
-#include "core/materials/local_directions.h"
-#include "core/materials/parameter_checks.h"
+#include "core/render/materials/fresnel.h"
+#include "core/render/materials/local_directions.h"
+#include "core/render/materials/parameter_checks.h"
 
 namespace phosphor {
 namespace {

@@ -6,8 +6,8 @@
 #include <string>
 #include <limits>
 
+#include "core/render/shape_builder.h"
 #include "core/scene/emission_value.h"
-#include "core/shape_builder.h"
 #include "spectral/colorimetry.h"
 #include "spectral/data_directory.h"
 #include "spectral/input_error.h"

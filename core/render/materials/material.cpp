@@ -1,9 +1,9 @@
-#include "core/materials/material.h"
+#include "core/render/materials/material.h"
 
 #include <stdexcept>
 #include <type_traits>
 
-#include "core/materials/local_directions.h"
+#include "core/render/materials/local_directions.h"
 #include "spectral/input_error.h"
 
 namespace phosphor {

@@ -1,4 +1,4 @@
-#include "core/materials/fresnel.h"
+#include "core/render/materials/fresnel.h"
 
 #include <algorithm>
 #include <cmath>

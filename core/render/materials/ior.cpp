@@ -1,4 +1,4 @@
-#include "core/materials/ior.h"
+#include "core/render/materials/ior.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "core/materials/parameter_checks.h"
+#include "core/render/materials/parameter_checks.h"
 
 namespace phosphor {
 namespace {

@@ -9,13 +9,13 @@
 #include <string>
 #include <vector>
 
-#include "core/camera.h"
-#include "core/embree_scene.h"
-#include "core/lights.h"
-#include "core/materials/material.h"
+#include "core/render/camera.h"
+#include "core/render/embree_scene.h"
+#include "core/render/lights.h"
+#include "core/render/materials/material.h"
+#include "core/render/surface_point.h"
+#include "core/render/triangle_mesh.h"
 #include "core/scene/scene_description.h"
-#include "core/surface_point.h"
-#include "core/triangle_mesh.h"
 
 namespace phosphor {
 
@@ -28,7 +28,7 @@ struct SurfaceHit {
   float distance = 0.0f;
   int material = -1;  // index into materials(); -1 absorbs everything
   int light = -1;     // area light on this mesh, or -1
-  float positionError = 0.0f;  // bound on |position − surface| (core/surface_point.h)
+  float positionError = 0.0f;  // bound on |position − surface| (core/render/surface_point.h)
   PrimitiveRef primitive;      // the triangle hit
 
   SurfacePoint point() const { return {position, geometricNormal, positionError, primitive}; }

@@ -13,10 +13,10 @@
 #include <variant>
 #include <vector>
 
-#include "core/frame.h"
-#include "core/lane_spectrum.h"
-#include "core/surface_point.h"
-#include "core/triangle_mesh.h"
+#include "core/render/frame.h"
+#include "core/render/lane_spectrum.h"
+#include "core/render/surface_point.h"
+#include "core/render/triangle_mesh.h"
 #include "spectral/spectrum_table.h"
 
 namespace phosphor {

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "core/obj_mesh.h"
+#include "core/render/obj_mesh.h"
 #include "spectral/input_error.h"
 
 namespace phosphor {

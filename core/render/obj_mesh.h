@@ -10,8 +10,8 @@
 #include <filesystem>
 #include <string>
 
+#include "core/render/triangle_mesh.h"
 #include "core/scene/params/source_location.h"
-#include "core/triangle_mesh.h"
 
 namespace phosphor {
 

@@ -1,11 +1,11 @@
-#include "core/materials/conductor.h"
+#include "core/render/materials/conductor.h"
 
 #include <limits>
 #include <stdexcept>
 
-#include "core/materials/fresnel.h"
-#include "core/materials/local_directions.h"
-#include "core/materials/parameter_checks.h"
+#include "core/render/materials/fresnel.h"
+#include "core/render/materials/local_directions.h"
+#include "core/render/materials/parameter_checks.h"
 
 namespace phosphor {
 

@@ -1,11 +1,11 @@
-#include "core/materials/diffuse.h"
+#include "core/render/materials/diffuse.h"
 
 #include <stdexcept>
 
-#include "core/materials/local_directions.h"
-#include "core/materials/material.h"
-#include "core/materials/parameter_checks.h"
-#include "core/sampling.h"
+#include "core/render/materials/local_directions.h"
+#include "core/render/materials/material.h"
+#include "core/render/materials/parameter_checks.h"
+#include "core/render/sampling.h"
 
 namespace phosphor {
 

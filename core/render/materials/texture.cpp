@@ -1,4 +1,4 @@
-#include "core/materials/texture.h"
+#include "core/render/materials/texture.h"
 
 #include <OpenColorIO/OpenColorIO.h>
 #include <OpenImageIO/imagebuf.h>
@@ -13,7 +13,7 @@
 #include <string>
 #include <system_error>
 
-#include "core/atomic_file.h"
+#include "core/render/atomic_file.h"
 #include "spectral/data_directory.h"
 #include "spectral/input_error.h"
 #include "spectral/input_files.h"

@@ -1,10 +1,10 @@
-#include "core/materials/microfacet.h"
+#include "core/render/materials/microfacet.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "core/sampling.h"
+#include "core/render/sampling.h"
 
 namespace phosphor {
 namespace {

@@ -29,8 +29,8 @@
 
 #include <optional>
 
-#include "core/lane_spectrum.h"
 #include "core/math.h"
+#include "core/render/lane_spectrum.h"
 
 namespace phosphor {
 

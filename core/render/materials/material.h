@@ -17,10 +17,10 @@
 #include <utility>
 #include <variant>
 
-#include "core/materials/bsdf.h"
-#include "core/materials/conductor.h"
-#include "core/materials/dielectric.h"
-#include "core/materials/diffuse.h"
+#include "core/render/materials/bsdf.h"
+#include "core/render/materials/conductor.h"
+#include "core/render/materials/dielectric.h"
+#include "core/render/materials/diffuse.h"
 #include "core/scene/scene_description.h"
 
 namespace phosphor {
