@@ -17,6 +17,7 @@ add_library(phosphor_spectral STATIC
   spectrum_integral.cpp
   spectrum_table.cpp
   table_rules.cpp
+  text.cpp
   srgb_basis.cpp
   wavelength_distribution.cpp
 )

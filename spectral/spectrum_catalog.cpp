@@ -1,21 +1,15 @@
 #include "spectrum_catalog.h"
 
 #include <algorithm>
-#include <cctype>
 #include <fstream>
 #include <sstream>
 
 #include "input_error.h"
 #include "input_files.h"
+#include "text.h"
 
 namespace phosphor {
 namespace {
-
-std::string lower(std::string_view s) {
-  std::string out(s);
-  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
-}
 
 std::vector<std::string> split(const std::string& s, char sep) {
   std::vector<std::string> out;
@@ -70,22 +64,23 @@ SpectrumCatalog SpectrumCatalog::load(const std::filesystem::path& dataDir) {
 }
 
 const CatalogEntry* SpectrumCatalog::find(std::string_view name) const {
-  std::string key = lower(name);
+  std::string key = lowercase(name);
   for (const CatalogEntry& e : entries_)
-    if (lower(e.name) == key) return &e;
+    if (lowercase(e.name) == key) return &e;
   return nullptr;
 }
 
 const CatalogEntry& SpectrumCatalog::require(std::string_view name) const {
   if (const CatalogEntry* e = find(name)) return *e;
   // Suggest names sharing the first two characters, the common typo case.
-  std::string key = lower(name).substr(0, 2), similar;
+  std::string key = lowercase(name).substr(0, 2);
+  std::vector<std::string> similar;
   for (const CatalogEntry& e : entries_)
-    if (lower(e.name).substr(0, 2) == key) similar += (similar.empty() ? "" : ", ") + e.name;
+    if (lowercase(e.name).substr(0, 2) == key) similar.push_back(e.name);
   throw InputError(indexPath_, 0,
                    "no built-in spectrum named '" + std::string(name) + "'" +
                        (similar.empty() ? " (run 'phosphor spectra' for the list)"
-                                        : " (similar: " + similar + ")"));
+                                        : " (similar: " + joinNames(similar) + ")"));
 }
 
 SpectrumFile SpectrumCatalog::loadFile(const CatalogEntry& e) const {

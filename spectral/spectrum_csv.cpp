@@ -11,6 +11,7 @@
 #include "input_error.h"
 #include "input_files.h"
 #include "table_rules.h"
+#include "text.h"
 
 namespace phosphor {
 namespace {
@@ -161,9 +162,7 @@ class Parser {
 const SpectrumTable& SpectrumFile::column(const std::string& name) const {
   for (std::size_t c = 0; c < columns.size(); ++c)
     if (columns[c] == name) return tables[c];
-  std::string have;
-  for (const std::string& c : columns) have += (have.empty() ? "" : ", ") + c;
-  throw InputError(path, 0, "no column '" + name + "' (columns: " + have + ")");
+  throw InputError(path, 0, "no column '" + name + "' (columns: " + joinNames(columns) + ")");
 }
 
 SpectrumFile parseSpectrumCsv(const std::string& text, const std::string& origin,

@@ -1,19 +1,10 @@
 #include "table_rules.h"
 
 #include <cmath>
-#include <sstream>
+
+#include "text.h"
 
 namespace phosphor {
-namespace {
-
-std::string formatPrevious(double v) {
-  std::ostringstream s;
-  s.precision(12);
-  s << v;
-  return s.str();
-}
-
-}  // namespace
 
 std::string wavelengthProblem(double lambda, std::string_view text, std::optional<double> previous) {
   std::string w = "wavelength " + std::string(text) + " nm";
@@ -23,12 +14,12 @@ std::string wavelengthProblem(double lambda, std::string_view text, std::optiona
   if (lambda > kMaxWavelengthNm) return w + " is beyond 1 mm; is it in nm?";
   if (!previous) return {};
   if (!(lambda > *previous))
-    return w + " is not greater than the previous one (" + formatPrevious(*previous) +
+    return w + " is not greater than the previous one (" + formatNumber(*previous) +
            " nm): wavelengths must be strictly increasing";
   // Closer rows are a duplicate written with rounding noise, and leave the
   // interval no interior point for sampling to land on.
   if (lambda - *previous < kMinWavelengthStepNm)
-    return w + " is less than 1e-6 nm after the previous one (" + formatPrevious(*previous) + " nm): a duplicate?";
+    return w + " is less than 1e-6 nm after the previous one (" + formatNumber(*previous) + " nm): a duplicate?";
   return {};
 }
 

@@ -5,6 +5,8 @@
 
 #include <stdexcept>
 
+#include "spectral/text.h"
+
 namespace phosphor {
 
 void checkFlagRange(std::string_view flag, double value, const Interval& allowed) {

@@ -3,7 +3,6 @@
 #include <fmt/core.h>
 #include <oneapi/tbb/global_control.h>
 
-#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -26,6 +25,7 @@
 #include "integrators/path/path_integrator.h"
 #include "integrators/reuse/reuse_integrator.h"
 #include "integrators/wavelength_samplers.h"
+#include "spectral/text.h"
 #include "command_limits.h"
 #include "output_paths.h"
 #include "resume_render.h"
@@ -34,9 +34,7 @@ namespace phosphor {
 namespace {
 
 bool hasExtension(const std::string& path, const char* extension) {
-  std::string e = std::filesystem::path(path).extension().string();
-  for (char& c : e) c = char(std::tolower(static_cast<unsigned char>(c)));
-  return e == extension;
+  return lowercase(std::filesystem::path(path).extension().string()) == extension;
 }
 
 std::string nowUtc() {

@@ -10,6 +10,7 @@
 #include "core/output/png_output.h"
 #include "spectral/data_directory.h"
 #include "spectral/input_files.h"
+#include "spectral/text.h"
 
 namespace OCIO = OCIO_NAMESPACE;
 
@@ -27,22 +28,16 @@ OCIO::ConstConfigRcPtr loadConfig(const std::filesystem::path& path) {
   }
 }
 
-std::string join(const std::vector<std::string>& names) {
-  std::string out;
-  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
-  return out;
-}
-
 void requireNames(const OCIO::ConstConfigRcPtr& config, const PreviewOptions& o, const std::filesystem::path& path) {
   std::vector<std::string> displays;
   for (int i = 0; i < config->getNumDisplays(); ++i) displays.emplace_back(config->getDisplay(i));
   if (std::find(displays.begin(), displays.end(), o.display) == displays.end())
-    throw std::runtime_error(path.string() + ": no display '" + o.display + "' (displays: " + join(displays) + ")");
+    throw std::runtime_error(path.string() + ": no display '" + o.display + "' (displays: " + joinNames(displays) + ")");
   std::vector<std::string> views;
   for (int i = 0; i < config->getNumViews(o.display.c_str()); ++i) views.emplace_back(config->getView(o.display.c_str(), i));
   if (std::find(views.begin(), views.end(), o.view) == views.end())
     throw std::runtime_error(path.string() + ": display '" + o.display + "' has no view '" + o.view +
-                             "' (views: " + join(views) + ")");
+                             "' (views: " + joinNames(views) + ")");
   if (!config->getColorSpace("CIE-XYZ-D65"))
     throw std::runtime_error(path.string() + ": the config has no 'CIE-XYZ-D65' colour space, which the film holds");
 }

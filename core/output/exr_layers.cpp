@@ -9,6 +9,7 @@
 
 #include "spectral/data_directory.h"
 #include "spectral/input_files.h"
+#include "spectral/text.h"
 
 namespace OCIO = OCIO_NAMESPACE;
 
@@ -32,10 +33,10 @@ OCIO::ConstConfigRcPtr loadConfig(const ExrColorOptions& o) {
     throw std::runtime_error(path.string() + ": not a usable OpenColorIO config: " + e.what());
   }
   if (!config->getColorSpace(o.colorspace.c_str())) {
-    std::string names;
-    for (int i = 0; i < config->getNumColorSpaces(); ++i)
-      names += std::string(names.empty() ? "" : ", ") + config->getColorSpaceNameByIndex(i);
-    throw std::runtime_error(path.string() + ": no colour space '" + o.colorspace + "' (colour spaces: " + names + ")");
+    std::vector<std::string> names;
+    for (int i = 0; i < config->getNumColorSpaces(); ++i) names.emplace_back(config->getColorSpaceNameByIndex(i));
+    throw std::runtime_error(path.string() + ": no colour space '" + o.colorspace + "' (colour spaces: " +
+                             joinNames(names) + ")");
   }
   if (!config->getColorSpace("CIE-XYZ-D65"))
     throw std::runtime_error(path.string() + ": the config has no 'CIE-XYZ-D65' colour space, which the film holds");

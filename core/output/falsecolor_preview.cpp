@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "core/output/png_output.h"
+#include "spectral/text.h"
 
 namespace phosphor {
 namespace {
@@ -18,11 +19,7 @@ constexpr std::array<const char*, 5> kMaps = {"turbo", "viridis", "inferno", "ma
 constexpr double kMaxDecades = 6.0;
 constexpr const char* kFont = "DejaVuSans";  // fonts-dejavu-core; OIIO searches /usr/share/fonts
 
-std::string mapNames() {
-  std::string out;
-  for (const char* m : kMaps) out += std::string(out.empty() ? "" : ", ") + m;
-  return out;
-}
+std::string mapNames() { return joinNames(kMaps); }
 
 int luminanceChannel(const Film& film) {
   const auto& c = film.channels();

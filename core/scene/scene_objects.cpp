@@ -1,7 +1,6 @@
 #include "core/scene/scene_objects.h"
 
 #include <algorithm>
-#include <cctype>
 #include <system_error>
 
 #include "core/scene/emission_value.h"
@@ -11,6 +10,7 @@
 #include "core/scene/transform_value.h"
 #include "spectral/input_error.h"
 #include "spectral/input_files.h"
+#include "spectral/text.h"
 
 namespace phosphor {
 namespace {
@@ -47,9 +47,7 @@ void requireInput(const ParamValue& file, const std::filesystem::path& path, con
 
 std::filesystem::path meshFile(const ParamValue& file, const SpectrumResolver& spectra) {
   std::filesystem::path path = spectra.resolvePath(file.asString());
-  std::string ext = path.extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (ext != ".obj")
+  if (lowercase(path.extension().string()) != ".obj")
     file.fail(file.label() + ": '" + file.asString() + "' is not an OBJ file (.obj)");
   std::error_code ec;
   if (!std::filesystem::exists(path, ec))

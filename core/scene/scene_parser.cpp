@@ -14,6 +14,7 @@
 #include "core/scene/spectrum_value.h"
 #include "spectral/data_directory.h"
 #include "spectral/input_error.h"
+#include "spectral/text.h"
 
 namespace phosphor {
 namespace {

@@ -1,7 +1,6 @@
 #include "core/scene/spectrum_value.h"
 
 #include <algorithm>
-#include <cctype>
 
 #include "core/scene/params/name_suggestions.h"
 #include "core/scene/params/param_range.h"
@@ -9,15 +8,13 @@
 #include "spectral/input_error.h"
 #include "spectral/spectrum_csv.h"
 #include "spectral/table_rules.h"
+#include "spectral/text.h"
 
 namespace phosphor {
 namespace {
 
 bool endsWithCsv(const std::string& s) {
-  if (s.size() < 4) return false;
-  std::string tail = s.substr(s.size() - 4);
-  for (char& c : tail) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return tail == ".csv";
+  return s.size() >= 4 && lowercase(s.substr(s.size() - 4)) == ".csv";
 }
 
 SpectrumTable renamed(const SpectrumTable& t, std::vector<double> values, std::string name) {

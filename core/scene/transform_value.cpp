@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/scene/params/param_range.h"
+#include "spectral/text.h"
 
 namespace phosphor {
 namespace {

@@ -1,16 +1,11 @@
 #include "core/scene/params/name_suggestions.h"
 
 #include <algorithm>
-#include <cctype>
+
+#include "spectral/text.h"
 
 namespace phosphor {
 namespace {
-
-std::string lower(std::string_view s) {
-  std::string out(s);
-  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
-}
 
 // Levenshtein distance, two rows.
 std::size_t editDistance(const std::string& a, const std::string& b) {
@@ -30,11 +25,11 @@ std::size_t editDistance(const std::string& a, const std::string& b) {
 std::vector<std::string> similarNames(std::string_view name,
                                       const std::vector<std::string>& candidates,
                                       std::size_t limit) {
-  std::string key = lower(name);
+  std::string key = lowercase(name);
   std::size_t allowed = std::max<std::size_t>(1, key.size() / 3);
   std::vector<std::pair<std::size_t, std::string>> scored;
   for (const std::string& c : candidates) {
-    std::string lc = lower(c);
+    std::string lc = lowercase(c);
     std::size_t d = editDistance(key, lc);
     bool prefix = key.size() >= 2 && (lc.rfind(key, 0) == 0 || key.rfind(lc, 0) == 0);
     if (d <= allowed || prefix) scored.emplace_back(d, c);
@@ -44,12 +39,6 @@ std::vector<std::string> similarNames(std::string_view name,
   std::vector<std::string> out;
   for (const auto& s : scored)
     if (out.size() < limit) out.push_back(s.second);
-  return out;
-}
-
-std::string joinNames(const std::vector<std::string>& names) {
-  std::string out;
-  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
   return out;
 }
 

@@ -14,7 +14,4 @@ std::vector<std::string> similarNames(std::string_view name,
                                       const std::vector<std::string>& candidates,
                                       std::size_t limit = 5);
 
-// "a, b, c"
-std::string joinNames(const std::vector<std::string>& names);
-
 }  // namespace phosphor

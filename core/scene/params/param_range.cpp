@@ -1,15 +1,10 @@
 #include "core/scene/params/param_range.h"
 
 #include <cmath>
-#include <sstream>
+
+#include "spectral/text.h"
 
 namespace phosphor {
-std::string formatNumber(double v) {
-  std::ostringstream s;
-  s.precision(12);
-  s << v;
-  return s.str();
-}
 
 bool Interval::contains(double v) const {
   bool aboveLo = lowOpen ? v > lo : v >= lo;

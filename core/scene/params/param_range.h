@@ -1,7 +1,7 @@
 #pragma once
 // Range checks for numbers read from a ParamSet, reported at the value's
-// line: "key 'fov' must be in (0, 180), found 200"; and how messages print
-// numbers.
+// line: "key 'fov' must be in (0, 180), found 200" (the number printed by
+// spectral/text.h formatNumber).
 
 #include <limits>
 #include <string>
@@ -28,9 +28,6 @@ inline constexpr Interval openInterval(double lo, double hi) { return {lo, hi, t
 inline constexpr Interval atLeast(double lo) {
   return {lo, std::numeric_limits<double>::infinity(), false, true};
 }
-
-// A number as messages show it: up to 12 significant digits, no trailing zeros.
-std::string formatNumber(double v);
 
 double numberIn(const ParamValue& value, const Interval& allowed);
 int intIn(const ParamValue& value, const Interval& allowed);

@@ -9,21 +9,10 @@
 
 #include "spectral/input_error.h"
 #include "spectral/input_files.h"
+#include "spectral/text.h"
 
 namespace phosphor {
 namespace {
-
-std::string join(const std::vector<std::string>& names) {
-  std::string out;
-  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
-  return out;
-}
-
-std::string join(std::initializer_list<std::string_view> names) {
-  std::string out;
-  for (std::string_view n : names) out += (out.empty() ? "" : ", ") + std::string(n);
-  return out;
-}
 
 std::string memberPath(const std::string& object, std::string_view key) {
   return object.empty() ? std::string(key) : object + "." + std::string(key);
@@ -36,7 +25,7 @@ std::string elementPath(const std::string& array, std::size_t i) {
 [[noreturn]] void failUnknown(const ParamTree& tree, const ParamNode& object,
                               const ParamMember& m, const std::string& path) {
   std::string expected = object.askedKeys.empty() ? "no keys are expected here"
-                                                  : "expected one of: " + join(object.askedKeys);
+                                                  : "expected one of: " + joinNames(object.askedKeys);
   throw InputError(tree.file, m.keyLine,
                    "unknown key '" + m.key + "' in " +
                        (path.empty() ? std::string("the top level") : path) + " (" + expected +
@@ -251,7 +240,7 @@ std::string ParamSet::getChoice(std::string_view key, std::string_view fallback,
   if (!v) return std::string(fallback);
   const std::string& s = v->asString();
   if (std::find(choices.begin(), choices.end(), s) == choices.end())
-    v->fail(v->label() + " must be one of: " + join(choices) + " (found '" + s + "')");
+    v->fail(v->label() + " must be one of: " + joinNames(choices) + " (found '" + s + "')");
   return s;
 }
 
@@ -270,7 +259,7 @@ std::optional<std::string> ParamSet::findOneOf(std::initializer_list<std::string
     if (found)
       throw InputError(tree_->file, m->keyLine,
                        "keys '" + *found + "' and '" + std::string(k) + "' in " + context() +
-                           " are alternatives; give only one of: " + join(keys));
+                           " are alternatives; give only one of: " + joinNames(keys));
     found = std::string(k);
   }
   return found;
@@ -278,7 +267,7 @@ std::optional<std::string> ParamSet::findOneOf(std::initializer_list<std::string
 
 std::string ParamSet::requireOneOf(std::initializer_list<std::string_view> keys) const {
   std::optional<std::string> found = findOneOf(keys);
-  if (!found) fail(context() + " needs one of the keys: " + join(keys));
+  if (!found) fail(context() + " needs one of the keys: " + joinNames(keys));
   return *found;
 }
 
