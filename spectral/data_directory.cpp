@@ -36,4 +36,10 @@ std::filesystem::path dataDirectory() {
                            "); set PHOSPHOR_DATA to the folder holding spectra/index.csv");
 }
 
+std::filesystem::path ocioConfigPath(const std::optional<std::filesystem::path>& chosen) {
+  if (chosen) return *chosen;
+  if (const char* env = std::getenv("OCIO"); env && *env) return env;
+  return dataDirectory() / "ocio" / "config.ocio";
+}
+
 }  // namespace phosphor

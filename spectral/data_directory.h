@@ -6,9 +6,15 @@
 // Throws std::runtime_error naming every place tried when none has the data.
 
 #include <filesystem>
+#include <optional>
 
 namespace phosphor {
 
 std::filesystem::path dataDirectory();
+
+// The OpenColorIO config every colour conversion uses (EXR colour, previews,
+// sRGB textures): `chosen` (--ocio-config) when given, else $OCIO when set
+// and not empty, else data/ocio/config.ocio.
+std::filesystem::path ocioConfigPath(const std::optional<std::filesystem::path>& chosen = std::nullopt);
 
 }  // namespace phosphor

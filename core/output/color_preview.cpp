@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <stdexcept>
 
 #include "core/output/png_output.h"
@@ -51,20 +50,14 @@ int channel(const Film& film, const char* name) {
 
 }  // namespace
 
-std::filesystem::path previewConfigPath(const PreviewOptions& o) {
-  if (o.config) return *o.config;
-  if (const char* env = std::getenv("OCIO"); env && *env) return env;
-  return dataDirectory() / "ocio" / "config.ocio";
-}
-
 void validatePreviewOptions(const PreviewOptions& o) {
-  std::filesystem::path path = previewConfigPath(o);
+  std::filesystem::path path = ocioConfigPath(o.config);
   if (!std::filesystem::exists(path)) throw std::runtime_error(path.string() + ": no such OpenColorIO config");
   requireNames(loadConfig(path), o, path);
 }
 
 std::vector<float> previewPixels(const Film& film, const PreviewOptions& o) {
-  std::filesystem::path path = previewConfigPath(o);
+  std::filesystem::path path = ocioConfigPath(o.config);
   OCIO::ConstConfigRcPtr config = loadConfig(path);
   requireNames(config, o, path);
   int cx = channel(film, "X"), cy = channel(film, "Y"), cz = channel(film, "Z");

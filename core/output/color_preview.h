@@ -3,7 +3,8 @@
 // goes through an OCIO display/view transform to an 8-bit PNG written by
 // OpenImageIO. All colour conversions are OCIO's; nothing is hand-written.
 //
-// The config is, in order: --ocio-config, $OCIO, or data/ocio/config.ocio.
+// The config is ocioConfigPath (spectral/data_directory.h): --ocio-config,
+// $OCIO, or data/ocio/config.ocio.
 // Exposure: `stops` scales the film by 2^stops before the view; without it
 // the image is scaled so that its log-average luminance maps to 0.18
 // (Reinhard et al. 2002's key value), which is what a preview of absolute
@@ -24,9 +25,6 @@ struct PreviewOptions {
   std::string view = "ACES 1.0 - SDR Video";
   std::optional<double> stops;  // none: automatic exposure
 };
-
-// The config file that would be used.
-std::filesystem::path previewConfigPath(const PreviewOptions& options);
 
 // Checks the config, display and view now, so that a bad name fails before
 // a long render (std::runtime_error listing the valid names).

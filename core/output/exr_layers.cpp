@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <stdexcept>
 
 #include "spectral/data_directory.h"
@@ -16,14 +15,8 @@ namespace OCIO = OCIO_NAMESPACE;
 namespace phosphor {
 namespace {
 
-std::filesystem::path configPath(const ExrColorOptions& o) {
-  if (o.config) return *o.config;
-  if (const char* env = std::getenv("OCIO"); env && *env) return env;
-  return dataDirectory() / "ocio" / "config.ocio";
-}
-
 OCIO::ConstConfigRcPtr loadConfig(const ExrColorOptions& o) {
-  std::filesystem::path path = configPath(o);
+  std::filesystem::path path = ocioConfigPath(o.config);
   if (!std::filesystem::exists(path)) throw std::runtime_error(path.string() + ": no such OpenColorIO config");
   requireInputFile(path, "OpenColorIO config", kMaxJsonBytes);  // a FIFO would block OCIO
   OCIO::ConstConfigRcPtr config;
@@ -114,7 +107,7 @@ ExrImage exrImageFromFilm(const Film& film, const ExrColorOptions& o) {
     if (counts) px[out - 1] = float(film.count(int(p % std::size_t(film.width())), int(p / std::size_t(film.width()))));
   }
   img.metadata = {{"oiio:ColorSpace", o.colorspace}, {"phosphor:colorspace", o.colorspace},
-                  {"phosphor:ocioConfig", configPath(o).string()}};
+                  {"phosphor:ocioConfig", ocioConfigPath(o.config).string()}};
   for (const std::string& c : img.channels)
     if (c.rfind("S0.", 0) == 0) {
       // Fichet, Pacanowski and Wilkie 2021: the layout's version and units.

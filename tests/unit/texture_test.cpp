@@ -1,8 +1,8 @@
 // Diffuse image textures (core/render/materials/texture.h, diffuse.h): 8-bit PNGs
 // are sRGB-decoded by OpenColorIO, EXRs are linear; the reflectance of a
 // texel is the basis combination of its linear colour; uv (0, 0) is the
-// bottom-left of the image and lookups wrap; unreadable files are
-// InputErrors at the material's scene line. Images are written with
+// bottom-left of the image and lookups wrap; $OCIO chooses the decoding
+// config; unreadable files are InputErrors at the material's scene line. Images are written with
 // OpenImageIO into each test's temp folder.
 
 #include <gtest/gtest.h>
@@ -11,6 +11,10 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -149,6 +153,32 @@ TEST(Texture, NonSquareExrGreyAndAlpha) {
   std::vector<std::uint8_t> rgba = {255, 255, 255, 0};
   auto a = RgbTexture::load(writeImage(dir.path() / "clear.png", 1, 1, 4, rgba, OIIO::TypeDesc::UINT8));
   EXPECT_NEAR(a->rgb({0.5f, 0.5f}).x, 1.0f, 1e-6);
+}
+
+// $OCIO chooses the config that decodes sRGB textures, as it does for the
+// outputs: a copy of Phosphor's config whose sRGB curve has gamma 1.8
+// instead of 2.4 decodes 200/255 with that curve. In a child process of its
+// own (a death test re-executed), since the decoder is built once per process.
+TEST(TextureDeathTest, SrgbPngIsDecodedWithTheConfigInOcio) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  TempFolder dir;
+  std::ifstream in(dataDirectory() / "ocio" / "config.ocio");
+  std::string config((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string curve = "gamma: 2.4, offset: 0.055";
+  ASSERT_NE(config.find(curve), std::string::npos);
+  config.replace(config.find(curve), curve.size(), "gamma: 1.8, offset: 0.055");
+  std::filesystem::path configFile = dir.write("gamma18.ocio", config);
+  const std::vector<std::uint8_t> pixel = {200, 200, 200};
+  auto file = writeImage(dir.path() / "grey.png", 1, 1, 3, pixel, OIIO::TypeDesc::UINT8);
+  const double want = std::pow((200 / 255.0 + 0.055) / 1.055, 1.8);
+  EXPECT_EXIT(
+      {
+        ::setenv("OCIO", configFile.c_str(), 1);
+        double got = RgbTexture::load(file)->rgb(Vec2(0.5f)).x;
+        std::fprintf(stderr, "decoded %.7f, want %.7f\n", got, want);
+        std::exit(std::abs(got - want) < 1e-5 ? 0 : 1);
+      },
+      ::testing::ExitedWithCode(0), "decoded");
 }
 
 std::string errorOf(const MaterialDesc& d) {

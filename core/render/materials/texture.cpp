@@ -45,12 +45,20 @@ std::filesystem::path cacheFolder() {
   return dir;
 }
 
-// sRGB-encoded to linear Rec.709 through OpenColorIO, built once.
+// sRGB-encoded to linear Rec.709 through OpenColorIO, built once, with the
+// config of ocioConfigPath: $OCIO, else Phosphor's (a texture is loaded
+// with the scene, before any --ocio-config reaches the outputs).
 const OCIO::ConstCPUProcessorRcPtr& srgbDecoder() {
   static const OCIO::ConstCPUProcessorRcPtr cpu = [] {
-    std::filesystem::path config = dataDirectory() / "ocio" / "config.ocio";
-    OCIO::ConstConfigRcPtr cfg = OCIO::Config::CreateFromFile(config.c_str());
-    return cfg->getProcessor("sRGB - Texture", "Linear Rec.709 (sRGB)")->getDefaultCPUProcessor();
+    std::filesystem::path config = ocioConfigPath();
+    try {
+      OCIO::ConstConfigRcPtr cfg = OCIO::Config::CreateFromFile(config.c_str());
+      return cfg->getProcessor("sRGB - Texture", "Linear Rec.709 (sRGB)")->getDefaultCPUProcessor();
+    } catch (const OCIO::Exception& e) {
+      throw std::invalid_argument("the OpenColorIO config " + config.string() +
+                                  " cannot decode sRGB textures ('sRGB - Texture' to 'Linear Rec.709 (sRGB)'): " +
+                                  e.what());
+    }
   }();
   return cpu;
 }
@@ -84,7 +92,11 @@ bool convert(const std::filesystem::path& file, const std::filesystem::path& tar
   bool srgb = isIntegerFormat(native.format);
   if (srgb) {
     OCIO::PackedImageDesc pixels(rgb.localpixels(), rgb.spec().width, rgb.spec().height, 3);
-    srgbDecoder()->apply(pixels);
+    try {
+      srgbDecoder()->apply(pixels);
+    } catch (const std::invalid_argument& e) {
+      throw failure(file, e.what());
+    }
   }
   OIIO::ImageSpec config;
   config.format = OIIO::TypeDesc::FLOAT;
@@ -134,11 +146,8 @@ std::shared_ptr<const RgbTexture> RgbTexture::load(const std::filesystem::path& 
   } catch (const InputError& e) {
     throw failure(file, e.what());
   }
-  char name[32];
-  std::snprintf(name, sizeof name, "%016llx.exr", static_cast<unsigned long long>(hash));
   std::shared_ptr<RgbTexture> t(new RgbTexture());
   t->source_ = file;
-  t->cacheFile_ = cacheFolder() / name;
 
   // The source's format decides the decoding even when the cache is reused.
   std::unique_ptr<OIIO::ImageInput> probe = OIIO::ImageInput::open(file.string());
@@ -146,10 +155,17 @@ std::shared_ptr<const RgbTexture> RgbTexture::load(const std::filesystem::path& 
   t->decodedFromSrgb_ = isIntegerFormat(probe->spec().format);
   try {
     requireImageSize(file, probe->spec().width, probe->spec().height, probe->spec().nchannels);
+    // A decoded image depends on the config that decoded it: another $OCIO,
+    // or an edited config, is another cache file.
+    if (t->decodedFromSrgb_)
+      hash = fnv1a64(hashHex(hashInputFile(ocioConfigPath(), "OpenColorIO config", kMaxJsonBytes)), hash);
   } catch (const InputError& e) {
     throw failure(file, e.what());
   }
   probe->close();
+  char name[32];
+  std::snprintf(name, sizeof name, "%016llx.exr", static_cast<unsigned long long>(hash));
+  t->cacheFile_ = cacheFolder() / name;
   if (!std::filesystem::is_regular_file(t->cacheFile_, ec)) convert(file, t->cacheFile_);
 
   auto lookup = std::make_unique<Lookup>();

@@ -7,15 +7,16 @@
 //   - The file is read with OpenImageIO (PNG, JPEG, EXR, TIFF, ...), alpha
 //     unassociated and then dropped; one or two channels are grey.
 //   - Integer pixels (8- and 16-bit PNG, JPEG, TIFF) are sRGB-encoded: they
-//     are decoded by OpenColorIO with Phosphor's config
-//     (data/ocio/config.ocio, "sRGB - Texture" to "Linear Rec.709 (sRGB)").
+//     are decoded by OpenColorIO, "sRGB - Texture" to "Linear Rec.709
+//     (sRGB)", with the config of $OCIO, else Phosphor's
+//     (data/ocio/config.ocio; spectral/data_directory.h ocioConfigPath).
 //     Half and float pixels (EXR) are taken as linear Rec.709 already.
 //   - The linear float image is written once as a tiled, MIP-mapped float
 //     EXR (ImageBufAlgo::make_texture) into the cache folder
 //     $TMPDIR/phosphor-textures-<uid>/, named by a hash of the source file's
-//     bytes, written to a temporary name and renamed, so concurrent
-//     processes and edited files are safe. The TextureSystem reads that file;
-//     its handle is resolved here.
+//     bytes (and, for sRGB pixels, of the config's), written to a temporary
+//     name and renamed, so concurrent processes and edited files are safe.
+//     The TextureSystem reads that file; its handle is resolved here.
 //
 // Lookup: rgb(uv) is bilinear on the finest level (no MIP mapping, zero
 // derivatives), periodic in both directions; uv (0, 0) is the bottom-left
