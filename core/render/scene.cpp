@@ -16,35 +16,10 @@
 
 namespace phosphor {
 
-double emissionScale(const EmissionDesc& e, double geometry, const SpectrumTable& photopic,
-                     bool isAreaLight, const SourceLocation& where) {
-  if (!(e.amount > 0.0) || !std::isfinite(e.amount))
-    throw InputError(where.file, where.line, "emission must be finite and positive");
-  if (e.unit == EmissionUnit::kRadiometric) {
-    if (!(e.spectrum.maxValue() > 0.0))
-      throw InputError(where.file, where.line, "emission spectrum is zero everywhere");
-    return e.amount;
-  }
+double emissionScale(const EmissionDesc& e, double geometry, const SpectrumTable& photopic) {
+  if (e.unit == EmissionUnit::kRadiometric) return e.amount;
   double luminous = kKm * integrateProduct(e.spectrum, photopic);  // per unit of table
-  if (!(luminous > 0.0))
-    throw InputError(where.file, where.line,
-                     "emission spectrum has no visible content (K_m ∫ S V dλ = 0), so photometric "
-                     "units cannot scale it");
-  switch (e.unit) {
-    case EmissionUnit::kLuminousFlux:
-      return e.amount / (luminous * geometry);
-    case EmissionUnit::kLuminance:
-      if (!isAreaLight)
-        throw InputError(where.file, where.line, "luminance (cd/m²) applies to area lights only");
-      return e.amount / luminous;
-    case EmissionUnit::kLuminousIntensity:
-      if (isAreaLight)
-        throw InputError(where.file, where.line,
-                         "luminous intensity (cd) applies to point and spot lights only");
-      return e.amount / luminous;
-    default:
-      return e.amount;
-  }
+  return e.unit == EmissionUnit::kLuminousFlux ? e.amount / (luminous * geometry) : e.amount / luminous;
 }
 
 namespace {
@@ -98,7 +73,7 @@ Scene::Scene(const SceneDescription& desc)
       if (!(a.area > 0.0f))
         throw InputError(s.where.file, s.where.line, "emitting shape has zero area");
       double factor = powerFactor(Light{a});
-      double scale = emissionScale(*s.emission, factor, photopic, true, s.where);
+      double scale = emissionScale(*s.emission, factor, photopic);
       a.radiance = scaledEmission(*s.emission, scale, factor, s.where);
       lights.push_back(std::move(a));
     }
@@ -106,7 +81,7 @@ Scene::Scene(const SceneDescription& desc)
   for (const PointLightDesc& p : desc.pointLights) {
     PointLight l{p.position, {}};
     double factor = powerFactor(Light{l});
-    double scale = emissionScale(p.emission, factor, photopic, false, p.where);
+    double scale = emissionScale(p.emission, factor, photopic);
     l.intensity = scaledEmission(p.emission, scale, factor, p.where);
     lights.push_back(std::move(l));
   }
@@ -117,7 +92,7 @@ Scene::Scene(const SceneDescription& desc)
     l.cosCone = std::cos(s.coneAngleDeg * kPi / 180.0f);
     l.cosFalloffStart = std::cos(std::min(s.falloffStartDeg, s.coneAngleDeg) * kPi / 180.0f);
     double factor = powerFactor(Light{l});
-    double scale = emissionScale(s.emission, factor, photopic, false, s.where);
+    double scale = emissionScale(s.emission, factor, photopic);
     l.intensity = scaledEmission(s.emission, scale, factor, s.where);
     lights.push_back(std::move(l));
   }

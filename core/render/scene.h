@@ -36,8 +36,11 @@ struct SurfaceHit {
 
 class Scene {
  public:
-  // Throws InputError (scene file and line) for anything unusable: an
-  // emitter with no power, photometric units a light cannot have, ...
+  // Throws InputError (scene file and line) for what only the built scene
+  // shows: an emitting shape of zero area, an emission whose scaled peak
+  // (flux_lm depends on the area) leaves the range the floats hold, a
+  // material its model refuses. The emission values themselves were
+  // checked once, by the parser (core/scene/emission_value.h).
   explicit Scene(const SceneDescription& desc);
 
   std::optional<SurfaceHit> intersect(const Vec3& origin, const Vec3& direction,
@@ -72,7 +75,9 @@ class Scene {
 // radiometric units, or the value that makes the photometric quantity come
 // out (K_m = 683.002 lm/W against V(λ)). `geometry` is the light's
 // powerFactor (π A for a one-sided area, 4π for a point), needed for flux.
-double emissionScale(const EmissionDesc& e, double geometry, const SpectrumTable& photopic,
-                     bool isAreaLight, const SourceLocation& where);
+// `e` is as parseEmission checked it: the amount positive, the spectrum not
+// zero and, for photometric units, of luminous content, the unit one the
+// light can have. Nothing is checked again here.
+double emissionScale(const EmissionDesc& e, double geometry, const SpectrumTable& photopic);
 
 }  // namespace phosphor

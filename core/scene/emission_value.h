@@ -7,9 +7,11 @@
 //   {"spectrum": SPECTRUM, "scale": 1.0}            radiometric: the table times scale
 //   + "two_sided": false                            area lights only
 //
-// Exactly one of the four amounts. The renderer scales the SPD to meet it;
-// here it is only validated: the amount positive, the spectrum not zero, and
-// for photometric units a spectrum with luminous content (∫ S V dλ > 0).
+// Exactly one of the four amounts. The renderer scales the SPD to meet it
+// (core/render/scene.h emissionScale); here, and only here, it is validated:
+// the amount positive, the spectrum not zero, the unit one the light can
+// have, and for photometric units a spectrum with luminous content
+// (∫ S V dλ > 0).
 
 #include "core/scene/params/param_set.h"
 #include "core/scene/scene_description.h"
