@@ -4,6 +4,7 @@ add_library(phosphor_cli STATIC
   batch_command.cpp
   batch_inputs.cpp
   batch_manifest.cpp
+  builtin_catalog.cpp
   color_difference.cpp
   command_limits.cpp
   command_line.cpp

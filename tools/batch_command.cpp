@@ -10,6 +10,7 @@
 
 #include "batch_inputs.h"
 #include "batch_manifest.h"
+#include "builtin_catalog.h"
 #include "core/render/atomic_file.h"
 #include "core/scene/irradiance_sensors.h"
 #include "core/scene/scene_parser.h"
@@ -76,7 +77,7 @@ bool isComplete(const BatchManifest& m, const BatchJob& job, const JobPaths& p, 
 void validateJobs(const BatchManifest& m, const std::vector<BatchJob>& jobs) {
   for (const BatchJob& job : jobs) {
     try {
-      parseSceneText(job.scene.dump(2), job.name + "/scene.json", m.baseScene.parent_path());
+      parseSceneText(job.scene.dump(2), job.name + "/scene.json", m.baseScene.parent_path(), builtinCatalog());
     } catch (const std::exception& e) {
       std::vector<std::string> values;
       for (std::size_t k = 0; k < m.parameters.size(); ++k)
@@ -199,7 +200,7 @@ bool finishSplitJob(const BatchManifest& m, const BatchJob& job, const JobPaths&
   };
   if (m.renderSpp > 0) {
     runMerge(parts("image.exr"), p.image.string(), true, out.string());
-    SceneDescription desc = parseSceneFile(p.scene, m.baseScene.parent_path());
+    SceneDescription desc = parseSceneFile(p.scene, m.baseScene.parent_path(), builtinCatalog());
     writePreviewsFromExr(p.image, p.preview, p.falsecolor, desc.camera.exposure);
   }
   if (hasSensors(job)) runMerge(parts("sensors.json"), p.sensors.string(), true, out.string());

@@ -1,5 +1,6 @@
 #include "batch_inputs.h"
 
+#include "builtin_catalog.h"
 #include "core/scene/scene_inputs.h"
 #include "core/scene/scene_parser.h"
 #include "spectral/input_files.h"
@@ -25,7 +26,8 @@ nlohmann::json batchJobInputs(const BatchManifest& m, const BatchJob& job) {
       {m.baseScene.string(), hashHex(hashInputFile(m.baseScene, "scene file", kMaxJsonBytes))},
       {job.name + "/scene.json", hashHex(fnv1a64(scene))},
   };
-  InputHashes files = hashSceneInputs(parseSceneText(scene, job.name + "/scene.json", m.baseScene.parent_path()));
+  InputHashes files =
+      hashSceneInputs(parseSceneText(scene, job.name + "/scene.json", m.baseScene.parent_path(), builtinCatalog()));
   inputs.insert(inputs.end(), files.begin(), files.end());
   nlohmann::json out = nlohmann::json::array();
   for (const InputHash& i : inputs) out.push_back({{"file", i.file}, {"fnv1a64", i.hash}});

@@ -12,6 +12,7 @@
 #include "core/scene/scene_inputs.h"
 #include "core/scene/scene_parser.h"
 #include "core/scene/setting_ranges.h"
+#include "builtin_catalog.h"
 #include "command_limits.h"
 #include "integrators/irradiance/irradiance_measurement.h"
 #include "integrators/irradiance/irradiance_report.h"
@@ -76,8 +77,9 @@ int runMeasure(const MeasureCommandOptions& o) {
   files.protect("the scene", o.scene);
   if (!o.outputRoot.empty()) files.confineTo(o.outputRoot);
   files.check();
-  SceneDescription desc =
-      o.sceneBaseDir.empty() ? parseSceneFile(o.scene) : parseSceneFile(o.scene, o.sceneBaseDir);
+  const SpectrumCatalog& catalog = builtinCatalog();
+  SceneDescription desc = o.sceneBaseDir.empty() ? parseSceneFile(o.scene, catalog)
+                                                 : parseSceneFile(o.scene, o.sceneBaseDir, catalog);
   if (desc.sensors.empty()) throw std::runtime_error(o.scene + ": the scene has no \"sensors\" block");
   requireSampleRange(o.firstSample, std::uint64_t(o.spp.value_or(desc.sensors.spp)), "--first-sample with --spp");
   OutputFiles reports;
@@ -87,7 +89,7 @@ int runMeasure(const MeasureCommandOptions& o) {
   protectSceneFiles(reports, o.scene, desc.inputFiles);
   if (!o.outputRoot.empty()) reports.confineTo(o.outputRoot);
   reports.check();
-  Scene scene(desc);
+  Scene scene(desc, catalog);
   IrradianceOptions options;
   options.path.maxDepth = o.maxDepth.value_or(desc.render.maxDepth);
   options.path.dispersion = dispersionModeFromName(desc.render.dispersion);
@@ -98,7 +100,7 @@ int runMeasure(const MeasureCommandOptions& o) {
   options.firstSample = o.firstSample;
   std::unique_ptr<tbb::global_control> limit;
   if (o.threads) limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, *o.threads);
-  IrradianceResults res = measureIrradiance(scene, desc, options);
+  IrradianceResults res = measureIrradiance(scene, desc, catalog, options);
   res.inputs = hashSceneInputs(desc);
   writeIrradianceReports(reports, o.output, res, o.quiet);
   reports.commit();  // all or nothing: an earlier OUT.json stays until every report is written

@@ -26,6 +26,7 @@
 #include "integrators/reuse/reuse_integrator.h"
 #include "integrators/wavelength_samplers.h"
 #include "spectral/text.h"
+#include "builtin_catalog.h"
 #include "command_limits.h"
 #include "output_paths.h"
 #include "resume_render.h"
@@ -112,8 +113,9 @@ int runRender(const RenderCommandOptions& o) {
   ExrStorage storage{o.compression, o.half};
   validateExrStorage(storage);
 
-  SceneDescription desc =
-      o.sceneBaseDir.empty() ? parseSceneFile(o.scene) : parseSceneFile(o.scene, o.sceneBaseDir);
+  const SpectrumCatalog& catalog = builtinCatalog();
+  SceneDescription desc = o.sceneBaseDir.empty() ? parseSceneFile(o.scene, catalog)
+                                                 : parseSceneFile(o.scene, o.sceneBaseDir, catalog);
   RenderSettingsDesc& r = desc.render;
   if (o.integrator) r.integrator = *o.integrator;
   if (o.reuseBlock) r.reuseBlock = *o.reuseBlock;
@@ -162,7 +164,7 @@ int runRender(const RenderCommandOptions& o) {
                                                        desc.camera.where.line, desc.camera.width, desc.camera.height)
                                          : fmt::format("--resolution {} {}", desc.camera.width, desc.camera.height),
                     desc.camera.width, desc.camera.height, desc.sensor.size());
-  Scene scene(desc);
+  Scene scene(desc, catalog);
   if (scene.droppedTriangles() > 0)
     fmt::print(stderr, "phosphor: warning: dropped {} degenerate triangles\n", scene.droppedTriangles());
   if (scene.lights().size() == 0) fmt::print(stderr, "phosphor: warning: the scene has no lights\n");

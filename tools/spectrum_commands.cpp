@@ -5,15 +5,15 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "builtin_catalog.h"
 #include "spectral/colorimetry.h"
-#include "spectral/data_directory.h"
 #include "spectral/spectrum_catalog.h"
 #include "spectral/spectrum_csv.h"
 
 namespace phosphor {
 
 int listSpectra(const std::string& kind) {
-  SpectrumCatalog catalog = SpectrumCatalog::load(dataDirectory());
+  const SpectrumCatalog& catalog = builtinCatalog();
   fmt::print("{:<28} {:<16} {:>9} {:>9} {:>7}  {}\n", "name", "kind", "from nm", "to nm",
              "rows", "columns");
   int shown = 0;
@@ -32,7 +32,7 @@ int listSpectra(const std::string& kind) {
 }
 
 int describeSpectrum(const std::string& nameOrFile, const std::string& observerName) {
-  SpectrumCatalog catalog = SpectrumCatalog::load(dataDirectory());
+  const SpectrumCatalog& catalog = builtinCatalog();
   // A name with a path or a .csv ending is a file (as in scene files).
   std::error_code ec;  // a symlink loop is the reader's error, not an exception here
   bool isFile = std::filesystem::path(nameOrFile).extension() == ".csv" ||

@@ -9,7 +9,6 @@
 #include "core/render/shape_builder.h"
 #include "core/scene/emission_value.h"
 #include "spectral/colorimetry.h"
-#include "spectral/data_directory.h"
 #include "spectral/input_error.h"
 #include "spectral/spectrum_catalog.h"
 #include "spectral/spectrum_integral.h"
@@ -45,9 +44,8 @@ SpectrumTable scaledEmission(const EmissionDesc& e, double scale, double powerFa
 
 }  // namespace
 
-Scene::Scene(const SceneDescription& desc)
+Scene::Scene(const SceneDescription& desc, const SpectrumCatalog& catalog)
     : cameraDesc_(desc.camera), camera_(desc.camera), sensor_(desc.sensor) {
-  SpectrumCatalog catalog = SpectrumCatalog::load(dataDirectory());
   SpectrumTable photopic = catalog.loadSpectrum("V");
 
   for (const MaterialDesc& m : desc.materials) {

@@ -16,6 +16,7 @@
 #include "core/render/surface_point.h"
 #include "core/render/triangle_mesh.h"
 #include "core/scene/scene_description.h"
+#include "spectral/spectrum_catalog.h"
 
 namespace phosphor {
 
@@ -40,8 +41,9 @@ class Scene {
   // shows: an emitting shape of zero area, an emission whose scaled peak
   // (flux_lm depends on the area) leaves the range the floats hold, a
   // material its model refuses. The emission values themselves were
-  // checked once, by the parser (core/scene/emission_value.h).
-  explicit Scene(const SceneDescription& desc);
+  // checked once, by the parser (core/scene/emission_value.h). V(λ), for
+  // photometric units, comes from `catalog` (the one the parser read).
+  Scene(const SceneDescription& desc, const SpectrumCatalog& catalog);
 
   std::optional<SurfaceHit> intersect(const Vec3& origin, const Vec3& direction,
                                       float tMax = 3.0e38f) const;

@@ -12,7 +12,6 @@
 #include "core/scene/scene_objects.h"
 #include "core/scene/setting_ranges.h"
 #include "core/scene/spectrum_value.h"
-#include "spectral/data_directory.h"
 #include "spectral/input_error.h"
 #include "spectral/text.h"
 
@@ -185,20 +184,14 @@ SceneDescription parseSceneText(std::string_view text, const std::string& origin
   return parseScene(ParamDocument::parse(text, origin), origin, baseDir, catalog);
 }
 
-SceneDescription parseSceneText(std::string_view text, const std::string& origin,
-                                const std::filesystem::path& baseDir) {
-  SpectrumCatalog catalog = SpectrumCatalog::load(dataDirectory());
-  return parseSceneText(text, origin, baseDir, catalog);
+SceneDescription parseSceneFile(const std::filesystem::path& path, const SpectrumCatalog& catalog) {
+  return parseSceneFile(path, std::filesystem::absolute(path).lexically_normal().parent_path(), catalog);
 }
 
-SceneDescription parseSceneFile(const std::filesystem::path& path) {
-  return parseSceneFile(path, std::filesystem::absolute(path).lexically_normal().parent_path());
-}
-
-SceneDescription parseSceneFile(const std::filesystem::path& path, const std::filesystem::path& baseDir) {
+SceneDescription parseSceneFile(const std::filesystem::path& path, const std::filesystem::path& baseDir,
+                                const SpectrumCatalog& catalog) {
   ParamDocument doc = ParamDocument::read(path);  // messages name the path as given
   std::filesystem::path absolute = std::filesystem::absolute(path).lexically_normal();
-  SpectrumCatalog catalog = SpectrumCatalog::load(dataDirectory());
   SceneDescription scene = parseScene(doc, absolute, baseDir, catalog);
   scene.inputFiles.insert(scene.inputFiles.begin(), absolute);
   return scene;

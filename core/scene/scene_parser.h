@@ -18,17 +18,18 @@
 
 namespace phosphor {
 
-// Built-in spectra and sensors come from the catalogue in dataDirectory().
-SceneDescription parseSceneFile(const std::filesystem::path& path);
+// Built-in spectra and sensors come from `catalog`, which the caller loads
+// once (SpectrumCatalog::load(dataDirectory())) and hands to everything that
+// reads built-ins: the parser, the Scene, the irradiance measurement.
+SceneDescription parseSceneFile(const std::filesystem::path& path, const SpectrumCatalog& catalog);
 // The same, with relative paths resolved against `baseDir` instead of the
 // file's folder (a batch job's scene, written beside its outputs, refers to
 // files beside the base scene).
-SceneDescription parseSceneFile(const std::filesystem::path& path, const std::filesystem::path& baseDir);
+SceneDescription parseSceneFile(const std::filesystem::path& path, const std::filesystem::path& baseDir,
+                                const SpectrumCatalog& catalog);
 
 // `origin` names the text in messages and becomes SceneDescription::file;
 // relative paths resolve against `baseDir`.
-SceneDescription parseSceneText(std::string_view text, const std::string& origin,
-                                const std::filesystem::path& baseDir);
 SceneDescription parseSceneText(std::string_view text, const std::string& origin,
                                 const std::filesystem::path& baseDir,
                                 const SpectrumCatalog& catalog);

@@ -14,7 +14,6 @@
 #include "integrators/spectral_estimate.h"
 #include "integrators/wavelength_samplers.h"
 #include "spectral/alpha_opic.h"
-#include "spectral/data_directory.h"
 
 namespace phosphor {
 namespace {
@@ -54,11 +53,11 @@ std::vector<IrradianceReading> layOut(const IrradianceSensorsDesc& s, std::vecto
 
 }  // namespace
 
-IrradianceResults measureIrradiance(const Scene& scene, const SceneDescription& desc, const IrradianceOptions& o) {
+IrradianceResults measureIrradiance(const Scene& scene, const SceneDescription& desc, const SpectrumCatalog& catalog,
+                                    const IrradianceOptions& o) {
   const IrradianceSensorsDesc& sensors = desc.sensors;
   if (sensors.empty()) throw std::runtime_error(desc.file.string() + ": the scene has no sensors");
   auto start = std::chrono::steady_clock::now();
-  SpectrumCatalog catalog = SpectrumCatalog::load(dataDirectory());
   Sensor lighting = lightingSensor(catalog);
   if (sensors.spectralBins > 0)
     lighting = withSpectralBins(lighting, sensors.spectralBins, sensors.spectralLo, sensors.spectralHi);

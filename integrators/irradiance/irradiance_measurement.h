@@ -30,8 +30,9 @@ struct IrradianceOptions {
   std::uint32_t firstSample = 0;  // samples firstSample … firstSample + spp − 1 (a part of a split run)
 };
 
-// Throws std::runtime_error when the scene has no sensors.
+// Throws std::runtime_error when the scene has no sensors. The lighting
+// sensor (V(λ), the α-opic action spectra) and D65 come from `catalog`.
 IrradianceResults measureIrradiance(const Scene& scene, const SceneDescription& desc,
-                                    const IrradianceOptions& options);
+                                    const SpectrumCatalog& catalog, const IrradianceOptions& options);
 
 }  // namespace phosphor

@@ -30,7 +30,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::string_view text(reinterpret_cast<const char*>(data), size);
   fuzz::readExpectingOnlyInputErrors([&] {
     SceneDescription desc = parseSceneText(text, "fuzz.json", sceneDir, *catalog);
-    Scene scene(desc);
+    Scene scene(desc, *catalog);
     fuzz::expect(scene.triangleCount() > 0, "a built scene has triangles");
   });
   return 0;

@@ -52,7 +52,7 @@ TEST_P(FurnaceWithGlass, KeepsTheFurnaceRadiance) {
   ball.material = 1;
   d.shapes.push_back(ball);
 
-  Scene scene(d);
+  Scene scene(d, catalog());
   WavelengthDistribution hero{UniformWavelengths(scene.sensor().minLambda(), scene.sensor().maxLambda())};
   PathRenderOptions o;
   o.budget.samplesPerPixel = 64;
@@ -87,7 +87,7 @@ TEST(Dispersion, RoughDispersiveGlassTerminatedAgreesWithMis) {
   ball.material = 1;
   ball.toWorld = glm::translate(Mat4(1.0f), Vec3(0.2f, 0.0f, 0.3f));
   d.shapes.push_back(ball);
-  Scene scene(d);
+  Scene scene(d, catalog());
   WavelengthDistribution hero{UniformWavelengths(scene.sensor().minLambda(), scene.sensor().maxLambda())};
   auto renderMode = [&](DispersionMode mode, std::uint32_t seed) {
     PathRenderOptions o;
@@ -127,7 +127,7 @@ TEST(ClosedFormRender, ExtraSensorChannelsReadTheirExactIntegrals) {
   SpectrumTable fl11 = catalog().loadSpectrum("FL11");
   panel.emission = emission(fl11, EmissionUnit::kLuminance, 1000.0);
   d.shapes.push_back(panel);
-  Scene scene(d);
+  Scene scene(d, catalog());
   WavelengthDistribution cmis{makeCmisDistribution(scene.sensor(), scene.lights(), 0.05)};
   PathRenderOptions o;
   o.budget.samplesPerPixel = 16;

@@ -68,7 +68,7 @@ TEST(HotPath, TracingAndAccumulatingAllocatesNothing) {
   point.emission = emission(catalog().loadSpectrum("mercury"), EmissionUnit::kLuminousIntensity, 50.0);
   d.pointLights.push_back(point);
 
-  Scene scene(d);
+  Scene scene(d, catalog());
   WavelengthDistribution hero{UniformWavelengths(scene.sensor().minLambda(), scene.sensor().maxLambda())};
   PathTracer tracer(scene, PathSettings{});
   PathScratch scratch = tracer.makeScratch();

@@ -51,10 +51,10 @@ TEST(IrradianceSensors, PointSourceGivesTheInverseSquareCosineLaw) {
   const double intensity = 300.0;
   const float h = 2.0f;
   SceneDescription d = pointOverGrid(catalog().loadSpectrum("LED-B3"), intensity, h);
-  Scene scene(d);
+  Scene scene(d, catalog());
   IrradianceOptions o;
   o.sppOverride = 2048;
-  IrradianceResults res = measureIrradiance(scene, d, o);
+  IrradianceResults res = measureIrradiance(scene, d, catalog(), o);
   ASSERT_EQ(res.readings.size(), 16u);
   // Per point, and over all points: the relative deviations are
   // independent, so their mean over its standard error is a z statistic.
@@ -80,8 +80,8 @@ TEST(IrradianceSensors, PointSourceGivesTheInverseSquareCosineLaw) {
 
 TEST(IrradianceSensors, MelanopicEdiOfD65IsTheIlluminance) {
   SceneDescription d = pointOverGrid(catalog().loadSpectrum("D65"), 100.0, 1.5f);
-  Scene scene(d);
-  IrradianceResults res = measureIrradiance(scene, d, IrradianceOptions{});
+  Scene scene(d, catalog());
+  IrradianceResults res = measureIrradiance(scene, d, catalog(), IrradianceOptions{});
   for (const IrradianceReading& r : res.readings) {
     double ev = r.mean[res.photopicChannel];
     for (int a = 0; a < 5; ++a) {
@@ -107,8 +107,8 @@ TEST(IrradianceSensors, AlphaOpicEdiOfAAndFl12MatchLuxpy) {
     d.sensors.grids.clear();
     d.sensors.points.push_back({"under", {}, Vec3(0, 0.001f, 0), Vec3(0, 1, 0)});
     d.sensors.spp = 4096;
-    Scene scene(d);
-    IrradianceResults res = measureIrradiance(scene, d, IrradianceOptions{});
+    Scene scene(d, catalog());
+    IrradianceResults res = measureIrradiance(scene, d, catalog(), IrradianceOptions{});
     const IrradianceReading& r = res.readings[0];
     double ev = r.mean[res.photopicChannel], evError = r.standardError[res.photopicChannel];
     for (int a = 0; a < 5; ++a) {
@@ -131,8 +131,8 @@ TEST(IrradianceSensors, SpectralBinsHoldTheSpectralIrradiance) {
   d.sensors.spectralLo = 400.0;
   d.sensors.spectralHi = 720.0;
   d.sensors.spp = 512;
-  Scene scene(d);
-  IrradianceResults res = measureIrradiance(scene, d, IrradianceOptions{});
+  Scene scene(d, catalog());
+  IrradianceResults res = measureIrradiance(scene, d, catalog(), IrradianceOptions{});
   const IrradianceReading& r = res.readings[0];
   // E_λ = I_λ / d², with I_λ = (I / (K_m ∫ V S)) S(λ) for a source of
   // luminous intensity I and relative spectrum S.
@@ -152,8 +152,8 @@ TEST(IrradianceSensors, SpectralBinsHoldTheSpectralIrradiance) {
 TEST(IrradianceSensors, ReportsAreWritten) {
   SceneDescription d = pointOverGrid(catalog().loadSpectrum("A"), 100.0, 1.5f);
   d.sensors.spp = 8;
-  Scene scene(d);
-  IrradianceResults res = measureIrradiance(scene, d, IrradianceOptions{});
+  Scene scene(d, catalog());
+  IrradianceResults res = measureIrradiance(scene, d, catalog(), IrradianceOptions{});
   testing_support::TempFolder dir;
   writeIrradianceCsv(dir.path() / "s.csv", res);
   writeIrradianceJson(dir.path() / "s.json", res);

@@ -12,14 +12,12 @@
 #include "integrators/path/path_integrator.h"
 #include "spectral/data_directory.h"
 #include "spectral/spectrum_catalog.h"
+#include "support/builtin_catalog.h"
 #include "support/z_test.h"
 
 namespace phosphor::test {
 
-inline const SpectrumCatalog& catalog() {
-  static const SpectrumCatalog c = SpectrumCatalog::load(dataDirectory());
-  return c;
-}
+inline const SpectrumCatalog& catalog() { return builtinCatalog(); }
 
 inline SceneDescription emptyScene(int size, Vec3 position, Vec3 lookAt, float fov) {
   SceneDescription d;
@@ -80,7 +78,7 @@ inline SceneDescription furnaceScene(const SpectrumTable& spectrum, double albed
 
 // Renders with the hero sampler and returns the film.
 inline Film render(const SceneDescription& d, int spp, int maxDepth = 64, std::uint32_t seed = 1) {
-  Scene scene(d);
+  Scene scene(d, catalog());
   WavelengthDistribution hero{UniformWavelengths(scene.sensor().minLambda(), scene.sensor().maxLambda())};
   PathRenderOptions o;
   o.budget.samplesPerPixel = spp;

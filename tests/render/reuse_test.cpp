@@ -92,7 +92,7 @@ ReuseVertices vertexAt(float px, float py, float qx, float qy) {
 TEST(ReuseWeights, SumToOneOverTheTechniquesOfEachSample) {
   SceneDescription d = emptyScene(4, Vec3(0, 0, 5), Vec3(0, 0, 0), 30.0f);
   d.materials.push_back(diffuse("grey", SpectrumTable::constant(0.5, 300, 900, "grey")));
-  Scene scene(d);
+  Scene scene(d, catalog());
   std::vector<ReuseVertices> px;
   for (int i = 0; i < 9; ++i)
     px.push_back(vertexAt(0.1f * float(i % 3), 0.1f * float(i / 3), 0.7f * std::sin(float(i)), 0.5f * float(i % 4)));
@@ -156,7 +156,7 @@ TEST_P(ReuseFurnace, ReadsTheClosedForm) {
     s.toWorld = glm::translate(Mat4(1.0f), at) * glm::rotate(Mat4(1.0f), 0.7f * float(i), Vec3(0, 1, 1));
     d.shapes.push_back(s);
   }
-  Scene scene(d);
+  Scene scene(d, catalog());
   WavelengthDistribution cmis{makeCmisDistribution(scene.sensor(), scene.lights(), 0.05)};
   RenderOutcome out = renderReuse(scene, cmis, GetParam(), 64, 11, 200);
   EXPECT_EQ(out.nonFinite, 0u);
@@ -171,7 +171,7 @@ INSTANTIATE_TEST_SUITE_P(Blocks, ReuseFurnace, ::testing::Values(1, 2, 4),
                          [](const ::testing::TestParamInfo<int>& b) { return "Block" + std::to_string(b.param); });
 
 SceneDescription shippedScene(const char* name, int size) {
-  SceneDescription d = parseSceneFile(dataDirectory() / "scenes" / name);
+  SceneDescription d = parseSceneFile(dataDirectory() / "scenes" / name, catalog());
   d.camera.width = d.camera.height = size;
   d.camera.crop = {0, 0, 0, 0};
   return d;
@@ -187,7 +187,7 @@ class ReuseAgreesWithThePathTracer : public ::testing::TestWithParam<ReuseCase> 
 
 TEST_P(ReuseAgreesWithThePathTracer, OnEveryRegionAndChannel) {
   const ReuseCase& rc = GetParam();
-  Scene scene(shippedScene(rc.file, 64));
+  Scene scene(shippedScene(rc.file, 64), catalog());
   WavelengthDistribution w = makeWavelengthSampler(rc.sampler, scene.sensor(), scene.lights());
   RenderOutcome reuse = renderReuse(scene, w, rc.block, rc.spp, 71, 8);
   EXPECT_EQ(reuse.nonFinite, 0u);
@@ -213,7 +213,7 @@ INSTANTIATE_TEST_SUITE_P(Scenes, ReuseAgreesWithThePathTracer,
 // split at y rounds differently (99 % of pixels within 1e-6 relative; a
 // rounding can flip a roulette decision now and then).
 TEST(ReuseBlockOfOne, IsThePathTracer) {
-  Scene scene(shippedScene("cornell-fl11.json", 32));
+  Scene scene(shippedScene("cornell-fl11.json", 32), catalog());
   WavelengthDistribution w = makeWavelengthSampler("cmis", scene.sensor(), scene.lights());
   Film reuse = renderReuse(scene, w, 1, 8, 3, 8).film;
   Film path = renderPath(scene, w, 8, 3, 8);
@@ -227,7 +227,7 @@ TEST(ReuseBlockOfOne, IsThePathTracer) {
 }
 
 TEST(ReuseDeterminism, SameSeedSameFilmForAnyThreadCount) {
-  Scene scene(shippedScene("cornell-fl11.json", 40));
+  Scene scene(shippedScene("cornell-fl11.json", 40), catalog());
   WavelengthDistribution w = makeWavelengthSampler("cmis", scene.sensor(), scene.lights());
   auto run = [&](int threads, std::uint32_t seed) {
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);

@@ -36,7 +36,7 @@ TEST(SpectralExr, BinsHoldTheMeanSpectralRadianceAndReadBack) {
   SpectrumTable d65 = catalog().loadSpectrum("D65");
   panel.emission = emission(d65, EmissionUnit::kRadiometric, scale);
   d.shapes.push_back(panel);
-  Scene scene(d);
+  Scene scene(d, catalog());
   WavelengthDistribution cmis{makeCmisDistribution(scene.sensor(), scene.lights(), 0.05)};
   PathRenderOptions o;
   o.budget.samplesPerPixel = 64;

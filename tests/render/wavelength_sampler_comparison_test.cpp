@@ -31,7 +31,7 @@ namespace {
 
 
 SceneDescription shippedScene(const char* name, int width, int height) {
-  SceneDescription d = parseSceneFile(dataDirectory() / "scenes" / name);
+  SceneDescription d = parseSceneFile(dataDirectory() / "scenes" / name, catalog());
   d.camera.width = width;
   d.camera.height = height;
   d.camera.crop = {0, 0, 0, 0};
@@ -66,7 +66,7 @@ class SamplersAgree : public ::testing::TestWithParam<SceneCase> {};
 
 TEST_P(SamplersAgree, OnEveryRegionAndChannel) {
   const SceneCase& sc = GetParam();
-  Scene scene(shippedScene(sc.file, sc.width, sc.height));
+  Scene scene(shippedScene(sc.file, sc.width, sc.height), catalog());
   Film hero = renderWith(scene, "hero", sc.spp, 101, sc.maxDepth);
   Film visible = renderWith(scene, "visible", sc.spp, 202, sc.maxDepth);
   Film cmis = renderWith(scene, "cmis", sc.spp, 303, sc.maxDepth);
@@ -103,7 +103,7 @@ TEST(SamplersAgree, WithTheFurnaceClosedFormUnderFl11) {
   const double albedo = 0.5, scale = 0.01;
   SpectrumTable fl11 = catalog().loadSpectrum("FL11");
   SceneDescription d = furnaceScene(fl11, albedo, scale);
-  Scene scene(d);
+  Scene scene(d, catalog());
   for (const char* sampler : {"hero", "visible", "cmis"}) {
     Film f = renderWith(scene, sampler, 32, 7, 100);
     for (std::size_t c = 0; c < 3; ++c) {
@@ -132,7 +132,7 @@ class CmisBeatsHero : public ::testing::TestWithParam<SceneCase> {};
 
 TEST_P(CmisBeatsHero, AtEqualSampleCountOnPeakyLamps) {
   const SceneCase& sc = GetParam();
-  Scene scene(shippedScene(sc.file, sc.width, sc.height));
+  Scene scene(shippedScene(sc.file, sc.width, sc.height), catalog());
   Film reference = renderWith(scene, "cmis", 64 * sc.spp, 999, sc.maxDepth);
   MeanEstimate hero, cmis;
   const int renders = 8;
@@ -159,7 +159,7 @@ INSTANTIATE_TEST_SUITE_P(PeakyScenes, CmisBeatsHero,
 
 // On the smooth D65 scene cmis is not worse than hero beyond noise.
 TEST(CmisBeatsHero, IsNotWorseOnTheSmoothD65Scene) {
-  Scene scene(shippedScene("cornell-d65.json", 32, 32));
+  Scene scene(shippedScene("cornell-d65.json", 32, 32), catalog());
   Film reference = renderWith(scene, "hero", 1024, 998, 8);
   MeanEstimate hero, cmis;
   for (int k = 0; k < 8; ++k) {

@@ -20,6 +20,7 @@
 #include "core/scene/scene_parser.h"
 #include "spectral/input_error.h"
 #include "spectral/input_files.h"
+#include "support/builtin_catalog.h"
 
 namespace phosphor {
 namespace {
@@ -132,7 +133,7 @@ TEST(SceneInputs, ListTheSceneAndEveryFileItReadsAndNameTheOneThatChanged) {
       " \"shapes\": [{\"type\": \"rectangle\", \"emission\": {\"spectrum\": \"lamp.csv\", \"flux_lm\": 100}},\n"
       "            {\"type\": \"rectangle\", \"emission\": {\"spectrum\": \"lamp.csv\", \"flux_lm\": 50}}]}\n";
   writeFile(dir.path / "s.json", scene);
-  SceneDescription desc = parseSceneFile(dir.path / "s.json");
+  SceneDescription desc = parseSceneFile(dir.path / "s.json", test::builtinCatalog());
   ASSERT_EQ(desc.inputFiles.size(), 2u);  // the CSV once
   EXPECT_EQ(desc.inputFiles[0].filename(), "s.json");
   EXPECT_EQ(desc.inputFiles[1].filename(), "lamp.csv");

@@ -15,6 +15,7 @@
 #include "spectral/input_error.h"
 #include "spectral/spectrum_integral.h"
 #include "support/alpha_opic_fixtures.h"
+#include "support/builtin_catalog.h"
 
 namespace phosphor {
 namespace {
@@ -26,7 +27,7 @@ std::string sceneWithSensors(const std::string& sensors) {
 }
 
 SceneDescription parse(const std::string& sensors) {
-  return parseSceneText(sceneWithSensors(sensors), "scene.json", ".");
+  return parseSceneText(sceneWithSensors(sensors), "scene.json", ".", test::builtinCatalog());
 }
 
 TEST(IrradianceSensors, PointsAndGridsAreRead) {

@@ -13,6 +13,7 @@
 #include "core/scene/scene_parser.h"
 #include "spectral/data_directory.h"
 #include "spectral/input_error.h"
+#include "support/builtin_catalog.h"
 #include "support/temp_folder.h"
 
 namespace phosphor {
@@ -361,7 +362,7 @@ TEST_P(SceneError, FailsWithOneLineNamingFileLineAndCause) {
   std::filesystem::path scene = dir.write("scene.json", sceneText(c));
   std::string fragment = replaceAll(c.fragment, "$DIR", dir.path().string());
   try {
-    parseSceneFile(scene);
+    parseSceneFile(scene, test::builtinCatalog());
     FAIL() << "no error for:\n" << sceneText(c);
   } catch (const InputError& e) {
     std::string what = e.what();
@@ -381,7 +382,7 @@ INSTANTIATE_TEST_SUITE_P(Scene, SceneError, ::testing::ValuesIn(kCases),
 
 TEST(SceneErrorFile, MissingSceneFileIsNamed) {
   try {
-    parseSceneFile("/nonexistent/folder/scene.json");
+    parseSceneFile("/nonexistent/folder/scene.json", test::builtinCatalog());
     FAIL();
   } catch (const InputError& e) {
     EXPECT_EQ(std::string(e.what()), "/nonexistent/folder/scene.json: no such file");

@@ -61,7 +61,7 @@ class SceneParser : public ::testing::Test {
 
 TEST_F(SceneParser, ReadsEverySection) {
   std::filesystem::path file = dir_.write("scenes/full.json", kFullScene);
-  SceneDescription s = parseSceneFile(file);
+  SceneDescription s = parseSceneFile(file, catalog());
   EXPECT_EQ(s.file, file);
 
   const CameraDesc& c = s.camera;

@@ -15,6 +15,7 @@
 #include "core/render/sampler.h"
 #include "core/render/scene.h"
 #include "core/scene/scene_parser.h"
+#include "support/builtin_catalog.h"
 
 namespace phosphor {
 namespace {
@@ -82,6 +83,11 @@ Counts traceToLamp(const Scene& scene, double s, double height, const std::vecto
   return c;
 }
 
+// A scene text parsed and built, with the built-in spectra.
+Scene build(const std::string& text, const std::string& name) {
+  return Scene(parseSceneText(text, name, ".", test::builtinCatalog()), test::builtinCatalog());
+}
+
 // Lamp heights away along the floor: near, 3 to 10 lamp sizes, and far out
 // where the lamp is seen at 84 to 89.4 degrees off its normal.
 const std::vector<double> kReach = {0.0, 0.3, 1.0, 3.0, 10.0, 30.0, 100.0};
@@ -90,7 +96,7 @@ class ShadowRayScale : public ::testing::TestWithParam<double> {};
 
 TEST_P(ShadowRayScale, NeverHitsItsOwnLamp) {
   double s = GetParam();
-  Scene scene(parseSceneText(lampScene(s, 0.25, 1.0, 120.0, 0.0, false), "lamp.json", "."));
+  Scene scene = build(lampScene(s, 0.25, 1.0, 120.0, 0.0, false), "lamp.json");
   Counts c = traceToLamp(scene, s, 1.0, kReach, 64);
   EXPECT_GT(c.tried, 3000);
   EXPECT_EQ(c.visible, c.tried) << "scale " << s << ": " << c.tried - c.visible << " of " << c.tried
@@ -99,7 +105,7 @@ TEST_P(ShadowRayScale, NeverHitsItsOwnLamp) {
 
 TEST_P(ShadowRayScale, LampFlushOnACeilingStaysVisible) {
   double s = GetParam();
-  Scene scene(parseSceneText(lampScene(s, 0.25, 1.0, 120.0, 0.0, true), "flush.json", "."));
+  Scene scene = build(lampScene(s, 0.25, 1.0, 120.0, 0.0, true), "flush.json");
   Counts c = traceToLamp(scene, s, 1.0, kReach, 64);
   EXPECT_EQ(c.visible, c.tried) << "scale " << s;
 }
@@ -109,7 +115,7 @@ TEST_P(ShadowRayScale, AnOccluderJustInFrontOfTheLampBlocks) {
   // that reaches the lamp from below passes through it (at the far
   // receivers too, where it is 10⁻³ away across a ray at 89 degrees).
   double s = GetParam();
-  Scene scene(parseSceneText(lampScene(s, 0.25, 1.0, 120.0, 1e-3, false), "occluded.json", "."));
+  Scene scene = build(lampScene(s, 0.25, 1.0, 120.0, 1e-3, false), "occluded.json");
   Counts c = traceToLamp(scene, s, 1.0, {0.0, 0.3, 1.0, 3.0, 10.0, 30.0}, 64);
   EXPECT_GT(c.tried, 3000);
   EXPECT_EQ(c.visible, 0) << "scale " << s << ": " << c.visible << " rays passed the occluder";
@@ -120,7 +126,7 @@ INSTANTIATE_TEST_SUITE_P(MillimetreToKilometre, ShadowRayScale, ::testing::Value
 
 TEST(ShadowRay, OccluderNearTheReceiverBlocks) {
   // A sheet 10⁻⁴ m above a floor point, beneath the lamp: blocks all.
-  Scene scene(parseSceneText(lampScene(1.0, 0.25, 1.0, 5.0, 1.0 - 1e-4, false), "low.json", "."));
+  Scene scene = build(lampScene(1.0, 0.25, 1.0, 5.0, 1.0 - 1e-4, false), "low.json");
   Counts c = traceToLamp(scene, 1.0, 1.0, {0.0, 0.2}, 64);
   EXPECT_EQ(c.visible, 0);
 }
@@ -129,7 +135,7 @@ TEST(ShadowRay, ContinuationRaysDoNotHitTheSurfaceTheyLeave) {
   // BSDF rays leave a floor point at every scale and at grazing elevations:
   // the first hit must not be the floor itself.
   for (double s : {1e-3, 1.0, 1e3}) {
-    Scene scene(parseSceneText(lampScene(s, 0.25, 1.0, 120.0, 0.0, false), "floor.json", "."));
+    Scene scene = build(lampScene(s, 0.25, 1.0, 120.0, 0.0, false), "floor.json");
     int selfHits = 0, rays = 0;
     for (double x : {0.0, 7.3, 111.0}) {
       std::optional<SurfaceHit> hit = scene.intersect(Vec3(float(x * s), float(0.5 * s), 0.1f * float(s)),

@@ -207,7 +207,7 @@ void compareAroundTheLamp(const LampCase& c) {
       std::vector<Receiver> group(receivers.begin() + first, receivers.begin() + last);
       std::vector<double> reference;
       SceneDescription d = lampInABox(c, scale, luminance, group, reference);
-      Scene scene(d);
+      Scene scene(d, test::catalog());
       std::vector<test::MeanEstimate> m = measureOverSeeds(scene, d, directOnly(near ? 4096 : 1024), kRuns);
       for (std::size_t i = 0; i < group.size(); ++i) {
         // Beside the lamp's rim, a few mm to cm below its plane, the lamp is
@@ -263,7 +263,7 @@ TEST(AreaLightIrradiance, IssueFourteenBoxFloorSensors) {
   EXPECT_NEAR(reference[4], 1011.0, 0.5);
   EXPECT_NEAR(reference[5], 365.0, 0.5);
 
-  Scene scene(d);
+  Scene scene(d, test::catalog());
   std::vector<test::MeanEstimate> m = measureOverSeeds(scene, d, directOnly(4096), kRuns);
   std::vector<Comparison> comparisons;
   for (std::size_t i = 0; i < reference.size(); ++i)

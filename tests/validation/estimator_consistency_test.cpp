@@ -36,6 +36,7 @@
 #include "integrators/path/path_integrator.h"
 #include "integrators/reuse/reuse_integrator.h"
 #include "integrators/wavelength_samplers.h"
+#include "support/builtin_catalog.h"
 #include "support/z_test.h"
 #include "validation/seed_statistics.h"
 
@@ -94,6 +95,11 @@ bool excluded(const std::string& scene, const Variant& v) {
   return false;
 }
 
+SceneDescription shippedScene(const std::string& name) {
+  return parseSceneFile(std::filesystem::path(PHOSPHOR_SOURCE_DATA_DIR) / "scenes" / (name + ".json"),
+                        test::builtinCatalog());
+}
+
 std::vector<std::string> shippedScenes() {
   std::vector<std::string> names;
   for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(PHOSPHOR_SOURCE_DATA_DIR) / "scenes"))
@@ -105,13 +111,13 @@ std::vector<std::string> shippedScenes() {
 std::vector<std::string> scenesWithSensors() {
   std::vector<std::string> names;
   for (const std::string& name : shippedScenes())
-    if (!parseSceneFile(std::filesystem::path(PHOSPHOR_SOURCE_DATA_DIR) / "scenes" / (name + ".json")).sensors.empty())
+    if (!shippedScene(name).sensors.empty())
       names.push_back(name);
   return names;
 }
 
 Film renderVariant(const SceneDescription& desc, const Variant& v, std::uint32_t seed) {
-  Scene scene(desc);
+  Scene scene(desc, test::builtinCatalog());
   WavelengthDistribution wavelengths = makeWavelengthSampler(v.wavelengths, scene.sensor(), scene.lights());
   PathRenderOptions o;
   o.path.maxDepth = desc.render.maxDepth;
@@ -136,8 +142,7 @@ class SensorConsistency : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(EstimatorConsistency, EveryTechniqueSamplerAndIntegratorAgrees) {
   const std::string name = GetParam();
-  SceneDescription desc =
-      parseSceneFile(std::filesystem::path(PHOSPHOR_SOURCE_DATA_DIR) / "scenes" / (name + ".json"));
+  SceneDescription desc = shippedScene(name);
   desc.camera.width = desc.camera.height = kSize;
   desc.camera.crop = {0, 0, 0, 0};
   const Film reference = renderVariant(desc, {"path", "cmis", Technique::kMis, "mis"}, 1);
@@ -179,9 +184,8 @@ TEST_P(SensorConsistency, SensorsAgreeForEveryTechniqueAndSampler) {
   constexpr int kSeeds = 16, kSensorSpp = 1024, kBsdfSensorSpp = 16384;
   constexpr std::size_t kMaxReadings = 12;
   const std::string name = GetParam();
-  SceneDescription desc =
-      parseSceneFile(std::filesystem::path(PHOSPHOR_SOURCE_DATA_DIR) / "scenes" / (name + ".json"));
-  Scene scene(desc);
+  SceneDescription desc = shippedScene(name);
+  Scene scene(desc, test::builtinCatalog());
   // Grids become points, and at most kMaxReadings of all points, evenly
   // spaced, are measured.
   std::vector<IrradiancePointDesc> points = desc.sensors.points;

@@ -157,7 +157,7 @@ void compareInsideTheSphere(const SphereCase& c, bool directOnly, std::vector<Co
   EXPECT_LT(delta, 2e-3) << "the lamp's facets";
   EXPECT_NEAR(directMax * 4 * kPiD * c.radius * c.radius / c.flux, 1.0, 2e-3) << "E_d = Φ/(4πR²) at the wall";
 
-  Scene scene(d);
+  Scene scene(d, test::catalog());
   IrradianceOptions o;
   o.path.maxDepth = directOnly ? 1 : 64;
   // About 130 % noise per sample in the direct term alone (half the lamp's

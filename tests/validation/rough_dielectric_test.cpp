@@ -133,7 +133,7 @@ TEST(RoughDielectricTransmission, MatchesTheIntegralOfTheBtdf) {
     t.nodes = 96;
     const double reference = luminance * transmittedIrradianceOverRadiance(t);
     SceneDescription d = sheetScene(c, luminance);
-    Scene scene(d);
+    Scene scene(d, test::catalog());
     IrradianceOptions o;
     o.path.maxDepth = 2;
     o.sppOverride = 4096;

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "support/builtin_catalog.h"
+
 namespace phosphor::validation {
 
 double studentTCritical(int dof, double alpha) {
@@ -33,7 +35,7 @@ std::vector<std::vector<double>> runMeans(const Scene& scene, const SceneDescrip
   const std::uint32_t first = options.seed;
   for (int r = 0; r < runs; ++r) {
     options.seed = first + static_cast<std::uint32_t>(r);
-    IrradianceResults res = measureIrradiance(scene, desc, options);
+    IrradianceResults res = measureIrradiance(scene, desc, test::builtinCatalog(), options);
     out.resize(res.readings.size());
     for (std::size_t i = 0; i < res.readings.size(); ++i) out[i].push_back(res.readings[i].mean[res.photopicChannel]);
   }

@@ -66,7 +66,7 @@ TEST(SpotLightIrradiance, MatchesTheInverseSquareLawWithTheFalloff) {
       double cosTheta = glm::dot(glm::normalize(DVec3(spot.direction)), -toSpot / dist);
       reference.push_back(cosR > 0 ? intensity * spotFalloff(cosTheta, cone, start) * cosR / (dist * dist) : 0.0);
     }
-    Scene scene(d);
+    Scene scene(d, test::catalog());
     IrradianceOptions o;
     o.path.maxDepth = 1;
     o.sppOverride = 256;
