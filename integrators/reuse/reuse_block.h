@@ -15,8 +15,10 @@
 // denominators need are exactly the connections the numerators need, so a
 // block of n pixels costs n − 1 shadow rays per pixel. A window per pixel
 // would need the visibility of every technique of every window it is in.
-// The integrator jitters the block grid per pass so that block edges do not
-// stay in the image.
+// The grid of blocks is fixed: reuse_integrator.cpp lays it from the
+// top-left pixel of the pixel window (the crop, else the whole image), the
+// same in every pass, so block edges stay where they are
+// (reuse_integrator.h says why a grid moved per pass was worse).
 //
 // Sides: y_k's suffix holds for the side of y_k that x_k sees (both the
 // geometric and the shading normal). A receiver or technique that sees the
