@@ -30,7 +30,8 @@ std::invalid_argument failure(const std::filesystem::path& file, const std::stri
   return std::invalid_argument("texture '" + file.string() + "': " + why);
 }
 
-// FNV-1a (64 bit) of the cache version and of the file's hash.
+// FNV-1a (64 bit) of the cache version and of the file's hash (load() adds
+// the OCIO config's for an sRGB image).
 std::uint64_t contentHash(const std::filesystem::path& file) {
   std::string bytes = hashHex(hashInputFile(file, "texture", kMaxImageBytes));
   return fnv1a64(bytes, fnv1a64(kCacheVersion));
@@ -46,8 +47,8 @@ std::filesystem::path cacheFolder() {
 }
 
 // sRGB-encoded to linear Rec.709 through OpenColorIO, built once, with the
-// config of ocioConfigPath: $OCIO, else Phosphor's (a texture is loaded
-// with the scene, before any --ocio-config reaches the outputs).
+// config of ocioConfigPath(): $OCIO, else Phosphor's. (--ocio-config is an
+// option of the outputs; textures are read with the scene.)
 const OCIO::ConstCPUProcessorRcPtr& srgbDecoder() {
   static const OCIO::ConstCPUProcessorRcPtr cpu = [] {
     std::filesystem::path config = ocioConfigPath();
