@@ -19,11 +19,6 @@ class InputError : public std::runtime_error {
   const std::string& file() const { return file_; }
   int line() const { return line_; }
 
- private:
-  static std::string format(const std::string& file, int line, const std::string& message) {
-    return oneLine(line > 0 ? file + ":" + std::to_string(line) + ": " + message
-                            : file + ": " + message);
-  }
   // Messages quote what the user wrote, and a JSON string may hold a
   // newline ("rect\ngle", found by the scene fuzzer): control characters
   // are written as escapes so the message stays one line.
@@ -46,6 +41,12 @@ class InputError : public std::runtime_error {
       out = out.substr(0, 700) + " [... " + std::to_string(out.size() - 950) + " characters ...] " +
             out.substr(out.size() - 250);
     return out;
+  }
+
+ private:
+  static std::string format(const std::string& file, int line, const std::string& message) {
+    return oneLine(line > 0 ? file + ":" + std::to_string(line) + ": " + message
+                            : file + ": " + message);
   }
   std::string file_;
   int line_;

@@ -55,10 +55,28 @@ std::vector<fs::path> outputsOf(const BatchManifest& m, const BatchJob& job, con
 
 nlohmann::json readJson(const fs::path& path);
 
-// A marker counts only if it records the inputs as they are now.
-bool markerCurrent(const fs::path& marker, const nlohmann::json& inputs, const std::string& job, bool quiet) {
+// What a marker records of the files the job wrote: their names and
+// content hashes, so that a rerun notices an output edited or replaced
+// since (a truncated sensors.json is not a finished job).
+nlohmann::json outputHashes(const std::vector<fs::path>& files) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const fs::path& f : files) {
+    std::error_code ec;
+    if (!fs::is_regular_file(f, ec)) continue;
+    out.push_back({{"file", f.filename().string()}, {"fnv1a64", hashHex(hashInputFile(f, "output", kMaxImageBytes))}});
+  }
+  return out;
+}
+
+// A marker counts only if it records the inputs as they are now, and the
+// outputs as they are now.
+bool markerCurrent(const fs::path& marker, const nlohmann::json& inputs, const std::vector<fs::path>& outputs,
+                   const std::string& job, bool quiet) {
   if (!fs::exists(marker)) return false;
-  std::string change = batchInputsChange(readJson(marker), inputs);
+  nlohmann::json recorded = readJson(marker);
+  std::string change = batchInputsChange(recorded, inputs);
+  if (change.empty() && (!recorded.contains("outputHashes") || recorded["outputHashes"] != outputHashes(outputs)))
+    change = "its outputs differ from what its complete.json records";
   if (change.empty()) return true;
   if (!quiet) fmt::print(stderr, "phosphor: {}: {}; rendering it again\n", job, change);
   return false;
@@ -66,9 +84,16 @@ bool markerCurrent(const fs::path& marker, const nlohmann::json& inputs, const s
 
 bool isComplete(const BatchManifest& m, const BatchJob& job, const JobPaths& p, bool quiet) {
   if (!fs::exists(p.complete)) return false;
-  for (const fs::path& f : outputsOf(m, job, p))
+  std::vector<fs::path> outputs = outputsOf(m, job, p);
+  for (const fs::path& f : outputs)
     if (!fs::exists(f)) return false;
-  return markerCurrent(p.complete, batchJobInputs(m, job), job.name, quiet);
+  outputs.push_back(p.scene);
+  return markerCurrent(p.complete, batchJobInputs(m, job), outputs, job.name, quiet);
+}
+
+int sensorSppOf(const BatchManifest& m, const BatchJob& job) {
+  if (m.sensorSpp > 0) return m.sensorSpp;
+  return job.scene["sensors"].value("spp", IrradianceSensorsDesc{}.spp);
 }
 
 // Parses every job's scene before anything renders, so a bad value (a
@@ -77,6 +102,10 @@ void validateJobs(const BatchManifest& m, const std::vector<BatchJob>& jobs) {
   for (const BatchJob& job : jobs) {
     try {
       parseSceneText(job.scene.dump(2), job.name + "/scene.json", m.baseScene.parent_path());
+      // Every part needs a sample (a part of none would be an empty render).
+      if (hasSensors(job) && sensorSppOf(m, job) < m.parts)
+        throw std::runtime_error(fmt::format("\"parts\": {} is more than its {} sensor samples", m.parts,
+                                             sensorSppOf(m, job)));
     } catch (const std::exception& e) {
       std::vector<std::string> values;
       for (std::size_t k = 0; k < m.parameters.size(); ++k)
@@ -93,10 +122,6 @@ std::pair<int, int> partRange(int spp, int part, int parts) {
   return {first, next - first};
 }
 
-int sensorSppOf(const BatchManifest& m, const BatchJob& job) {
-  if (m.sensorSpp > 0) return m.sensorSpp;
-  return job.scene["sensors"].value("spp", IrradianceSensorsDesc{}.spp);
-}
 
 fs::path partDir(const JobPaths& p, int part) { return p.dir / fmt::format("part-{}", part); }
 
@@ -114,10 +139,16 @@ void checkUnder(const fs::path& dir, const fs::path& out) {
 void checkJobFolder(const JobPaths& p, const fs::path& out) {
   checkUnder(p.dir, out);
   std::error_code ec;
+  // Nor a link to another job's folder, which would write both jobs' files
+  // into one place.
+  if (fs::is_symlink(p.dir, ec))
+    throw std::runtime_error(p.dir.string() + " is a symbolic link; a job's folder must be its own (remove the link)");
   if (!fs::is_directory(p.dir, ec)) return;
   for (auto it = fs::recursive_directory_iterator(p.dir, ec); !ec && it != fs::recursive_directory_iterator();
        it.increment(ec))
-    if (it->is_symlink(ec)) checkUnder(it->path(), out);
+    if (it->is_symlink(ec) && !liesUnder(it->path(), p.dir))
+      throw std::runtime_error(it->path().string() + " leads outside its job's folder " + p.dir.string() +
+                               " (a symbolic link); remove it");
 }
 
 void writeJobScene(const BatchJob& job, const JobPaths& p, const fs::path& out) {
@@ -176,13 +207,23 @@ void markComplete(const BatchManifest& m, const BatchJob& job, const JobPaths& p
   done["name"] = job.name;
   done["parts"] = m.parts;
   for (std::size_t k = 0; k < m.parameters.size(); ++k) done["parameters"][m.parameters[k].name] = job.valueLabels[k];
-  for (const fs::path& f : outputsOf(m, job, p)) done["outputs"].push_back(f.filename().string());
+  std::vector<fs::path> outputs = outputsOf(m, job, p);
+  for (const fs::path& f : outputs) done["outputs"].push_back(f.filename().string());
   done["inputs"] = batchJobInputs(m, job);
+  outputs.push_back(p.scene);
+  done["outputHashes"] = outputHashes(outputs);
   writeTextAtomically(p.complete, done.dump(2) + "\n");  // last: the job is complete
 }
 
+std::vector<fs::path> partOutputs(const BatchManifest& m, const BatchJob& job, const JobPaths& p, int part) {
+  std::vector<fs::path> out;
+  if (m.renderSpp > 0) out.push_back(partDir(p, part) / "image.exr");
+  if (hasSensors(job)) out.push_back(partDir(p, part) / "sensors.json");
+  return out;
+}
+
 bool partComplete(const BatchManifest& m, const BatchJob& job, const JobPaths& p, int part) {
-  return markerCurrent(partDir(p, part) / "complete.json", batchJobInputs(m, job),
+  return markerCurrent(partDir(p, part) / "complete.json", batchJobInputs(m, job), partOutputs(m, job, p, part),
                        fmt::format("{} part {}", job.name, part), true);
 }
 
@@ -222,7 +263,9 @@ int runJob(const BatchManifest& m, const BatchJob& job, const fs::path& out, con
     if ((onlyPart && k != *onlyPart) || partComplete(m, job, p, k)) continue;
     int code = renderSamples(m, job, p, partDir(p, k), k, out, o);
     if (code != 0) return code;
-    nlohmann::json marker = {{"part", k}, {"inputs", batchJobInputs(m, job)}};
+    nlohmann::json marker = {{"part", k},
+                              {"inputs", batchJobInputs(m, job)},
+                              {"outputHashes", outputHashes(partOutputs(m, job, p, k))}};
     writeTextAtomically(partDir(p, k) / "complete.json", marker.dump(2) + "\n");
   }
   if (!onlyPart) finishSplitJob(m, job, p, out);
@@ -361,12 +404,27 @@ fs::path writeSlurmScript(const BatchManifest& m, std::size_t tasks, const fs::p
   return path;
 }
 
-// The files the batch writes in --output itself replace no input: not the
-// manifest, the base scene or a file a parameter names.
-void checkReportFiles(const BatchManifest& m, const fs::path& out) {
+// The files the batch writes (its reports, and every job's files) replace
+// no input: not the manifest, the base scene or a file a parameter names.
+// Only files whose folder exists can be an existing input.
+void checkBatchOutputs(const BatchManifest& m, const std::vector<BatchJob>& jobs, const fs::path& out) {
   OutputFiles files;
+  std::error_code ec;
+  auto add = [&](const std::string& what, const fs::path& f) {
+    if (fs::is_directory(f.parent_path(), ec)) files.add(what, f);
+  };
   for (const char* name : {"report.csv", "report.html", "batch.sbatch", "report.sbatch"})
-    files.add(std::string("--output's ") + name, out / name);
+    add(std::string("--output's ") + name, out / name);
+  for (const BatchJob& job : jobs) {
+    JobPaths p = pathsOf(out, job);
+    checkJobFolder(p, out);
+    for (const fs::path& f : {p.scene, p.image, p.preview, p.falsecolor, p.sensors, p.complete})
+      add("job " + job.name + "'s " + f.filename().string(), f);
+    add("job " + job.name + "'s sensors.csv", p.dir / "sensors.csv");
+    for (int k = 0; m.parts > 1 && k < m.parts; ++k)
+      for (const char* name : {"image.exr", "sensors.json", "sensors.csv", "complete.json"})
+        add(fmt::format("job {} part {}'s {}", job.name, k, name), partDir(p, k) / name);
+  }
   files.protect("the manifest", m.file);
   files.protect("the base scene", m.baseScene);
   for (const BatchParameter& p : m.parameters)
@@ -393,16 +451,18 @@ int runBatch(const BatchCommandOptions& o) {
   fs::path out = fs::absolute(o.output);
   if (fs::exists(out) && !fs::is_directory(out))
     throw std::runtime_error("--output " + o.output + " is a file, not a folder");
+  if (o.job && o.task) throw std::runtime_error("--job and --task: give one (a task names its job and part)");
+  if (o.submit && !o.slurm) throw std::runtime_error("--submit submits the Slurm script: give --slurm too");
   BatchManifest m = readBatchManifest(o.manifest);
   std::vector<BatchJob> jobs = jobsOf(m);
-  checkReportFiles(m, out);
-  for (const BatchJob& job : jobs) checkJobFolder(pathsOf(out, job), out);  // before any job writes
-  fs::create_directories(out);
   if (o.job && (*o.job < 0 || *o.job >= int(jobs.size())))
     throw std::runtime_error(fmt::format("--job {} is not a job of {} (0 to {})", *o.job, o.manifest, jobs.size() - 1));
   const int tasks = int(jobs.size()) * m.parts;
   if (o.task && (*o.task < 0 || *o.task >= tasks))
     throw std::runtime_error(fmt::format("--task {} is not a task of {} (0 to {})", *o.task, o.manifest, tasks - 1));
+  checkBatchOutputs(m, jobs, out);  // before anything is written
+  if (!o.reportOnly) validateJobs(m, jobs);
+  fs::create_directories(out);
 
   if (o.reportOnly) {
     // Split jobs whose parts all finished (array tasks) are merged here.
@@ -413,7 +473,6 @@ int runBatch(const BatchCommandOptions& o) {
     if (!o.quiet) fmt::print(stderr, "phosphor: report -> {}\n", (out / "report.html").string());
     return 0;
   }
-  validateJobs(m, jobs);
   if (o.slurm) {
     fs::path script = writeSlurmScript(m, std::size_t(tasks), out, o);
     if (!o.submit) {

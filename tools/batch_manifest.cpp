@@ -5,6 +5,7 @@
 #include <cctype>
 #include <fstream>
 #include <sstream>
+#include <tuple>
 
 #include "core/param_range.h"
 #include "core/param_set.h"
@@ -47,6 +48,34 @@ std::string slug(const nlohmann::json& v) {
     out += k;
   }
   return out.substr(0, 40);
+}
+
+// Why `key` is not of the form name(.name|[index])*, or "" when it is: a
+// doubled or trailing '.' would otherwise name the same key silently.
+std::string keySyntaxError(const std::string& key) {
+  std::size_t i = 0;
+  bool expectName = true;
+  while (i < key.size()) {
+    if (expectName) {
+      std::size_t end = key.find_first_of(".[]", i);
+      if (end == i) return "an empty name at character " + std::to_string(i + 1);
+      i = end == std::string::npos ? key.size() : end;
+      expectName = false;
+    } else if (key[i] == '.') {
+      ++i;
+      expectName = true;
+      if (i == key.size()) return "it ends in '.'";
+    } else if (key[i] == '[') {
+      std::size_t close = key.find(']', i);
+      if (close == std::string::npos || close == i + 1 ||
+          key.find_first_not_of("0123456789", i + 1) != close)
+        return "'[' must hold an index, like shapes[7]";
+      i = close + 1;
+    } else {
+      return "an unexpected '" + std::string(1, key[i]) + "' at character " + std::to_string(i + 1);
+    }
+  }
+  return "";
 }
 
 // Whether setting JSON pointer `outer` also sets `inner` ("/a/b" contains
@@ -117,6 +146,14 @@ BatchManifest readBatchManifest(const std::filesystem::path& path) {
     // Compared as JSON pointers: "shapes.7" and "shapes[7]" are one key.
     const std::string pointer = pointerOf(bp.key).to_string();
     if (pointer.empty()) key.fail("key '" + bp.key + "' names no part of the scene (it would replace all of it)");
+    if (std::string why = keySyntaxError(bp.key); !why.empty()) key.fail("key '" + bp.key + "': " + why);
+    // The manifest's own blocks set these for every job, after the values.
+    for (const auto& [prefix, block, set] :
+         {std::tuple{"/render/spp", "render.spp", m.renderSpp > 0}, std::tuple{"/sensors/spp", "sensors.spp", m.sensorSpp > 0},
+          std::tuple{"/camera/resolution", "render.resolution", m.width > 0}})
+      if (set && (keyContains(prefix, pointer) || keyContains(pointer, prefix)))
+        key.fail("key '" + bp.key + "' is set for every job by the manifest's " + block +
+                 "; vary it there or drop it from the manifest");
     for (const auto& [seen, line] : keysSeen)
       if (keyContains(seenPointer(seen), pointer) || keyContains(pointer, seenPointer(seen)))
         key.fail("key '" + bp.key + "' is already varied on line " + std::to_string(line) +
@@ -140,6 +177,17 @@ BatchManifest readBatchManifest(const std::filesystem::path& path) {
     p.finish();
     m.parameters.push_back(std::move(bp));
   }
+  // Every combination is a job, made before any runs: bound their number
+  // (16 parameters of 16 values would be 2^64 jobs, wrapping to none).
+  double jobs = 1.0;
+  for (const BatchParameter& bp : m.parameters) jobs *= double(bp.values.size());
+  if (jobs > double(kMaxBatchJobs))
+    vary.fail(fmt::format("the sweep has {:.4g} jobs (every combination of the values), more than {}; split it "
+                          "into several manifests",
+                          jobs, kMaxBatchJobs));
+  if (m.renderSpp > 0 && m.parts > m.renderSpp)
+    root.require("parts").fail(fmt::format("\"parts\": {} is more than the {} samples per pixel of \"render\"",
+                                           m.parts, m.renderSpp));
   root.finish();
   return m;
 }

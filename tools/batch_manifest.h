@@ -29,6 +29,9 @@
 
 namespace phosphor {
 
+// The most jobs a manifest may make (every combination of its values).
+inline constexpr int kMaxBatchJobs = 10000;
+
 struct BatchParameter {
   std::string name, key;  // key: "shapes[7].emission.spectrum"
   std::vector<nlohmann::json> values;  // file names made absolute

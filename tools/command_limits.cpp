@@ -3,6 +3,9 @@
 #include <fmt/core.h>
 #include <unistd.h>
 
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
 #include <stdexcept>
 
 namespace phosphor {
@@ -19,6 +22,42 @@ std::uint64_t renderBytes(int width, int height, std::size_t channels) {
   // a preview's RGB (12).
   const std::uint64_t perPixel = 8 * channels + 4 + 3 * 4 * channels + 2 * 28 + 12;
   return std::uint64_t(width) * std::uint64_t(height) * perPixel;
+}
+
+bool isDecimalNumber(std::string_view t, bool whole) {
+  std::size_t i = 0;
+  if (i < t.size() && (t[i] == '+' || t[i] == '-')) ++i;
+  std::string_view rest = t.substr(i);
+  if (!whole && (rest == "nan" || rest == "inf" || rest == "infinity")) return true;
+  auto digits = [&] {
+    std::size_t start = i;
+    while (i < t.size() && std::isdigit(static_cast<unsigned char>(t[i]))) ++i;
+    return i - start;
+  };
+  std::size_t mantissa = digits();
+  if (whole) return mantissa > 0 && i == t.size();
+  if (i < t.size() && t[i] == '.') {
+    ++i;
+    mantissa += digits();
+  }
+  if (mantissa == 0) return false;
+  if (i < t.size() && (t[i] == 'e' || t[i] == 'E')) {
+    ++i;
+    if (i < t.size() && (t[i] == '+' || t[i] == '-')) ++i;
+    if (digits() == 0) return false;
+  }
+  return i == t.size();
+}
+
+FlagRange parseFlagRange(const std::string& flag, const std::string& text, const std::string& unitsAndExample) {
+  auto fail = [&] { return std::runtime_error(flag + " " + text + ": takes LO:HI in " + unitsAndExample); };
+  std::size_t colon = text.find(':');
+  if (colon == std::string::npos) throw fail();
+  std::string lo = text.substr(0, colon), hi = text.substr(colon + 1);
+  if (!isDecimalNumber(lo, false) || !isDecimalNumber(hi, false)) throw fail();
+  FlagRange r{std::strtod(lo.c_str(), nullptr), std::strtod(hi.c_str(), nullptr)};
+  if (!std::isfinite(r.lo) || !std::isfinite(r.hi)) throw fail();
+  return r;
 }
 
 std::string formatBytes(double bytes) {

@@ -26,6 +26,21 @@ std::uint64_t renderBytes(int width, int height, std::size_t channels);
 // names the flag or the scene key that set the resolution.
 void checkRenderMemory(const std::string& what, int width, int height, std::size_t channels);
 
+// "LO:HI" as two finite decimal numbers (their order is the caller's to
+// check), or std::runtime_error
+// "FLAG takes LO:HI in UNITS, for example EXAMPLE" (no third field, no hex,
+// no NaN).
+struct FlagRange {
+  double lo = 0.0, hi = 0.0;
+};
+FlagRange parseFlagRange(const std::string& flag, const std::string& text, const std::string& unitsAndExample);
+
+// Whether `text` is a decimal number as the scene file writes them (an
+// optional sign, digits, an optional fraction and exponent); `whole`
+// allows digits only. No hex, no octal, no "1e" or "."; nan and inf are
+// numbers here, for the commands to refuse by name.
+bool isDecimalNumber(std::string_view text, bool whole);
+
 // "1.5 GiB", "512 MiB".
 std::string formatBytes(double bytes);
 

@@ -2,6 +2,9 @@
 
 #include <fmt/core.h>
 
+#include <cctype>
+
+#include "command_limits.h"
 #include "core/version.h"
 #include "spectrum_commands.h"
 #include "merge_command.h"
@@ -96,6 +99,25 @@ CommandLine::CommandLine() {
                          "Luminance of CIELAB white for CIEDE2000 (default: the reference's 99th percentile)");
   compareCmd_->add_flag("--json", compareOptions_.json, "JSON instead of a table");
 
+  // CLI11 reads "010" as octal 8, "0x10" as 16 and "0x1p2" as 4: numbers
+  // on the command line are decimal, as in the scene file.
+  for (CLI::App* sub : app_.get_subcommands([](CLI::App*) { return true; }))
+    for (CLI::Option* opt : sub->get_options([](CLI::Option*) { return true; })) {
+      std::string type = opt->get_type_name();
+      bool whole = type.rfind("INT", 0) == 0 || type.rfind("UINT", 0) == 0;
+      if (!whole && type.rfind("FLOAT", 0) != 0) continue;
+      opt->transform(CLI::Validator(
+          [whole](std::string& value) -> std::string {
+            if (!isDecimalNumber(value, whole))
+              return value + ": expected a " + (whole ? "whole number" : "number") + ", in decimal";
+            std::size_t digits = value[0] == '+' || value[0] == '-' ? 1 : 0, end = digits;
+            while (end + 1 < value.size() && value[end] == '0' && std::isdigit(static_cast<unsigned char>(value[end + 1])))
+              ++end;
+            value.erase(digits, end - digits);  // "010" is ten
+            return "";
+          },
+          "", "decimal"));
+    }
 }
 
 void CommandLine::parse(int argc, const char* const* argv) { app_.parse(argc, argv); }
@@ -153,6 +175,11 @@ std::string CommandLine::message(const CLI::ParseError& e) const {
       }
     }
   }
+  // A validator's "--spp: 1.5: expected ..." -> "--spp 1.5: expected ...".
+  std::size_t colon = text.find(": ");
+  if (text.rfind("-", 0) == 0 && colon != std::string::npos && text.find(": expected ", colon + 2) != std::string::npos &&
+      sub->get_option_no_throw(text.substr(0, colon)))
+    text.erase(colon, 1);
   std::string command = sub == &app_ ? "" : sub->get_name() + " ";
   return command.empty() ? text + " (see phosphor --help)"
                          : sub->get_name() + ": " + text + " (see phosphor " + command + "--help)";

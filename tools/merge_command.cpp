@@ -49,6 +49,14 @@ ExrPart readPart(const std::string& path) {
   return p;
 }
 
+// The files the parts were rendered from (their recorded inputs) are inputs
+// of the merge too: its outputs must not replace one (a sensor merge to
+// lamp.json writes lamp.csv beside it).
+void protectRecordedInputs(OutputFiles& files, const InputHashes& inputs) {
+  for (const InputHash& i : inputs) files.protect("a file the parts were rendered from", i.file);
+  files.check();
+}
+
 void mergeImages(const std::vector<std::string>& paths, const std::string& output, OutputFiles& files, bool quiet) {
   std::vector<ExrPart> parts;
   for (const std::string& p : paths) parts.push_back(readPart(p));
@@ -62,12 +70,17 @@ void mergeImages(const std::vector<std::string>& paths, const std::string& outpu
     if (change.empty() && attribute(a.spec, kInputsAttribute).empty())
       change = "no content hashes of the inputs are recorded (an older Phosphor?)";
     if (!change.empty()) throw std::runtime_error(p.path + ": cannot merge: " + change);
+    // Every setting that changes the estimate, and what the channels mean
+    // (R, G, B in another colour space must not be averaged).
     for (const char* key : {"phosphor:scene", "phosphor:seed", "phosphor:integrator", "phosphor:wavelengths",
-                            "phosphor:cmisEpsilon", "phosphor:maxDepth", "phosphor:dispersion", "phosphor:technique", "phosphor:reuseBlock"})
+                            "phosphor:cmisEpsilon", "phosphor:maxDepth", "phosphor:dispersion", "phosphor:technique",
+                            "phosphor:reuseBlock", "phosphor:sensor", "phosphor:units", "phosphor:colorspace",
+                            "phosphor:ocioConfig"})
       if (attribute(p.spec, key) != attribute(a.spec, key))
         throw std::runtime_error(fmt::format("{}: {} is '{}' but {} has '{}'", p.path, key, attribute(p.spec, key),
                                              a.path, attribute(a.spec, key)));
   }
+  protectRecordedInputs(files, decodeInputHashes(attribute(a.spec, kInputsAttribute)));
   std::vector<std::size_t> order(parts.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return parts[x].first < parts[y].first; });
@@ -145,7 +158,7 @@ int runMerge(const std::vector<std::string>& parts, const std::string& output, b
   addIrradianceReports(reports, output, grids);
   for (std::size_t k = 0; k < parts.size(); ++k) reports.protect(fmt::format("part {}", k + 1), parts[k]);
   if (!outputRoot.empty()) reports.confineTo(outputRoot);
-  reports.check();
+  protectRecordedInputs(reports, merged.inputs);
   writeIrradianceReports(reports, output, merged, quiet);
   reports.commit();
   if (!quiet) fmt::print(stderr, "phosphor: merged {} sensor parts, {} spp -> {}\n", parts.size(), merged.spp, output);

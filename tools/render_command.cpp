@@ -6,6 +6,7 @@
 #include <cctype>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <ctime>
 #include <map>
@@ -86,6 +87,9 @@ int runRender(const RenderCommandOptions& o) {
   if (!previewPath.empty()) files.add(pngOnly ? "-o" : "--preview", previewPath);
   if (!o.falsecolor.empty()) files.add("--falsecolor", o.falsecolor);
   files.protect("the scene", o.scene);
+  // The colour configuration is read too (a preview must not replace it).
+  if (o.ocioConfig) files.protect("the OCIO config", *o.ocioConfig);
+  else if (const char* env = std::getenv("OCIO")) files.protect("the OCIO config ($OCIO)", env);
   if (o.resume) files.protect("the image to resume", o.output, "-o");
   if (!o.outputRoot.empty()) files.confineTo(o.outputRoot);
   files.check();
@@ -103,10 +107,8 @@ int runRender(const RenderCommandOptions& o) {
   FalseColorOptions falsecolor;
   falsecolor.map = o.falsecolorMap;
   if (!o.falsecolorRange.empty()) {
-    double lo = 0, hi = 0;
-    char tail = 0;
-    if (std::sscanf(o.falsecolorRange.c_str(), "%lf:%lf%c", &lo, &hi, &tail) != 2)
-      throw std::runtime_error("--falsecolor-range takes LO:HI in cd/m^2, for example 0.1:1000");
+    FlagRange range = parseFlagRange("--falsecolor-range", o.falsecolorRange, "cd/m^2, for example 0.1:1000");
+    double lo = range.lo, hi = range.hi;
     falsecolor.minLuminance = lo;
     falsecolor.maxLuminance = hi;
   }
@@ -150,9 +152,9 @@ int runRender(const RenderCommandOptions& o) {
   options.showProgress = !o.quiet && stderrIsTerminal();
 
   if (o.spectralBins) {
-    double lo = 0, hi = 0;
-    if (std::sscanf(o.spectralRange.c_str(), "%lf:%lf", &lo, &hi) != 2 || !(lo < hi))
-      throw std::runtime_error("--spectral-range takes LO:HI in nm, for example 380:780");
+    FlagRange range = parseFlagRange("--spectral-range", o.spectralRange, "nm, for example 380:780");
+    double lo = range.lo, hi = range.hi;
+    if (!(lo < hi)) throw std::runtime_error("--spectral-range " + o.spectralRange + ": LO must be below HI");
     // Within the colour sensor's range, where every sampler looks.
     if (lo < desc.sensor.minLambda() || hi > desc.sensor.maxLambda())
       throw std::runtime_error(fmt::format("--spectral-range {}:{} must lie within the sensor's {}:{} nm", lo, hi,

@@ -1,5 +1,6 @@
 #include "irradiance_measurement.h"
 
+#include <fmt/core.h>
 #include <oneapi/tbb/blocked_range.h>
 #include <oneapi/tbb/enumerable_thread_specific.h>
 #include <oneapi/tbb/parallel_for.h>
@@ -78,6 +79,10 @@ IrradianceResults measureIrradiance(const Scene& scene, const SceneDescription& 
   res.wavelengths = o.wavelengths;
   res.firstSample = o.firstSample;
   res.seed = o.seed;
+  res.settings = {{"maxDepth", std::to_string(o.path.maxDepth)},
+                  {"dispersion", nameOf(o.path.dispersion)},
+                  {"technique", nameOf(o.path.technique)},
+                  {"cmisEpsilon", fmt::format("{}", o.cmisEpsilon)}};
 
   WavelengthDistribution wavelengths = makeWavelengthSampler(o.wavelengths, lighting, scene.lights(), o.cmisEpsilon);
   PathTracer tracer(scene, o.path);

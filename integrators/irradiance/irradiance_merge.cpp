@@ -20,8 +20,17 @@ IrradianceResults readIrradianceJson(const std::filesystem::path& path) {
   IrradianceResults res;
   try {
     nlohmann::ordered_json j = nlohmann::ordered_json::parse(text);
-    res.spp = j.at("spp");
-    res.firstSample = j.at("firstSample");
+    // Counts as whole numbers in their ranges: nlohmann would wrap 1e300
+    // or -1 into an unsigned field without a word.
+    auto count = [&](const nlohmann::ordered_json& v, const char* key, double lo, double hi) {
+      if (!v.is_number_integer() || v.get<double>() < lo || v.get<double>() > hi)
+        throw std::runtime_error(fmt::format("'{}' is {}, not a whole number in [{}, {}]", key, v.dump(), lo, hi));
+      return v.get<std::int64_t>();
+    };
+    res.spp = int(count(j.at("spp"), "spp", 1, 2147483647));
+    res.firstSample = std::uint32_t(count(j.at("firstSample"), "firstSample", 0, 4294967295.0));
+    if (j.contains("settings"))
+      for (const auto& [key, value] : j.at("settings").items()) res.settings.push_back({key, value.get<std::string>()});
     res.seed = j.at("seed");
     res.seconds = j.at("seconds");
     res.wavelengths = j.at("wavelengths");
@@ -37,7 +46,7 @@ IrradianceResults readIrradianceJson(const std::filesystem::path& path) {
         reading.position[k] = r.at("position")[k];
         reading.normal[k] = r.at("normal")[k];
       }
-      reading.samples = r.at("samples");
+      reading.samples = std::uint64_t(count(r.at("samples"), "samples", double(res.spp), double(res.spp)));
       bool first = res.readings.empty();
       for (const auto& [name, v] : r.at("values").items()) {
         if (name.size() > 4 && name.compare(name.size() - 4, 4, "_edi") == 0) continue;  // derived
@@ -90,6 +99,15 @@ IrradianceResults mergeIrradiance(const std::vector<IrradianceResults>& parts, c
     if (!change.empty()) throw std::runtime_error(names[p] + ": cannot merge: " + change);
     if (r.seed != out.seed || r.wavelengths != out.wavelengths)
       throw std::runtime_error(names[p] + ": seed or wavelength sampler differ from " + names[0] + "'s");
+    if (r.settings != out.settings) {
+      auto shown = [](const IrradianceResults& x) {
+        std::string s;
+        for (const auto& [k, v] : x.settings) s += (s.empty() ? "" : ", ") + k + " " + v;
+        return s.empty() ? std::string("none recorded") : s;
+      };
+      throw std::runtime_error(names[p] + ": its settings (" + shown(r) + ") differ from " + names[0] + "'s (" +
+                               shown(out) + ")");
+    }
     for (std::size_t i = 0; i < r.readings.size(); ++i)
       if (r.readings[i].sensor != out.readings[i].sensor || r.readings[i].row != out.readings[i].row ||
           r.readings[i].column != out.readings[i].column)

@@ -75,6 +75,10 @@ void writeIrradianceJson(const std::filesystem::path& path, const IrradianceResu
   t += fmt::format("  \"spp\": {},\n  \"firstSample\": {},\n  \"seed\": {},\n  \"seconds\": {:.3f},\n"
                    "  \"wavelengths\": {},\n",
                    res.spp, res.firstSample, res.seed, res.seconds, jsonString(res.wavelengths));
+  t += "  \"settings\": {";
+  for (std::size_t i = 0; i < res.settings.size(); ++i)
+    t += fmt::format("{}{}: {}", i ? ", " : "", jsonString(res.settings[i].first), jsonString(res.settings[i].second));
+  t += "},\n";
   t += fmt::format("  \"sceneHash\": {},\n  \"inputs\": [", jsonString(combinedInputHash(res.inputs)));
   for (std::size_t i = 0; i < res.inputs.size(); ++i)
     t += fmt::format("{}\n    {{\"file\": {}, \"fnv1a64\": {}}}", i ? "," : "", jsonString(res.inputs[i].file),

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/math.h"
@@ -39,6 +40,9 @@ struct IrradianceResults {
   std::uint32_t firstSample = 0, seed = 0;
   double seconds = 0.0;
   std::string wavelengths;
+  // The other settings that change the estimate; merge refuses parts that
+  // differ in any ("maxDepth", "dispersion", "technique", "cmisEpsilon").
+  std::vector<std::pair<std::string, std::string>> settings;
   InputHashes inputs;  // the scene and the files it read (core/scene_inputs.h)
 
   // α-opic equivalent daylight (D65) illuminance in lx, and its standard error.

@@ -44,4 +44,10 @@ inline Technique techniqueFromName(const std::string& name) {
   throw std::runtime_error("unknown --technique '" + name + "' (available: mis, bsdf, nee)");
 }
 
+inline const char* nameOf(DispersionMode m) { return m == DispersionMode::kMis ? "mis" : "terminate"; }
+
+inline const char* nameOf(Technique t) {
+  return t == Technique::kMis ? "mis" : t == Technique::kBsdf ? "bsdf" : "nee";
+}
+
 }  // namespace phosphor
