@@ -2,11 +2,13 @@
 
 #include <tiny_obj_loader.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
 #include <limits>
 #include <sstream>
+#include <string_view>
 #include <vector>
 
 #include "spectral/input_error.h"
@@ -20,6 +22,38 @@ struct RecordLines {
   std::vector<int> v, vn, vt;
 };
 
+// The corners a face may have: tinyobjloader triangulates a polygon in
+// quadratic time (a face of 10^5 corners took minutes); real meshes stay
+// far below this.
+constexpr int kMaxFaceCorners = 1024;
+
+// tinyobjloader reads an index with atoi, so 4294967299 wraps to 3 and
+// the face silently uses another vertex: each index must be a whole
+// number in int range, not 0 (OBJ counts from 1, or back from -1).
+void checkFaceIndices(std::istringstream& words, const std::string& file, int lineNo) {
+  std::string corner;
+  int corners = 0;
+  while (words >> corner) {
+    if (++corners > kMaxFaceCorners)
+      throw InputError(file, lineNo, "'f' record has more than " + std::to_string(kMaxFaceCorners) +
+                                         " corners; split the polygon");
+    std::size_t start = 0;
+    for (int field = 0; field < 3 && start <= corner.size(); ++field) {
+      std::size_t end = std::min(corner.find('/', start), corner.size());
+      std::string_view index(corner.data() + start, end - start);
+      if (!index.empty() || field == 0) {
+        long long v = 0;
+        auto r = std::from_chars(index.data(), index.data() + index.size(), v);
+        if (r.ec != std::errc() || r.ptr != index.data() + index.size() || v == 0 ||
+            v > std::numeric_limits<int>::max() || v < -std::numeric_limits<int>::max())
+          throw InputError(file, lineNo, "'f' record: '" + corner + "' is not a vertex index (a whole number, not 0, "
+                                         "within ±2147483647)");
+      }
+      start = end + 1;
+    }
+  }
+}
+
 // tinyobjloader reads a malformed number ("nan", "1e999", "1,5") as some
 // finite value without a word; a vertex silently moved is worse than an
 // error, so the numeric records are checked first, with the OBJ line.
@@ -31,6 +65,10 @@ RecordLines checkObjNumbers(const std::string& text, const std::string& file) {
     std::istringstream words(line);
     std::string tag;
     words >> tag;
+    if (tag == "f") {
+      checkFaceIndices(words, file, lineNo);
+      continue;
+    }
     if (tag != "v" && tag != "vn" && tag != "vt") continue;
     std::string word;
     int count = 0;

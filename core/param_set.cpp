@@ -7,6 +7,7 @@
 #include <sstream>
 #include <system_error>
 
+#include "core/param_range.h"
 #include "spectral/input_error.h"
 #include "spectral/input_files.h"
 
@@ -152,6 +153,12 @@ std::vector<int> ParamValue::asInts(std::size_t count) const {
 
 Vec3 ParamValue::asVec3() const {
   std::vector<double> v = asNumbers(3);
+  // Stored as float, and squared by lengths and dot products: beyond 1e18
+  // a position or direction would overflow (a sensor normal of 1e200 gave
+  // NaN readings); 1e18 m is a hundred light years.
+  for (std::size_t i = 0; i < 3; ++i)
+    if (std::abs(v[i]) > kMaxSceneCoordinate)
+      at(i).fail(at(i).label() + " is " + formatNumber(v[i]) + ", beyond the 1e18 a scene's vectors may hold");
   return Vec3(static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2]));
 }
 

@@ -28,6 +28,10 @@
 
 namespace phosphor {
 
+// The largest coordinate a scene's vectors (positions, directions, sizes)
+// may hold: squares stay far inside float (asVec3 checks it).
+inline constexpr double kMaxSceneCoordinate = 1e18;
+
 class ParamSet;
 
 class ParamValue {

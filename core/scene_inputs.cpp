@@ -10,7 +10,8 @@ namespace phosphor {
 InputHashes hashSceneInputs(const SceneDescription& scene) {
   InputHashes out;
   for (const std::filesystem::path& f : scene.inputFiles) {
-    std::uintmax_t limit = f.extension() == ".obj" ? kMaxMeshBytes : kMaxImageBytes;
+    // The largest of the limits its reader applies (a CSV or JSON is smaller).
+    std::uintmax_t limit = f.extension() == ".obj" ? kMaxMeshBytes : kMaxTextureBytes;
     out.push_back({f.string(), hashHex(hashInputFile(f, "scene input", limit))});
   }
   return out;

@@ -67,7 +67,7 @@ std::filesystem::path textureFile(const ParamValue& file, const SpectrumResolver
   if (!std::filesystem::exists(path, ec))
     file.fail(file.label() + ": texture file '" + file.asString() + "' not found (looked for " +
               path.string() + ")");
-  requireInput(file, path, "texture", kMaxImageBytes);
+  requireInput(file, path, "texture", kMaxTextureBytes);
   return path;
 }
 

@@ -99,8 +99,11 @@ CameraDesc parseCamera(const ParamSet& c) {
   }
 
   if (cam.type == CameraDesc::Type::kThinLens) {
-    cam.apertureRadius = static_cast<float>(numberIn(c.require("aperture_radius"), kPositive));
-    cam.focusDistance = static_cast<float>(numberIn(c.require("focus_distance"), kPositive));
+    // Lengths within what a float scene holds (an aperture of 1e30 made
+    // rays that Embree asserts on).
+    constexpr Interval kLength{0.0, kMaxSceneCoordinate, true, false};
+    cam.apertureRadius = static_cast<float>(numberIn(c.require("aperture_radius"), kLength));
+    cam.focusDistance = static_cast<float>(numberIn(c.require("focus_distance"), kLength));
   } else {
     for (const char* key : {"aperture_radius", "focus_distance"})
       if (std::optional<ParamValue> v = c.find(key))

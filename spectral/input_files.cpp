@@ -95,15 +95,16 @@ void requireInputFile(const std::filesystem::path& path, std::string_view what, 
   if (::access(path.c_str(), R_OK) != 0) failErrno(path, errno);
 }
 
-void requireImageSize(const std::filesystem::path& path, long long width, long long height, long long channels) {
+void requireImageSize(const std::filesystem::path& path, long long width, long long height, long long channels,
+                      std::uint64_t maxValues) {
   if (width < 1 || height < 1 || channels < 1)
     throw InputError(path.string(), 0, "the image has no pixels or no channels");
   unsigned long long values = 0;
   if (__builtin_umulll_overflow((unsigned long long)width, (unsigned long long)height, &values) ||
-      __builtin_umulll_overflow(values, (unsigned long long)channels, &values) || values > kMaxImageValues)
+      __builtin_umulll_overflow(values, (unsigned long long)channels, &values) || values > maxValues)
     throw InputError(path.string(), 0,
                      std::to_string(width) + "x" + std::to_string(height) + " pixels of " + std::to_string(channels) +
-                         " channels exceed the limit of " + std::to_string(kMaxImageValues) + " values for an input image");
+                         " channels exceed the limit of " + std::to_string(maxValues) + " values for an input image");
 }
 
 std::uint64_t fnv1a64(std::string_view bytes, std::uint64_t h) {

@@ -16,9 +16,13 @@ namespace phosphor {
 inline constexpr std::uintmax_t kMaxJsonBytes = std::uintmax_t(256) << 20;   // scenes, manifests, results
 inline constexpr std::uintmax_t kMaxCsvBytes = std::uintmax_t(64) << 20;     // spectrum tables
 inline constexpr std::uintmax_t kMaxMeshBytes = std::uintmax_t(2) << 30;     // OBJ meshes
-inline constexpr std::uintmax_t kMaxImageBytes = std::uintmax_t(16) << 30;   // textures, EXR inputs
+inline constexpr std::uintmax_t kMaxImageBytes = std::uintmax_t(16) << 30;   // EXR inputs (renders)
+inline constexpr std::uintmax_t kMaxTextureBytes = std::uintmax_t(2) << 30;  // textures (see kMaxTextureValues)
 // Float values an input image may decode to (width x height x channels).
 inline constexpr std::uint64_t kMaxImageValues = std::uint64_t(1) << 31;
+// Textures are converted to MIP-mapped float (several copies at once):
+// 2^28 values, an 8192 x 8192 RGBA image, keeps that within a few GiB.
+inline constexpr std::uint64_t kMaxTextureValues = std::uint64_t(1) << 28;
 
 // The whole file, at most `maxBytes`. `what` names the kind in messages
 // ("scene file").
@@ -28,8 +32,9 @@ std::string readInputFile(const std::filesystem::path& path, std::string_view wh
 // reading.
 void requireInputFile(const std::filesystem::path& path, std::string_view what, std::uintmax_t maxBytes);
 
-// An image's decoded size against kMaxImageValues.
-void requireImageSize(const std::filesystem::path& path, long long width, long long height, long long channels);
+// An image's decoded size against `maxValues`.
+void requireImageSize(const std::filesystem::path& path, long long width, long long height, long long channels,
+                      std::uint64_t maxValues = kMaxImageValues);
 
 // FNV-1a, 64 bit: a content hash to notice an edited file, not a
 // cryptographic one.

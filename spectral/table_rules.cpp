@@ -40,6 +40,10 @@ std::string valueProblem(double value, std::string_view text, bool allowNegative
   if (std::fpclassify(value) == FP_SUBNORMAL)
     return "value " + std::string(text) +
            " is below 2.2e-308 (a subnormal number, with too few digits to compute with); rescale the table";
+  // Integrals over hundreds of nm times a CMF peak of ~2 must stay finite
+  // (a table of 1e308 printed XYZ NaN): no measured spectrum nears 1e30.
+  if (std::abs(value) > kMaxTableValue)
+    return "value " + std::string(text) + " is beyond 1e30 in magnitude (integrals over it would overflow); rescale the table";
   return {};
 }
 

@@ -17,6 +17,9 @@ inline constexpr double kMinWavelengthStepNm = 1.0e-6;
 
 // `text` is the number as the user wrote it; `previous` the row before's.
 std::string wavelengthProblem(double lambda, std::string_view text, std::optional<double> previous);
+// A table's values: not negative unless allowed, not subnormal, and at
+// most kMaxTableValue in magnitude.
+inline constexpr double kMaxTableValue = 1.0e30;
 std::string valueProblem(double value, std::string_view text, bool allowNegative);
 
 }  // namespace phosphor

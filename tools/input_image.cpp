@@ -8,11 +8,27 @@
 
 namespace phosphor {
 
+// The reader of the file's extension, by name: create() given the path
+// would test the file against every reader too.
+static std::unique_ptr<OIIO::ImageInput> readerFor(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  return ext.size() > 1 ? OIIO::ImageInput::create(ext.substr(1)) : nullptr;
+}
+
 std::unique_ptr<OIIO::ImageInput> openInputImage(const std::filesystem::path& path) {
   requireInputFile(path, "image", kMaxImageBytes);
-  auto in = OIIO::ImageInput::open(path.string());
+  // The reader the extension names, and no other: OpenImageIO's open()
+  // tries every format's reader on a file its own rejects, and some read a
+  // large file through (2 GB of zeros named .exr took minutes).
+  auto in = readerFor(path);
+  OIIO::ImageSpec opened;
+  std::string why = in ? "" : "no image reader for the extension '" + path.extension().string() + "'";
+  if (in && !in->open(path.string(), opened)) {
+    why = in->geterror();
+    if (why.empty()) why = "not a readable " + path.extension().string() + " image";
+    in.reset();
+  }
   if (!in) {
-    std::string why = OIIO::geterror();
     for (char& c : why)
       if (c == '\n' || c == '\r') c = ' ';
     throw std::runtime_error(path.string() + ": cannot open the image: " + why);

@@ -1,5 +1,6 @@
 #include "output_paths.h"
 
+#include <fmt/core.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -82,6 +83,11 @@ void OutputFiles::check() const {
     std::error_code ec;
     fs::file_status status = fs::status(o.target, ec);
     if (fs::is_directory(status)) throw std::runtime_error(name + " is a folder, not a file");
+    // Its temporary ".NAME.tmp-PID" must be a legal name too (255 bytes).
+    if (o.staging.filename().string().size() > 255)
+      throw std::runtime_error(fmt::format("{}: the file name is {} bytes; at most {} fit beside its temporary name",
+                                           name, file.string().size(),
+                                           255 - (o.staging.filename().string().size() - file.string().size())));
     if (fs::exists(status) && !fs::is_regular_file(status))
       throw std::runtime_error(name + " exists and is not a regular file (a device, FIFO or socket); "
                                "refusing to replace it");

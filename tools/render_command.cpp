@@ -129,6 +129,13 @@ int runRender(const RenderCommandOptions& o) {
   protectSceneFiles(files, o.scene, desc.inputFiles);
   files.check();
   if (!o.resolution.empty()) {
+    // A crop window is in the scene's pixels; it cannot carry over.
+    if (desc.camera.crop[2] > 0)
+      throw std::runtime_error(fmt::format("--resolution {} {}: the scene's camera crop [{}, {}, {}, {}] is set for "
+                                           "{}x{} pixels; remove the crop or the flag",
+                                           o.resolution[0], o.resolution[1], desc.camera.crop[0], desc.camera.crop[1],
+                                           desc.camera.crop[2], desc.camera.crop[3], desc.camera.width,
+                                           desc.camera.height));
     desc.camera.width = o.resolution[0];
     desc.camera.height = o.resolution[1];
     desc.camera.crop = {0, 0, 0, 0};

@@ -32,7 +32,7 @@ std::invalid_argument failure(const std::filesystem::path& file, const std::stri
 
 // FNV-1a (64 bit) of the cache version and of the file's hash.
 std::uint64_t contentHash(const std::filesystem::path& file) {
-  std::string bytes = hashHex(hashInputFile(file, "texture", kMaxImageBytes));
+  std::string bytes = hashHex(hashInputFile(file, "texture", kMaxTextureBytes));
   return fnv1a64(bytes, fnv1a64(kCacheVersion));
 }
 
@@ -141,11 +141,19 @@ std::shared_ptr<const RgbTexture> RgbTexture::load(const std::filesystem::path& 
   t->cacheFile_ = cacheFolder() / name;
 
   // The source's format decides the decoding even when the cache is reused.
-  std::unique_ptr<OIIO::ImageInput> probe = OIIO::ImageInput::open(file.string());
-  if (!probe) throw failure(file, "cannot read the image: " + OIIO::geterror());
+  // Only the reader its extension names (OpenImageIO's open() would try
+  // every reader on a file the right one refuses, reading it all).
+  std::string ext = file.extension().string();
+  std::unique_ptr<OIIO::ImageInput> probe = ext.size() > 1 ? OIIO::ImageInput::create(ext.substr(1)) : nullptr;
+  OIIO::ImageSpec opened;
+  if (!probe) throw failure(file, "cannot read the image: no image reader for the extension '" + ext + "'");
+  if (!probe->open(file.string(), opened)) {
+    std::string why = probe->geterror();
+    throw failure(file, "cannot read the image: " + (why.empty() ? "not a readable " + ext + " image" : why));
+  }
   t->decodedFromSrgb_ = isIntegerFormat(probe->spec().format);
   try {
-    requireImageSize(file, probe->spec().width, probe->spec().height, probe->spec().nchannels);
+    requireImageSize(file, probe->spec().width, probe->spec().height, probe->spec().nchannels, kMaxTextureValues);
   } catch (const InputError& e) {
     throw failure(file, e.what());
   }
