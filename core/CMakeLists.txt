@@ -50,6 +50,7 @@ add_library(phosphor_core STATIC
   materials/parameter_checks.cpp
   materials/texture.cpp
   obj_mesh.cpp
+  ocio_files.cpp
   png_output.cpp
   render_progress.cpp
   sampler.cpp

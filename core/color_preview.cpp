@@ -9,6 +9,7 @@
 
 #include "core/png_output.h"
 #include "spectral/data_directory.h"
+#include "core/ocio_files.h"
 #include "spectral/input_files.h"
 
 namespace OCIO = OCIO_NAMESPACE;
@@ -20,6 +21,7 @@ OCIO::ConstConfigRcPtr loadConfig(const std::filesystem::path& path) {
   requireInputFile(path, "OpenColorIO config", kMaxJsonBytes);  // a FIFO would block OCIO
   try {
     OCIO::ConstConfigRcPtr config = OCIO::Config::CreateFromFile(path.c_str());
+    requireConfigFiles(config, path);
     config->validate();
     return config;
   } catch (const OCIO::Exception& e) {

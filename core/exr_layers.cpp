@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "spectral/data_directory.h"
+#include "core/ocio_files.h"
 #include "spectral/input_files.h"
 
 namespace OCIO = OCIO_NAMESPACE;
@@ -28,6 +29,7 @@ OCIO::ConstConfigRcPtr loadConfig(const ExrColorOptions& o) {
   OCIO::ConstConfigRcPtr config;
   try {
     config = OCIO::Config::CreateFromFile(path.c_str());
+    requireConfigFiles(config, path);
   } catch (const OCIO::Exception& e) {
     throw std::runtime_error(path.string() + ": not a usable OpenColorIO config: " + e.what());
   }

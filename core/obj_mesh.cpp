@@ -108,6 +108,11 @@ void checkParsedNumbers(const std::vector<tinyobj::real_t>& values, int perRecor
 }  // namespace
 
 TriangleMesh parseObjMesh(const std::string& text, const std::string& file, const SourceLocation& where) {
+  // OBJ is text: a NUL byte means another kind of file (a sparse file of
+  // zeros would otherwise be scanned as one line of gigabytes).
+  if (std::size_t nul = text.find('\0'); nul != std::string::npos)
+    throw InputError(file, int(std::count(text.begin(), text.begin() + std::ptrdiff_t(nul), '\n')) + 1,
+                     "a NUL byte: this is not an OBJ text file");
   RecordLines lines = checkObjNumbers(text, file);
   tinyobj::ObjReaderConfig config;
   config.triangulate = true;

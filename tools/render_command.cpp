@@ -152,8 +152,8 @@ int runRender(const RenderCommandOptions& o) {
   options.budget.samplesPerPixel = o.spp ? *o.spp : (o.seconds ? 1 << 30 : r.spp);
   options.budget.seconds = o.seconds.value_or(0.0);
   options.seed = r.seed;
-  options.budget.firstSample = o.firstSample;
-  if (o.firstSample > 0 && o.seconds)
+  options.budget.firstSample = o.firstSample.value_or(0);
+  if (o.firstSample.value_or(0) > 0 && o.seconds)
     throw std::runtime_error("--first-sample splits a render by samples: give --spp, not --time");
   options.exposure = desc.camera.exposure;
   options.showProgress = !o.quiet && stderrIsTerminal();
@@ -201,7 +201,8 @@ int runRender(const RenderCommandOptions& o) {
   std::optional<ResumedRender> resumed;
   if (o.resume) {
     if (pngOnly) throw std::runtime_error("--resume continues an EXR: -o must name the render's .exr");
-    if (o.firstSample) throw std::runtime_error("--resume takes the first sample from the image: drop --first-sample");
+    if (o.firstSample)  // even 0: the image says where it starts
+      throw std::runtime_error("--resume takes the first sample from the image: drop --first-sample");
     resumed = readRenderToResume(o.output, scene, identity);
     int target = options.budget.samplesPerPixel;
     if (int(resumed->samples) >= target) {
@@ -237,7 +238,7 @@ int runRender(const RenderCommandOptions& o) {
   meta.insert(meta.begin(), {"phosphor:version", version()});
   const std::pair<std::string, std::string> run[] = {
       {"phosphor:spp", std::to_string(before + std::uint32_t(out.passes))},
-      {"phosphor:firstSample", std::to_string(resumed ? resumed->firstSample : o.firstSample)},
+      {"phosphor:firstSample", std::to_string(resumed ? resumed->firstSample : o.firstSample.value_or(0))},
       {"phosphor:sppMin", std::to_string(out.film.minCount())},
       {"phosphor:sppMax", std::to_string(out.film.maxCount())},
       {"phosphor:seconds", fmt::format("{:.3f}", out.seconds + (resumed ? resumed->seconds : 0.0))},

@@ -14,7 +14,7 @@ struct RenderCommandOptions {
   std::string output;
   std::string outputRoot;    // when set, every output must lie under this folder (batch jobs)
   std::optional<int> spp;
-  std::uint32_t firstSample = 0;  // a part of a split render (phosphor merge)
+  std::optional<std::uint32_t> firstSample;  // a part of a split render (phosphor merge); given or not
   std::optional<double> seconds;
   std::optional<int> threads;
   std::optional<std::uint32_t> seed;

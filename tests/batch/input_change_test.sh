@@ -65,6 +65,18 @@ sed 's/"flux_lm": 3600/"flux_lm": 2400/' a.json > b.json
 "$phosphor" measure b.json -o mb.json --spp 4 --first-sample 4 -q 2> /dev/null || fail "measure b"
 expect_error "mb.json: cannot merge: .*/a.json is read in ma.json but not in mb.json" merge ma.json mb.json -o m.json
 
+# Parts that differ in a setting or in what their channels mean, and a
+# merge whose outputs would replace a file the parts were rendered from.
+"$phosphor" measure a.json -o mc.json --spp 4 --first-sample 4 --max-depth 3 -q 2> /dev/null || fail "measure c"
+expect_error "mc.json: its settings \(maxDepth 3, .*\) differ from ma.json's \(maxDepth 8," merge ma.json mc.json -o m.json
+"$phosphor" measure a.json -o md.json --spp 4 --first-sample 4 -q 2> /dev/null || fail "measure d"
+expect_error "-o a.json is a file the parts were rendered from" merge ma.json md.json -o a.json
+"$phosphor" render s.json -o q0.exr --spp 1 "${small[@]}" 2> /dev/null || fail "part q0"
+"$phosphor" render s.json -o q1.exr --spp 1 --first-sample 1 --colorspace 'Linear Rec.709 (sRGB)' "${small[@]}" \
+  2> /dev/null || fail "part q1"
+expect_error "q1.exr: phosphor:colorspace is 'Linear Rec.709 \(sRGB\)' but q0.exr has 'ACEScg'" merge q0.exr q1.exr -o m.exr
+[[ -e m.exr ]] && fail "a refused merge wrote m.exr"
+
 # A batch rerun after the base scene changed renders the job again.
 cat > batch.json << 'JSON'
 {"scene": "a.json", "render": {"spp": 1, "resolution": [12, 9]}, "sensors": {"spp": 4},
@@ -77,4 +89,9 @@ sed -i 's/"LED-B3"/"FL11"/' a.json
 "$phosphor" batch batch.json --output out 2> edited.log || fail "batch after the edit"
 grep -q "/a.json differs (content hash" edited.log && grep -q "1 jobs rendered, 0 already complete" edited.log ||
   { cat edited.log; fail "the edited base scene did not render the job again"; }
+# ... and so does one whose output was edited since it finished.
+echo '{}' > out/000_flux-2400/sensors.json
+"$phosphor" batch batch.json --output out 2> output.log || fail "batch after the output edit"
+grep -q "its outputs differ" output.log && grep -q "1 jobs rendered, 0 already complete" output.log ||
+  { cat output.log; fail "an edited output was trusted as complete"; }
 echo "input_change_test: every edited input was noticed"
