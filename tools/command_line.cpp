@@ -123,11 +123,30 @@ CommandLine::CommandLine() {
 void CommandLine::parse(int argc, const char* const* argv) { app_.parse(argc, argv); }
 
 void CommandLine::checkFlags() const {
-  if (*renderCmd_) checkRenderFlags(renderOptions_);
+  if (*renderCmd_) {
+    // What only the command line knows: which flags were given at all. A
+    // flag that would be ignored is an error, not silence.
+    auto given = [&](const char* flag) { return renderCmd_->count(flag) > 0; };
+    for (const auto& [flag, value] : {std::pair{"--preview", &renderOptions_.preview},
+                                      std::pair{"--falsecolor", &renderOptions_.falsecolor}})
+      if (given(flag) && value->empty()) throw std::runtime_error(std::string(flag) + ": no file named");
+    const std::string& out = renderOptions_.output;
+    bool preview = given("--preview") || (out.size() > 4 && out.compare(out.size() - 4, 4, ".png") == 0);
+    for (const char* flag : {"--exposure", "--display", "--view"})
+      if (given(flag) && !preview)
+        throw std::runtime_error(std::string(flag) + " is for the preview: give --preview too (or -o a .png)");
+    for (const char* flag : {"--falsecolor-range", "--falsecolor-map"})
+      if (given(flag) && !given("--falsecolor"))
+        throw std::runtime_error(std::string(flag) + " is for the false colour image: give --falsecolor too");
+    if (given("--spectral-range") && !given("--spectral-bins"))
+      throw std::runtime_error("--spectral-range is the range of the spectral bins: give --spectral-bins too");
+    checkRenderFlags(renderOptions_);
+  }
   if (*measureCmd_) checkMeasureFlags(measureOptions_);
 }
 
 int CommandLine::run() const {
+  checkFlags();
   if (*renderCmd_) return runRender(renderOptions_);
   if (*compareCmd_) return runCompare(compareOptions_);
   if (*measureCmd_) return runMeasure(measureOptions_);
