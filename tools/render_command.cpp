@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <ctime>
 #include <map>
@@ -85,6 +86,9 @@ int runRender(const RenderCommandOptions& o) {
   if (!previewPath.empty()) files.add(pngOnly ? "-o" : "--preview", previewPath);
   if (!o.falsecolor.empty()) files.add("--falsecolor", o.falsecolor);
   files.protect("the scene", o.scene);
+  // The colour configuration is read too (a preview must not replace it).
+  if (o.ocioConfig) files.protect("the OCIO config", *o.ocioConfig);
+  else if (const char* env = std::getenv("OCIO")) files.protect("the OCIO config ($OCIO)", env);
   if (o.resume) files.protect("the image to resume", o.output, "-o");
   if (!o.outputRoot.empty()) files.confineTo(o.outputRoot);
   files.check();
@@ -102,10 +106,8 @@ int runRender(const RenderCommandOptions& o) {
   FalseColorOptions falsecolor;
   falsecolor.map = o.falsecolorMap;
   if (!o.falsecolorRange.empty()) {
-    double lo = 0, hi = 0;
-    char tail = 0;
-    if (std::sscanf(o.falsecolorRange.c_str(), "%lf:%lf%c", &lo, &hi, &tail) != 2)
-      throw std::runtime_error("--falsecolor-range takes LO:HI in cd/m^2, for example 0.1:1000");
+    FlagRange range = parseFlagRange("--falsecolor-range", o.falsecolorRange, "cd/m^2, for example 0.1:1000");
+    double lo = range.lo, hi = range.hi;
     falsecolor.minLuminance = lo;
     falsecolor.maxLuminance = hi;
   }
@@ -127,6 +129,13 @@ int runRender(const RenderCommandOptions& o) {
   protectSceneFiles(files, o.scene, desc.inputFiles);
   files.check();
   if (!o.resolution.empty()) {
+    // A crop window is in the scene's pixels; it cannot carry over.
+    if (desc.camera.crop[2] > 0)
+      throw std::runtime_error(fmt::format("--resolution {} {}: the scene's camera crop [{}, {}, {}, {}] is set for "
+                                           "{}x{} pixels; remove the crop or the flag",
+                                           o.resolution[0], o.resolution[1], desc.camera.crop[0], desc.camera.crop[1],
+                                           desc.camera.crop[2], desc.camera.crop[3], desc.camera.width,
+                                           desc.camera.height));
     desc.camera.width = o.resolution[0];
     desc.camera.height = o.resolution[1];
     desc.camera.crop = {0, 0, 0, 0};
@@ -143,16 +152,16 @@ int runRender(const RenderCommandOptions& o) {
   options.budget.samplesPerPixel = o.spp ? *o.spp : (o.seconds ? 1 << 30 : r.spp);
   options.budget.seconds = o.seconds.value_or(0.0);
   options.seed = r.seed;
-  options.budget.firstSample = o.firstSample;
-  if (o.firstSample > 0 && o.seconds)
+  options.budget.firstSample = o.firstSample.value_or(0);
+  if (o.firstSample.value_or(0) > 0 && o.seconds)
     throw std::runtime_error("--first-sample splits a render by samples: give --spp, not --time");
   options.exposure = desc.camera.exposure;
   options.showProgress = !o.quiet && stderrIsTerminal();
 
   if (o.spectralBins) {
-    double lo = 0, hi = 0;
-    if (std::sscanf(o.spectralRange.c_str(), "%lf:%lf", &lo, &hi) != 2 || !(lo < hi))
-      throw std::runtime_error("--spectral-range takes LO:HI in nm, for example 380:780");
+    FlagRange range = parseFlagRange("--spectral-range", o.spectralRange, "nm, for example 380:780");
+    double lo = range.lo, hi = range.hi;
+    if (!(lo < hi)) throw std::runtime_error("--spectral-range " + o.spectralRange + ": LO must be below HI");
     // Within the colour sensor's range, where every sampler looks.
     if (lo < desc.sensor.minLambda() || hi > desc.sensor.maxLambda())
       throw std::runtime_error(fmt::format("--spectral-range {}:{} must lie within the sensor's {}:{} nm", lo, hi,
@@ -192,7 +201,8 @@ int runRender(const RenderCommandOptions& o) {
   std::optional<ResumedRender> resumed;
   if (o.resume) {
     if (pngOnly) throw std::runtime_error("--resume continues an EXR: -o must name the render's .exr");
-    if (o.firstSample) throw std::runtime_error("--resume takes the first sample from the image: drop --first-sample");
+    if (o.firstSample)  // even 0: the image says where it starts
+      throw std::runtime_error("--resume takes the first sample from the image: drop --first-sample");
     resumed = readRenderToResume(o.output, scene, identity);
     int target = options.budget.samplesPerPixel;
     if (int(resumed->samples) >= target) {
@@ -228,7 +238,7 @@ int runRender(const RenderCommandOptions& o) {
   meta.insert(meta.begin(), {"phosphor:version", version()});
   const std::pair<std::string, std::string> run[] = {
       {"phosphor:spp", std::to_string(before + std::uint32_t(out.passes))},
-      {"phosphor:firstSample", std::to_string(resumed ? resumed->firstSample : o.firstSample)},
+      {"phosphor:firstSample", std::to_string(resumed ? resumed->firstSample : o.firstSample.value_or(0))},
       {"phosphor:sppMin", std::to_string(out.film.minCount())},
       {"phosphor:sppMax", std::to_string(out.film.maxCount())},
       {"phosphor:seconds", fmt::format("{:.3f}", out.seconds + (resumed ? resumed->seconds : 0.0))},

@@ -1,6 +1,7 @@
 # phosphor_core, the render core: the traceable Scene built from a
 # SceneDescription, the sampler, shapes and OBJ meshes, the Embree scene,
-# camera, lights, materials/ (BSDFs, IOR, textures), film, atomic files.
+# camera, lights, materials/ (BSDFs, IOR, textures), film, atomic files,
+# the OCIO config's LUT checks (for textures and core/output/).
 # Embree, TBB and (for textures) OpenImageIO and OpenColorIO are linked
 # here, where they are used.
 add_library(phosphor_core STATIC
@@ -19,6 +20,7 @@ add_library(phosphor_core STATIC
   materials/parameter_checks.cpp
   materials/texture.cpp
   obj_mesh.cpp
+  ocio_files.cpp
   sampler.cpp
   scene.cpp
   shape_builder.cpp
