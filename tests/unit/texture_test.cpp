@@ -181,6 +181,29 @@ TEST(TextureDeathTest, SrgbPngIsDecodedWithTheConfigInOcio) {
       ::testing::ExitedWithCode(0), "decoded");
 }
 
+// And its LUTs are checked before OpenColorIO opens them: one on /dev/zero
+// is an error naming it, not a read that never ends.
+TEST(TextureDeathTest, TheLutsOfTheConfigInOcioAreChecked) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  TempFolder dir;
+  const std::vector<std::uint8_t> pixel = {200, 200, 200};
+  auto file = writeImage(dir.path() / "grey.png", 1, 1, 3, pixel, OIIO::TypeDesc::UINT8);
+  std::filesystem::path config =
+      std::filesystem::path(PHOSPHOR_SOURCE_DATA_DIR) / ".." / "tests" / "bad_inputs" / "hostile" / "lut-is-device.ocio";
+  EXPECT_EXIT(
+      {
+        ::setenv("OCIO", config.c_str(), 1);
+        try {
+          RgbTexture::load(file);
+        } catch (const std::invalid_argument& e) {
+          std::fprintf(stderr, "%s\n", e.what());
+          std::exit(0);
+        }
+        std::exit(1);
+      },
+      ::testing::ExitedWithCode(0), "texture '.*grey.png': .*lut-is-device.ocio: its LUT .*zero.spi1d: is a device");
+}
+
 std::string errorOf(const MaterialDesc& d) {
   try {
     makeMaterial(d);

@@ -14,6 +14,7 @@
 #include <system_error>
 
 #include "core/render/atomic_file.h"
+#include "core/render/ocio_files.h"
 #include "spectral/data_directory.h"
 #include "spectral/input_error.h"
 #include "spectral/input_files.h"
@@ -48,17 +49,21 @@ std::filesystem::path cacheFolder() {
 
 // sRGB-encoded to linear Rec.709 through OpenColorIO, built once, with the
 // config of ocioConfigPath(): $OCIO, else Phosphor's. (--ocio-config is an
-// option of the outputs; textures are read with the scene.)
+// option of the outputs; textures are read with the scene.) Its LUTs are
+// checked before OpenColorIO opens them, as for the outputs.
 const OCIO::ConstCPUProcessorRcPtr& srgbDecoder() {
   static const OCIO::ConstCPUProcessorRcPtr cpu = [] {
     std::filesystem::path config = ocioConfigPath();
     try {
       OCIO::ConstConfigRcPtr cfg = OCIO::Config::CreateFromFile(config.c_str());
+      requireConfigFiles(cfg, config);
       return cfg->getProcessor("sRGB - Texture", "Linear Rec.709 (sRGB)")->getDefaultCPUProcessor();
     } catch (const OCIO::Exception& e) {
       throw std::invalid_argument("the OpenColorIO config " + config.string() +
                                   " cannot decode sRGB textures ('sRGB - Texture' to 'Linear Rec.709 (sRGB)'): " +
                                   e.what());
+    } catch (const InputError& e) {
+      throw std::invalid_argument(e.what());
     }
   }();
   return cpu;
