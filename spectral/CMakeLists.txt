@@ -1,9 +1,12 @@
 # phosphor_spectral: the bottom library. Spectrum tables and their exact
 # integrals, the CSV reader, wavelength distributions, sensors, colorimetry,
-# the built-in data catalogue, blackbodies and RGB upsampling for input colours.
-# Depends on nothing but the standard library.
+# the built-in data catalogue, blackbodies and RGB upsampling for input colours;
+# and what every layer above uses to touch files and print: inputs read with
+# checks, outputs written whole (atomic_file), the data folder and OCIO config
+# lookup, text helpers. Depends on nothing but the standard library.
 add_library(phosphor_spectral STATIC
   alpha_opic.cpp
+  atomic_file.cpp
   blackbody.cpp
   colorimetry.cpp
   data_directory.cpp

@@ -11,7 +11,6 @@
 #include "batch_inputs.h"
 #include "batch_manifest.h"
 #include "builtin_catalog.h"
-#include "core/render/atomic_file.h"
 #include "core/scene/irradiance_sensors.h"
 #include "core/scene/scene_parser.h"
 #include "measure_command.h"
@@ -19,6 +18,7 @@
 #include "output_paths.h"
 #include "preview_from_exr.h"
 #include "render_command.h"
+#include "spectral/atomic_file.h"
 #include "spectral/input_files.h"
 
 namespace phosphor {

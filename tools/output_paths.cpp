@@ -11,7 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "core/render/atomic_file.h"
+#include "spectral/atomic_file.h"
 
 namespace phosphor {
 namespace {

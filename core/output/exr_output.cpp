@@ -5,7 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "core/render/atomic_file.h"
+#include "spectral/atomic_file.h"
 
 namespace phosphor {
 

@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "core/render/atomic_file.h"
+#include "spectral/atomic_file.h"
 
 namespace phosphor {
 

@@ -1,11 +1,10 @@
 # phosphor_core, the render core: the traceable Scene built from a
 # SceneDescription, the sampler, shapes and OBJ meshes, the Embree scene,
-# camera, lights, materials/ (BSDFs, IOR, textures), film, atomic files,
-# the OCIO config's LUT checks (for textures and core/output/).
+# camera, lights, materials/ (BSDFs, IOR, textures), film, the OCIO
+# config's LUT checks (for textures and core/output/).
 # Embree, TBB and (for textures) OpenImageIO and OpenColorIO are linked
 # here, where they are used.
 add_library(phosphor_core STATIC
-  atomic_file.cpp
   camera.cpp
   embree_scene.cpp
   film.cpp

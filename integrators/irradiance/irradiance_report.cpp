@@ -8,8 +8,8 @@
 #include <limits>
 
 #include "core/output/falsecolor_preview.h"
-#include "core/render/atomic_file.h"
 #include "spectral/alpha_opic.h"
+#include "spectral/atomic_file.h"
 
 namespace phosphor {
 namespace {

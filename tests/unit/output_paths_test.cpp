@@ -1,7 +1,7 @@
 // tools/output_paths.h: outputs checked against inputs and each other by
 // real path and inode, staged under hidden names and committed all at
 // once; safe file names for batch job folders; the temporary names of
-// core/render/atomic_file.h that no output glob matches; batch job folder names.
+// spectral/atomic_file.h that no output glob matches; batch job folder names.
 #include "output_paths.h"
 
 #include <gtest/gtest.h>
@@ -13,7 +13,7 @@
 #include <stdexcept>
 
 #include "batch_manifest.h"
-#include "core/render/atomic_file.h"
+#include "spectral/atomic_file.h"
 #include "support/temp_folder.h"
 
 namespace phosphor {

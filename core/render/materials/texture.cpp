@@ -13,8 +13,8 @@
 #include <string>
 #include <system_error>
 
-#include "core/render/atomic_file.h"
 #include "core/render/ocio_files.h"
+#include "spectral/atomic_file.h"
 #include "spectral/data_directory.h"
 #include "spectral/input_error.h"
 #include "spectral/input_files.h"
