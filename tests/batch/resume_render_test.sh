@@ -21,11 +21,25 @@ print(f"'"$1"': worst channel relMSE {worst:.3g}")'
 "$phosphor" render "$scene" -o short.exr --spp 300 --resume "${common[@]}"
 same short.exr whole.exr
 
-"$phosphor" render "$scene" -o cut.exr --spp 300 "${common[@]}" &
-pid=$!
-sleep 0.6
-kill -INT "$pid"
-set +e; wait "$pid"; rc=$?; set -e
+# Interrupts a render after $1 seconds, longer each try until the render
+# has written an image: one cut before its first pass writes nothing (by
+# design), which on a slow machine (the sanitizer build) takes a while.
+interrupt() {
+  local delay=$1 out=$2; shift 2
+  for _ in 1 2 3 4 5; do
+    rm -f "$out"
+    "$phosphor" render "$@" -o "$out" &
+    local pid=$!
+    sleep "$delay"
+    kill -INT "$pid" 2> /dev/null || true
+    set +e; wait "$pid"; rc=$?; set -e
+    [[ -f $out ]] && return 0
+    delay=$(python3 -c "print($delay * 3)")
+  done
+  echo "no image after five interrupts"; exit 1
+}
+
+interrupt 0.6 cut.exr "$scene" --spp 300 "${common[@]}"
 if [[ $rc -eq 130 ]]; then
   oiiotool --info -v cut.exr 2>/dev/null | grep -q 'phosphor:interrupted: "yes"' || { echo "not marked interrupted"; exit 1; }
 else
@@ -37,11 +51,7 @@ same cut.exr whole.exr
 # Path reuse resumes whole blocks (a block lies in one work item).
 reuse=(--resolution 64 64 -q --seed 4 --integrator reuse)
 "$phosphor" render "$scene" -o reuse-whole.exr --spp 200 "${reuse[@]}"
-"$phosphor" render "$scene" -o reuse-cut.exr --spp 200 "${reuse[@]}" &
-pid=$!
-sleep 0.3
-kill -INT "$pid"
-set +e; wait "$pid"; set -e
+interrupt 0.3 reuse-cut.exr "$scene" --spp 200 "${reuse[@]}"
 "$phosphor" render "$scene" -o reuse-cut.exr --spp 200 --resume "${reuse[@]}"
 same reuse-cut.exr reuse-whole.exr
 
