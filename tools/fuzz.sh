@@ -85,6 +85,7 @@ printf '"v "\n"vn "\n"vt "\n"f "\n"/"\n"//"\n"o "\n"g "\n"s 1"\n"mtllib x.mtl"\n
     sed 's/.*/"&"/' | sort -u
   printf '"render"\n"measure"\n"merge"\n"batch"\n"compare"\n"info"\n"spectra"\n"\\x00"\n"-1"\n"1.5"\n"4294967296"\n"1e400"\n"nan"\n"out.exr"\n"out.png"\n"x.json"\n'
 } > "$out/dict/command_line_fuzzer.dict"
+{
   cat "$out/dict/scene_fuzzer.dict"
   printf '"vary"\n"key"\n"values"\n"parts"\n"base.json"\n"\\x0a---\\x0a"\n"shapes[7].emission"\n"[0]"\n"."\n'
 } > "$out/dict/batch_manifest_fuzzer.dict"
