@@ -6,6 +6,7 @@
 
 #include "command_limits.h"
 #include "core/output/version.h"
+#include "spectral/input_error.h"
 #include "spectrum_commands.h"
 #include "merge_command.h"
 
@@ -123,6 +124,16 @@ CommandLine::CommandLine() {
 void CommandLine::parse(int argc, const char* const* argv) { app_.parse(argc, argv); }
 
 void CommandLine::checkFlags() const {
+  // The messages quote what was typed, and a path may hold a newline (found
+  // by the command-line fuzzer): escaped here, once, for every check.
+  try {
+    checkGivenFlags();
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(InputError::oneLine(e.what()));
+  }
+}
+
+void CommandLine::checkGivenFlags() const {
   if (*renderCmd_) {
     // What only the command line knows: which flags were given at all. A
     // flag that would be ignored is an error, not silence.

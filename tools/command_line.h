@@ -40,6 +40,8 @@ class CommandLine {
   std::string message(const CLI::ParseError& e) const;
 
  private:
+  void checkGivenFlags() const;  // checkFlags before the messages are escaped
+
   CLI::App app_{"Phosphor: a spectral renderer for peaky light", "phosphor"};
   CLI::App *spectraCmd_, *infoCmd_, *renderCmd_, *measureCmd_, *batchCmd_, *mergeCmd_, *compareCmd_;
   std::string kind_, spectrum_, observer_ = "CIE1931-2";
