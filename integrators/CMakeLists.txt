@@ -10,6 +10,7 @@ add_library(phosphor_integrators STATIC
   reuse/reuse_block.cpp
   reuse/reuse_integrator.cpp
   reuse/reuse_vertices.cpp
+  render_job.cpp
   wavelength_samplers.cpp
 )
 target_include_directories(phosphor_integrators PUBLIC ${CMAKE_SOURCE_DIR})

@@ -42,16 +42,20 @@ PiecewiseQuadraticDistribution makeCmisDistribution(const Sensor& sensor, const 
   return PiecewiseQuadraticDistribution(std::move(x), f);
 }
 
-WavelengthDistribution makeWavelengthSampler(const std::string& name, const Sensor& sensor,
-                                             const LightSet& lights, double epsilon) {
-  if (name == "hero") return WavelengthDistribution{UniformWavelengths(sensor.minLambda(), sensor.maxLambda())};
-  if (name == "visible") {
-    // The fixed pdf, restricted to where the sensor responds.
-    double lo = std::max(360.0, sensor.minLambda()), hi = std::min(830.0, sensor.maxLambda());
-    return WavelengthDistribution{VisibleWavelengths(lo, hi)};
+WavelengthDistribution makeWavelengthSampler(WavelengthSampling kind, const Sensor& sensor, const LightSet& lights,
+                                             double epsilon) {
+  switch (kind) {
+    case WavelengthSampling::kHero:
+      return WavelengthDistribution{UniformWavelengths(sensor.minLambda(), sensor.maxLambda())};
+    case WavelengthSampling::kVisible: {
+      // The fixed pdf, restricted to where the sensor responds.
+      double lo = std::max(360.0, sensor.minLambda()), hi = std::min(830.0, sensor.maxLambda());
+      return WavelengthDistribution{VisibleWavelengths(lo, hi)};
+    }
+    case WavelengthSampling::kCmis:
+      break;
   }
-  if (name == "cmis") return WavelengthDistribution{makeCmisDistribution(sensor, lights, epsilon)};
-  throw std::runtime_error("unknown wavelength sampler '" + name + "' (available: cmis, hero, visible)");
+  return WavelengthDistribution{makeCmisDistribution(sensor, lights, epsilon)};
 }
 
 }  // namespace phosphor

@@ -16,23 +16,17 @@
 // spectrum is shaped by reflectances away from the lamps' lines are still
 // covered.
 
-#include <string>
-
 #include "core/render/lights.h"
+#include "core/scene/render_settings.h"
 #include "spectral/sensor.h"
 #include "spectral/wavelength_distribution.h"
 
 namespace phosphor {
 
-// Measured with tools/measure_cmis_epsilon.sh (README, "Choosing ε"): on
-// the shipped peaky scenes ε = 0.05 costs 0.2–6 % relative MSE against
-// ε = 0, and ε = 1 (sensor only) is 2–160× worse; 0.05 keeps a real
-// defensive share at that small price.
-inline constexpr double kDefaultCmisEpsilon = 0.05;
+// The default ε is kDefaultCmisEpsilon (core/scene/render_settings.h).
 
-// Throws std::runtime_error for an unknown name, listing the valid ones.
-WavelengthDistribution makeWavelengthSampler(const std::string& name, const Sensor& sensor,
-                                             const LightSet& lights, double epsilon = kDefaultCmisEpsilon);
+WavelengthDistribution makeWavelengthSampler(WavelengthSampling kind, const Sensor& sensor, const LightSet& lights,
+                                             double epsilon = kDefaultCmisEpsilon);
 
 // The cmis pdf on its own (exposed for tests and the benchmark).
 PiecewiseQuadraticDistribution makeCmisDistribution(const Sensor& sensor, const LightSet& lights,

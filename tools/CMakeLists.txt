@@ -17,6 +17,7 @@ add_library(phosphor_cli STATIC
   preview_from_exr.cpp
   render_command.cpp
   resume_render.cpp
+  settings_flags.cpp
   spectrum_commands.cpp
 )
 target_include_directories(phosphor_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -177,10 +177,10 @@ int renderSamples(const BatchManifest& m, const BatchJob& job, const JobPaths& p
       r.preview = p.preview.string();
       r.falsecolor = p.falsecolor.string();
     }
-    r.spp = count;
-    r.firstSample = std::uint32_t(first);
+    r.samples.spp = count;
+    r.samples.firstSample = std::uint32_t(first);
     if (m.width > 0) r.resolution = {m.width, m.height};
-    r.threads = o.threads;
+    r.samples.threads = o.threads;
     r.quiet = true;
     int code = runRender(r);
     if (code != 0) return code;
@@ -192,9 +192,9 @@ int renderSamples(const BatchManifest& m, const BatchJob& job, const JobPaths& p
     s.sceneBaseDir = m.baseScene.parent_path().string();
     s.output = (dir / "sensors.json").string();
     s.outputRoot = out.string();
-    s.spp = count;
-    s.firstSample = std::uint32_t(first);
-    s.threads = o.threads;
+    s.samples.spp = count;
+    s.samples.firstSample = std::uint32_t(first);
+    s.samples.threads = o.threads;
     s.quiet = true;
     int code = runMeasure(s);
     if (code != 0) return code;

@@ -25,56 +25,8 @@ CommandLine::CommandLine() {
   infoCmd_->add_option("spectrum", spectrum_, "A built-in name (see 'spectra') or a CSV file")->required();
   infoCmd_->add_option("--observer", observer_, "Observer for the colorimetry")->capture_default_str();
 
-  renderCmd_ = app_.add_subcommand("render", "Render a scene file to an EXR");
-  renderCmd_->add_option("scene", renderOptions_.scene, "Scene file (JSON, see docs/scene-format.md)")->required();
-  renderCmd_->add_option("-o,--output", renderOptions_.output, "Output EXR (or a .png: the preview only)")->required();
-  renderCmd_->add_option("--preview", renderOptions_.preview, "Also write a display-referred PNG through OpenColorIO");
-  renderCmd_->add_option("--ocio-config", renderOptions_.ocioConfig, "OpenColorIO config (default: $OCIO, else Phosphor's)");
-  renderCmd_->add_option("--colorspace", renderOptions_.colorspace, "Scene-linear OCIO colour space of the EXR's R, G, B (default ACEScg)");
-  renderCmd_->add_option("--compression", renderOptions_.compression, "EXR compression: zip, piz, dwaa or none")
-      ->capture_default_str();
-  renderCmd_->add_flag("--half", renderOptions_.half, "Half-float EXR pixels (default float)");
-  renderCmd_->add_option("--spectral-bins", renderOptions_.spectralBins, "Also write N spectral channels (JCGT 2021 layout)");
-  renderCmd_->add_option("--spectral-range", renderOptions_.spectralRange, "Range of the spectral bins, LO:HI nm")
-      ->capture_default_str();
-  renderCmd_->add_option("--display", renderOptions_.display, "OCIO display of the preview (default sRGB)");
-  renderCmd_->add_option("--view", renderOptions_.view, "OCIO view of the preview (default 'ACES 1.0 - SDR Video')");
-  renderCmd_->add_option("--exposure", renderOptions_.exposure, "Preview exposure in stops (default: automatic)");
-  renderCmd_->add_option("--falsecolor", renderOptions_.falsecolor, "Also write a false-colour luminance PNG (log cd/m^2, with legend)");
-  renderCmd_->add_option("--falsecolor-range", renderOptions_.falsecolorRange, "Luminance range of the false colour, LO:HI cd/m^2 (default: from the image)");
-  renderCmd_->add_option("--falsecolor-map", renderOptions_.falsecolorMap, "Colour map: turbo, viridis, inferno, magma or plasma")
-      ->capture_default_str();
-  renderCmd_->add_option("--spp", renderOptions_.spp, "Samples per pixel (default: the scene's)");
-  renderCmd_->add_option("--first-sample", renderOptions_.firstSample,
-                         "Sample index of the first pass, for a part of a split render (see merge)");
-  renderCmd_->add_option("--time", renderOptions_.seconds, "Time budget in seconds (with --spp: whichever ends first)");
-  renderCmd_->add_option("--threads", renderOptions_.threads, "Worker threads (default: all cores)");
-  renderCmd_->add_option("--seed", renderOptions_.seed, "Seed of the sampler");
-  renderCmd_->add_option("--integrator", renderOptions_.integrator, "Integrator: path or reuse");
-  renderCmd_->add_option("--reuse-block", renderOptions_.reuseBlock, "Pixels per side of a path-reuse block, 1 to 8 (default 3)");
-  renderCmd_->add_option("--wavelengths", renderOptions_.wavelengths, "Wavelength sampler: hero, visible or cmis");
-  renderCmd_->add_option("--max-depth", renderOptions_.maxDepth, "Maximum number of bounces");
-  renderCmd_->add_option("--dispersion", renderOptions_.dispersion, "mis (default) or terminate");
-  renderCmd_->add_option("--technique", renderOptions_.technique,
-                        "Diagnostic: mis (default), or one technique alone, bsdf or nee (same image, more noise)");
-  renderCmd_->add_option("--resolution", renderOptions_.resolution, "Override the camera resolution: WIDTH HEIGHT")->expected(2);
-  renderCmd_->add_option("--cmis-epsilon", renderOptions_.cmisEpsilon, "Defensive fraction of the cmis pdf (default 0.05)");
-  renderCmd_->add_flag("-q,--quiet", renderOptions_.quiet, "No progress line");
-  renderCmd_->add_flag("--resume", renderOptions_.resume, "Continue the render in -o (interrupted or shorter) to the budget");
-
-  measureCmd_ = app_.add_subcommand("measure", "Measure the scene's irradiance sensors (lighting studies)");
-  measureCmd_->add_option("scene", measureOptions_.scene, "Scene file with a \"sensors\" block")->required();
-  measureCmd_->add_option("-o,--output", measureOptions_.output, "Results JSON (the CSV and grid PNGs go beside it)")
-      ->required();
-  measureCmd_->add_option("--spp", measureOptions_.spp, "Samples per sensor point (default: the scene's sensors.spp)");
-  measureCmd_->add_option("--threads", measureOptions_.threads, "Worker threads (default: all cores)");
-  measureCmd_->add_option("--first-sample", measureOptions_.firstSample, "Index of the first sample, for a part (see merge)");
-  measureCmd_->add_option("--seed", measureOptions_.seed, "Seed of the sampler");
-  measureCmd_->add_option("--wavelengths", measureOptions_.wavelengths, "Wavelength sampler: hero, visible or cmis");
-  measureCmd_->add_option("--max-depth", measureOptions_.maxDepth, "Maximum number of bounces");
-  measureCmd_->add_option("--technique", measureOptions_.technique,
-                         "Diagnostic: mis (default), or one technique alone, bsdf or nee");
-  measureCmd_->add_flag("-q,--quiet", measureOptions_.quiet, "No summary lines");
+  renderCmd_ = addRenderCommand(app_, renderOptions_);
+  measureCmd_ = addMeasureCommand(app_, measureOptions_);
 
   batchCmd_ = app_.add_subcommand("batch", "Run a sweep of jobs from a manifest (images, sensors, report)");
   batchCmd_->add_option("manifest", batchOptions_.manifest, "Batch manifest (JSON)")->required();

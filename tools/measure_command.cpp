@@ -14,7 +14,7 @@
 #include "core/scene/setting_ranges.h"
 #include "builtin_catalog.h"
 #include "command_limits.h"
-#include "integrators/irradiance/irradiance_measurement.h"
+#include "integrators/render_job.h"
 #include "integrators/irradiance/irradiance_report.h"
 #include "output_paths.h"
 
@@ -60,12 +60,21 @@ void writeIrradianceReports(const OutputFiles& files, const std::string& output,
                  res.ediError(r, 4));
 }
 
+CLI::App* addMeasureCommand(CLI::App& app, MeasureCommandOptions& o) {
+  CLI::App* c = app.add_subcommand("measure", "Measure the scene's irradiance sensors (lighting studies)");
+  c->add_option("scene", o.scene, "Scene file with a \"sensors\" block")->required();
+  c->add_option("-o,--output", o.output, "Results JSON (the CSV and grid PNGs go beside it)")->required();
+  addSampleFlags(*c, o.samples, "Samples per sensor point (default: the scene's sensors.spp)");
+  addRenderSettingsFlags(*c, o.settings, SettingsFlagsFor::kSensors);
+  c->add_flag("-q,--quiet", o.quiet, "No summary lines");
+  return c;
+}
+
 void checkMeasureFlags(const MeasureCommandOptions& o) {
   if (o.output.empty() || std::filesystem::path(o.output).extension() != ".json")
     throw std::runtime_error("-o must name a .json file (the CSV and grid images go beside it)");
-  if (o.spp) checkFlagRange("--spp", *o.spp, kSppRange);
-  if (o.maxDepth) checkFlagRange("--max-depth", *o.maxDepth, kMaxDepthRange);
-  if (o.threads && *o.threads < 1) throw std::runtime_error("--threads must be at least 1");
+  checkSampleFlags(o.samples);
+  checkRenderSettingsFlags(o.settings);
 }
 
 int runMeasure(const MeasureCommandOptions& o) {
@@ -81,7 +90,8 @@ int runMeasure(const MeasureCommandOptions& o) {
   SceneDescription desc = o.sceneBaseDir.empty() ? parseSceneFile(o.scene, catalog)
                                                  : parseSceneFile(o.scene, o.sceneBaseDir, catalog);
   if (desc.sensors.empty()) throw std::runtime_error(o.scene + ": the scene has no \"sensors\" block");
-  requireSampleRange(o.firstSample, std::uint64_t(o.spp.value_or(desc.sensors.spp)), "--first-sample with --spp");
+  const std::uint32_t firstSample = o.samples.firstSample.value_or(0);
+  requireSampleRange(firstSample, std::uint64_t(o.samples.spp.value_or(desc.sensors.spp)), "--first-sample with --spp");
   OutputFiles reports;
   std::vector<std::string> grids;
   for (const IrradianceGridDesc& g : desc.sensors.grids) grids.push_back(g.name);
@@ -90,17 +100,11 @@ int runMeasure(const MeasureCommandOptions& o) {
   if (!o.outputRoot.empty()) reports.confineTo(o.outputRoot);
   reports.check();
   Scene scene(desc, catalog);
-  IrradianceOptions options;
-  options.path.maxDepth = o.maxDepth.value_or(desc.render.maxDepth);
-  options.path.dispersion = dispersionModeFromName(desc.render.dispersion);
-  options.path.technique = techniqueFromName(o.technique.value_or("mis"));
-  options.wavelengths = o.wavelengths.value_or(desc.render.wavelengths);
-  options.seed = o.seed.value_or(desc.render.seed);
-  options.sppOverride = o.spp.value_or(0);
-  options.firstSample = o.firstSample;
   std::unique_ptr<tbb::global_control> limit;
-  if (o.threads) limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, *o.threads);
-  IrradianceResults res = measureIrradiance(scene, desc, catalog, options);
+  if (o.samples.threads)
+    limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, *o.samples.threads);
+  IrradianceResults res =
+      measureSensors(scene, desc, catalog, withFlags(desc.render, o.settings), o.samples.spp.value_or(0), firstSample);
   res.inputs = hashSceneInputs(desc);
   writeIrradianceReports(reports, o.output, res, o.quiet);
   reports.commit();  // all or nothing: an earlier OUT.json stays until every report is written

@@ -15,6 +15,7 @@
 #include "core/scene/scene_description.h"
 #include "integrators/irradiance/irradiance_results.h"
 #include "output_paths.h"
+#include "settings_flags.h"
 
 namespace phosphor {
 
@@ -22,13 +23,13 @@ struct MeasureCommandOptions {
   std::string scene, output;
   std::string sceneBaseDir;  // relative paths in the scene resolve here (default: its folder)
   std::string outputRoot;    // when set, every output must lie under this folder (batch jobs)
-  std::optional<int> spp, threads, maxDepth;
-  std::uint32_t firstSample = 0;
-  std::optional<std::uint32_t> seed;
-  std::optional<std::string> wavelengths;
-  std::optional<std::string> technique;  // diagnostic: mis (default), bsdf or nee
+  SampleFlags samples;           // --spp per point (default: the scene's sensors.spp), --first-sample, --threads
+  RenderSettingsFlags settings;  // the scene's render settings overridden (not --integrator: points are path traced)
   bool quiet = false;
 };
+
+// `phosphor measure` and its options, added to `app`.
+CLI::App* addMeasureCommand(CLI::App& app, MeasureCommandOptions& options);
 
 // The checks of the options that touch no file (ranges, -o's extension).
 void checkMeasureFlags(const MeasureCommandOptions& options);

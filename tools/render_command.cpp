@@ -23,9 +23,7 @@
 #include "core/scene/scene_parser.h"
 #include "core/scene/setting_ranges.h"
 #include "core/output/version.h"
-#include "integrators/path/path_integrator.h"
-#include "integrators/reuse/reuse_integrator.h"
-#include "integrators/wavelength_samplers.h"
+#include "integrators/render_job.h"
 #include "spectral/text.h"
 #include "builtin_catalog.h"
 #include "command_limits.h"
@@ -48,13 +46,39 @@ std::string nowUtc() {
 
 }  // namespace
 
+CLI::App* addRenderCommand(CLI::App& app, RenderCommandOptions& o) {
+  CLI::App* c = app.add_subcommand("render", "Render a scene file to an EXR");
+  c->add_option("scene", o.scene, "Scene file (JSON, see docs/scene-format.md)")->required();
+  c->add_option("-o,--output", o.output, "Output EXR (or a .png: the preview only)")->required();
+  c->add_option("--preview", o.preview, "Also write a display-referred PNG through OpenColorIO");
+  c->add_option("--ocio-config", o.ocioConfig, "OpenColorIO config (default: $OCIO, else Phosphor's)");
+  c->add_option("--colorspace", o.colorspace, "Scene-linear OCIO colour space of the EXR's R, G, B (default ACEScg)");
+  c->add_option("--compression", o.compression, "EXR compression: zip, piz, dwaa or none")->capture_default_str();
+  c->add_flag("--half", o.half, "Half-float EXR pixels (default float)");
+  c->add_option("--spectral-bins", o.spectralBins, "Also write N spectral channels (JCGT 2021 layout)");
+  c->add_option("--spectral-range", o.spectralRange, "Range of the spectral bins, LO:HI nm")->capture_default_str();
+  c->add_option("--display", o.display, "OCIO display of the preview (default sRGB)");
+  c->add_option("--view", o.view, "OCIO view of the preview (default 'ACES 1.0 - SDR Video')");
+  c->add_option("--exposure", o.exposure, "Preview exposure in stops (default: automatic)");
+  c->add_option("--falsecolor", o.falsecolor, "Also write a false-colour luminance PNG (log cd/m^2, with legend)");
+  c->add_option("--falsecolor-range", o.falsecolorRange,
+                "Luminance range of the false colour, LO:HI cd/m^2 (default: from the image)");
+  c->add_option("--falsecolor-map", o.falsecolorMap, "Colour map: turbo, viridis, inferno, magma or plasma")
+      ->capture_default_str();
+  addSampleFlags(*c, o.samples, "Samples per pixel (default: the scene's render.spp)");
+  c->add_option("--time", o.seconds, "Time budget in seconds (with --spp: whichever ends first)");
+  addRenderSettingsFlags(*c, o.settings, SettingsFlagsFor::kImage);
+  c->add_option("--resolution", o.resolution, "Override the camera resolution: WIDTH HEIGHT")->expected(2);
+  c->add_flag("-q,--quiet", o.quiet, "No progress line");
+  c->add_flag("--resume", o.resume, "Continue the render in -o (interrupted or shorter) to the budget");
+  return c;
+}
+
 void checkRenderFlags(const RenderCommandOptions& o) {
   // The scene's rules for the same settings (core/scene/setting_ranges.h).
-  if (o.spp) checkFlagRange("--spp", *o.spp, kSppRange);
+  checkSampleFlags(o.samples);
   if (o.seconds && !(*o.seconds > 0.0)) throw std::runtime_error("--time must be positive (seconds)");
-  if (o.threads && *o.threads < 1) throw std::runtime_error("--threads must be at least 1");
-  if (o.maxDepth) checkFlagRange("--max-depth", *o.maxDepth, kMaxDepthRange);
-  if (o.reuseBlock) checkFlagRange("--reuse-block", *o.reuseBlock, kReuseBlockRange);
+  checkRenderSettingsFlags(o.settings);
   if (o.spectralBins) checkFlagRange("--spectral-bins", *o.spectralBins, kSpectralBinsRange);
   if (!o.resolution.empty()) {
     if (o.resolution.size() != 2) throw std::runtime_error("--resolution takes a width and a height");
@@ -118,13 +142,7 @@ int runRender(const RenderCommandOptions& o) {
   const SpectrumCatalog& catalog = builtinCatalog();
   SceneDescription desc = o.sceneBaseDir.empty() ? parseSceneFile(o.scene, catalog)
                                                  : parseSceneFile(o.scene, o.sceneBaseDir, catalog);
-  RenderSettingsDesc& r = desc.render;
-  if (o.integrator) r.integrator = *o.integrator;
-  if (o.reuseBlock) r.reuseBlock = *o.reuseBlock;
-  if (o.wavelengths) r.wavelengths = *o.wavelengths;
-  if (o.dispersion) r.dispersion = *o.dispersion;
-  if (o.seed) r.seed = *o.seed;
-  if (o.maxDepth) r.maxDepth = *o.maxDepth;
+  const RenderSettings settings = withFlags(desc.render, o.settings);
   // The files the scene reads are inputs too (a mesh, a spectrum CSV).
   protectSceneFiles(files, o.scene, desc.inputFiles);
   files.check();
@@ -140,23 +158,17 @@ int runRender(const RenderCommandOptions& o) {
     desc.camera.height = o.resolution[1];
     desc.camera.crop = {0, 0, 0, 0};
   }
-  if (r.integrator != "path" && r.integrator != "reuse")
-    throw std::runtime_error("unknown integrator '" + r.integrator + "' (available: path, reuse)");
 
-  PathRenderOptions options;
-  options.path.maxDepth = r.maxDepth;
-  options.path.dispersion = dispersionModeFromName(r.dispersion);
-  const std::string technique = o.technique.value_or("mis");
-  options.path.technique = techniqueFromName(technique);
+  RenderJob job;
+  job.settings = settings;
   // --time alone renders until the time is up; with --spp too, whichever ends first.
-  options.budget.samplesPerPixel = o.spp ? *o.spp : (o.seconds ? 1 << 30 : r.spp);
-  options.budget.seconds = o.seconds.value_or(0.0);
-  options.seed = r.seed;
-  options.budget.firstSample = o.firstSample.value_or(0);
-  if (o.firstSample.value_or(0) > 0 && o.seconds)
+  const std::optional<std::uint32_t>& firstSample = o.samples.firstSample;
+  job.budget.samplesPerPixel = o.samples.spp ? *o.samples.spp : (o.seconds ? 1 << 30 : settings.spp);
+  job.budget.seconds = o.seconds.value_or(0.0);
+  job.budget.firstSample = firstSample.value_or(0);
+  if (firstSample.value_or(0) > 0 && o.seconds)
     throw std::runtime_error("--first-sample splits a render by samples: give --spp, not --time");
-  options.exposure = desc.camera.exposure;
-  options.showProgress = !o.quiet && stderrIsTerminal();
+  job.showProgress = !o.quiet && stderrIsTerminal();
 
   if (o.spectralBins) {
     FlagRange range = parseFlagRange("--spectral-range", o.spectralRange, "nm, for example 380:780");
@@ -177,23 +189,21 @@ int runRender(const RenderCommandOptions& o) {
   if (scene.droppedTriangles() > 0)
     fmt::print(stderr, "phosphor: warning: dropped {} degenerate triangles\n", scene.droppedTriangles());
   if (scene.lights().size() == 0) fmt::print(stderr, "phosphor: warning: the scene has no lights\n");
-  if (o.cmisEpsilon && !(*o.cmisEpsilon >= 0.0 && *o.cmisEpsilon <= 1.0))
-    throw std::runtime_error("--cmis-epsilon must be in [0, 1]");
-  double epsilon = o.cmisEpsilon.value_or(kDefaultCmisEpsilon);
-  WavelengthDistribution wavelengths = makeWavelengthSampler(r.wavelengths, scene.sensor(), scene.lights(), epsilon);
 
   const InputHashes inputs = hashSceneInputs(desc);
   // What makes two renders the same render: a resume must match them all.
   const std::map<std::string, std::string> identity = {
       {"phosphor:scene", std::filesystem::absolute(o.scene).string()},
-      {"phosphor:integrator", r.integrator},
-      {"phosphor:reuseBlock", r.integrator == "reuse" ? std::to_string(r.reuseBlock) : "n/a"},
-      {"phosphor:wavelengths", r.wavelengths},
-      {"phosphor:cmisEpsilon", r.wavelengths == "cmis" ? fmt::format("{}", epsilon) : "n/a"},
-      {"phosphor:dispersion", r.dispersion},
-      {"phosphor:technique", technique},
-      {"phosphor:seed", std::to_string(r.seed)},
-      {"phosphor:maxDepth", std::to_string(r.maxDepth)},
+      {"phosphor:integrator", nameOf(settings.integrator)},
+      {"phosphor:reuseBlock",
+       settings.integrator == IntegratorKind::kReuse ? std::to_string(settings.reuseBlock) : "n/a"},
+      {"phosphor:wavelengths", nameOf(settings.wavelengths)},
+      {"phosphor:cmisEpsilon",
+       settings.wavelengths == WavelengthSampling::kCmis ? fmt::format("{}", settings.cmisEpsilon) : "n/a"},
+      {"phosphor:dispersion", nameOf(settings.dispersion)},
+      {"phosphor:technique", nameOf(settings.technique)},
+      {"phosphor:seed", std::to_string(settings.seed)},
+      {"phosphor:maxDepth", std::to_string(settings.maxDepth)},
       {"phosphor:sensor", scene.sensor().name()},
       {kInputsAttribute, encodeInputHashes(inputs)},
       {kSceneHashAttribute, combinedInputHash(inputs)},
@@ -201,30 +211,29 @@ int runRender(const RenderCommandOptions& o) {
   std::optional<ResumedRender> resumed;
   if (o.resume) {
     if (pngOnly) throw std::runtime_error("--resume continues an EXR: -o must name the render's .exr");
-    if (o.firstSample)  // even 0: the image says where it starts
+    if (firstSample)  // even 0: the image says where it starts
       throw std::runtime_error("--resume takes the first sample from the image: drop --first-sample");
     resumed = readRenderToResume(o.output, scene, identity);
-    int target = options.budget.samplesPerPixel;
+    int target = job.budget.samplesPerPixel;
     if (int(resumed->samples) >= target) {
       fmt::print(stderr, "phosphor: {} already has {} samples per pixel; nothing to do\n", o.output, resumed->samples);
       return 0;
     }
-    options.resume = &resumed->film;
-    options.resumeBase = resumed->firstSample;
-    options.budget.firstSample = resumed->firstSample + resumed->samples;
-    options.budget.samplesPerPixel = target - int(resumed->samples);
+    job.resume = &resumed->film;
+    job.resumeBase = resumed->firstSample;
+    job.budget.firstSample = resumed->firstSample + resumed->samples;
+    job.budget.samplesPerPixel = target - int(resumed->samples);
   }
 
-  requireSampleRange(options.budget.firstSample, std::uint64_t(options.budget.samplesPerPixel),
+  requireSampleRange(job.budget.firstSample, std::uint64_t(job.budget.samplesPerPixel),
                      resumed ? o.output : "--first-sample with --spp");
 
   std::unique_ptr<tbb::global_control> threadLimit;
-  if (o.threads)
-    threadLimit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, *o.threads);
+  if (o.samples.threads)
+    threadLimit =
+        std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, *o.samples.threads);
   installInterruptHandlers();
-  RenderOutcome out = r.integrator == "reuse"
-                          ? renderWithReuse(scene, wavelengths, options, ReuseSettings{r.reuseBlock})
-                          : renderPathTraced(scene, wavelengths, options);
+  RenderOutcome out = renderScene(scene, job);
 
   if (out.interrupted && out.passes == 0) {
     // Not one whole pass: an existing image (a finished render, or the one
@@ -238,7 +247,7 @@ int runRender(const RenderCommandOptions& o) {
   meta.insert(meta.begin(), {"phosphor:version", version()});
   const std::pair<std::string, std::string> run[] = {
       {"phosphor:spp", std::to_string(before + std::uint32_t(out.passes))},
-      {"phosphor:firstSample", std::to_string(resumed ? resumed->firstSample : o.firstSample.value_or(0))},
+      {"phosphor:firstSample", std::to_string(resumed ? resumed->firstSample : firstSample.value_or(0))},
       {"phosphor:sppMin", std::to_string(out.film.minCount())},
       {"phosphor:sppMax", std::to_string(out.film.maxCount())},
       {"phosphor:seconds", fmt::format("{:.3f}", out.seconds + (resumed ? resumed->seconds : 0.0))},

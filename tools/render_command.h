@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "settings_flags.h"
+
 namespace phosphor {
 
 struct RenderCommandOptions {
@@ -13,18 +15,9 @@ struct RenderCommandOptions {
   std::string sceneBaseDir;  // relative paths in the scene resolve here (default: its folder)
   std::string output;
   std::string outputRoot;    // when set, every output must lie under this folder (batch jobs)
-  std::optional<int> spp;
-  std::optional<std::uint32_t> firstSample;  // a part of a split render (phosphor merge); given or not
-  std::optional<double> seconds;
-  std::optional<int> threads;
-  std::optional<std::uint32_t> seed;
-  std::optional<std::string> integrator;
-  std::optional<int> reuseBlock;
-  std::optional<std::string> wavelengths;
-  std::optional<int> maxDepth;
-  std::optional<std::string> dispersion;
-  std::optional<std::string> technique;  // diagnostic: mis (default), bsdf or nee
-  std::optional<double> cmisEpsilon;
+  SampleFlags samples;               // --spp (default: the scene's), --first-sample, --threads
+  std::optional<double> seconds;     // --time
+  RenderSettingsFlags settings;      // the scene's render settings overridden
   std::vector<int> resolution;  // empty, or width and height
   std::string preview;             // PNG beside the EXR (or -o itself ends in .png)
   std::optional<std::string> ocioConfig, display, view, colorspace;
@@ -39,6 +32,9 @@ struct RenderCommandOptions {
   bool quiet = false;
   bool resume = false;  // continue the render in `output` to the sample budget
 };
+
+// `phosphor render` and its options, added to `app`.
+CLI::App* addRenderCommand(CLI::App& app, RenderCommandOptions& options);
 
 // The checks of the options that touch no file: ranges (the scene's own,
 // core/scene/setting_ranges.h) and the outputs' extensions. runRender does them

@@ -15,6 +15,7 @@
 #include "core/scene/irradiance_sensors.h"
 #include "core/math.h"
 #include "core/scene/params/source_location.h"
+#include "core/scene/render_settings.h"
 #include "spectral/sensor.h"
 #include "spectral/srgb_basis.h"
 #include "spectral/spectrum_table.h"
@@ -126,21 +127,11 @@ struct CameraDesc {
   double exposure = 1.0;        // multiplies every channel
 };
 
-struct RenderSettingsDesc {
-  int spp = 64;
-  int maxDepth = 16;
-  unsigned seed = 0;
-  std::string integrator = "path";  // or "reuse"
-  int reuseBlock = 3;                // pixels per side of a path-reuse block
-  std::string wavelengths = "cmis";
-  std::string dispersion = "mis";  // or "terminate"
-};
-
 struct SceneDescription {
   std::filesystem::path file;
   CameraDesc camera;
   Sensor sensor;  // default CIE 1931 2°, channels X, Y, Z
-  RenderSettingsDesc render;
+  RenderSettings render;
   std::vector<MaterialDesc> materials;
   std::vector<ShapeDesc> shapes;
   std::vector<PointLightDesc> pointLights;

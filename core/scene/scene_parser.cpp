@@ -116,19 +116,27 @@ CameraDesc parseCamera(const ParamSet& c) {
   return cam;
 }
 
-RenderSettingsDesc parseRender(const ParamSet& r) {
-  RenderSettingsDesc s;
+// A setting named by a word of its table (render_settings.h).
+template <class E>
+E getNamed(const ParamSet& r, std::string_view key, E fallback) {
+  const std::vector<std::string_view> names = namesOf<E>();
+  return *fromName<E>(r.getChoice(key, nameOf(fallback), names));
+}
+
+RenderSettings parseRender(const ParamSet& r) {
+  RenderSettings s;
   s.spp = getIntIn(r, "spp", s.spp, kSppRange);
   s.maxDepth = getIntIn(r, "max_depth", s.maxDepth, kMaxDepthRange);
   if (std::optional<ParamValue> seed = r.find("seed")) {
     double v = numberIn(*seed, kSeedRange);
     if (v != std::floor(v)) seed->failKind("an integer");
-    s.seed = static_cast<unsigned>(v);
+    s.seed = static_cast<std::uint32_t>(v);
   }
-  s.integrator = r.getChoice("integrator", s.integrator, {"path", "reuse"});
+  s.integrator = getNamed(r, "integrator", s.integrator);
   s.reuseBlock = getIntIn(r, "reuse_block", s.reuseBlock, kReuseBlockRange);
-  s.wavelengths = r.getChoice("wavelengths", s.wavelengths, {"hero", "visible", "cmis"});
-  s.dispersion = r.getChoice("dispersion", s.dispersion, {"mis", "terminate"});
+  s.wavelengths = getNamed(r, "wavelengths", s.wavelengths);
+  s.cmisEpsilon = getFloatIn(r, "cmis_epsilon", s.cmisEpsilon, kCmisEpsilonRange);
+  s.dispersion = getNamed(r, "dispersion", s.dispersion);
   return s;
 }
 

@@ -75,7 +75,7 @@ IrradianceResults measureIrradiance(const Scene& scene, const SceneDescription& 
   }
   res.readings = layOut(sensors, res.grids);
   res.spp = o.sppOverride > 0 ? o.sppOverride : sensors.spp;
-  res.wavelengths = o.wavelengths;
+  res.wavelengths = nameOf(o.wavelengths);
   res.firstSample = o.firstSample;
   res.seed = o.seed;
   res.settings = {{"maxDepth", std::to_string(o.path.maxDepth)},

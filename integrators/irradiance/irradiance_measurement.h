@@ -23,8 +23,8 @@ namespace phosphor {
 
 struct IrradianceOptions {
   PathSettings path;
-  std::string wavelengths = "cmis";
-  double cmisEpsilon = 0.05;
+  WavelengthSampling wavelengths = WavelengthSampling::kCmis;
+  double cmisEpsilon = kDefaultCmisEpsilon;
   std::uint32_t seed = 0;
   int sppOverride = 0;  // 0: the scene's sensors.spp
   std::uint32_t firstSample = 0;  // samples firstSample … firstSample + spp − 1 (a part of a split run)

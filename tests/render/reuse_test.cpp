@@ -188,7 +188,7 @@ class ReuseAgreesWithThePathTracer : public ::testing::TestWithParam<ReuseCase> 
 TEST_P(ReuseAgreesWithThePathTracer, OnEveryRegionAndChannel) {
   const ReuseCase& rc = GetParam();
   Scene scene(shippedScene(rc.file, 64), catalog());
-  WavelengthDistribution w = makeWavelengthSampler(rc.sampler, scene.sensor(), scene.lights());
+  WavelengthDistribution w = makeWavelengthSampler(*fromName<WavelengthSampling>(rc.sampler), scene.sensor(), scene.lights());
   RenderOutcome reuse = renderReuse(scene, w, rc.block, rc.spp, 71, 8);
   EXPECT_EQ(reuse.nonFinite, 0u);
   Film path = renderPath(scene, w, rc.spp, 72, 8);
@@ -214,7 +214,7 @@ INSTANTIATE_TEST_SUITE_P(Scenes, ReuseAgreesWithThePathTracer,
 // rounding can flip a roulette decision now and then).
 TEST(ReuseBlockOfOne, IsThePathTracer) {
   Scene scene(shippedScene("cornell-fl11.json", 32), catalog());
-  WavelengthDistribution w = makeWavelengthSampler("cmis", scene.sensor(), scene.lights());
+  WavelengthDistribution w = makeWavelengthSampler(WavelengthSampling::kCmis, scene.sensor(), scene.lights());
   Film reuse = renderReuse(scene, w, 1, 8, 3, 8).film;
   Film path = renderPath(scene, w, 8, 3, 8);
   int close = 0, total = 0;
@@ -228,7 +228,7 @@ TEST(ReuseBlockOfOne, IsThePathTracer) {
 
 TEST(ReuseDeterminism, SameSeedSameFilmForAnyThreadCount) {
   Scene scene(shippedScene("cornell-fl11.json", 40), catalog());
-  WavelengthDistribution w = makeWavelengthSampler("cmis", scene.sensor(), scene.lights());
+  WavelengthDistribution w = makeWavelengthSampler(WavelengthSampling::kCmis, scene.sensor(), scene.lights());
   auto run = [&](int threads, std::uint32_t seed) {
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
     return renderReuse(scene, w, 3, 4, seed, 6).film;

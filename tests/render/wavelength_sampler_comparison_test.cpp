@@ -39,7 +39,7 @@ SceneDescription shippedScene(const char* name, int width, int height) {
 }
 
 Film renderWith(const Scene& scene, const std::string& sampler, int spp, std::uint32_t seed, int maxDepth) {
-  WavelengthDistribution w = makeWavelengthSampler(sampler, scene.sensor(), scene.lights());
+  WavelengthDistribution w = makeWavelengthSampler(*fromName<WavelengthSampling>(sampler), scene.sensor(), scene.lights());
   PathRenderOptions o;
   o.budget.samplesPerPixel = spp;
   o.path.maxDepth = maxDepth;

@@ -82,8 +82,8 @@ TEST_F(SceneParser, ReadsEverySection) {
   EXPECT_EQ(s.render.spp, 128);
   EXPECT_EQ(s.render.maxDepth, 8);
   EXPECT_EQ(s.render.seed, 4000000000u);
-  EXPECT_EQ(s.render.wavelengths, "cmis");
-  EXPECT_EQ(s.render.dispersion, "terminate");
+  EXPECT_EQ(s.render.wavelengths, WavelengthSampling::kCmis);
+  EXPECT_EQ(s.render.dispersion, DispersionMode::kTerminateSecondary);
 
   ASSERT_EQ(s.materials.size(), 3u);
   EXPECT_EQ(s.materials[0].name, "white");  // file order
@@ -153,9 +153,9 @@ TEST_F(SceneParser, DefaultsForEverythingOptional) {
   EXPECT_EQ(s.render.spp, 64);
   EXPECT_EQ(s.render.maxDepth, 16);
   EXPECT_EQ(s.render.seed, 0u);
-  EXPECT_EQ(s.render.integrator, "path");
-  EXPECT_EQ(s.render.wavelengths, "cmis");
-  EXPECT_EQ(s.render.dispersion, "mis");
+  EXPECT_EQ(s.render.integrator, IntegratorKind::kPath);
+  EXPECT_EQ(s.render.wavelengths, WavelengthSampling::kCmis);
+  EXPECT_EQ(s.render.dispersion, DispersionMode::kMis);
   EXPECT_TRUE(s.materials.empty());
   EXPECT_FLOAT_EQ(std::get<SphereShape>(s.shapes[0].geometry).radius, 1.0f);
   EXPECT_EQ(s.shapes[0].toWorld, Mat4(1.0f));

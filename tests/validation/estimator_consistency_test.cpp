@@ -118,10 +118,10 @@ std::vector<std::string> scenesWithSensors() {
 
 Film renderVariant(const SceneDescription& desc, const Variant& v, std::uint32_t seed) {
   Scene scene(desc, test::builtinCatalog());
-  WavelengthDistribution wavelengths = makeWavelengthSampler(v.wavelengths, scene.sensor(), scene.lights());
+  WavelengthDistribution wavelengths = makeWavelengthSampler(*fromName<WavelengthSampling>(v.wavelengths), scene.sensor(), scene.lights());
   PathRenderOptions o;
   o.path.maxDepth = desc.render.maxDepth;
-  o.path.dispersion = dispersionModeFromName(desc.render.dispersion);
+  o.path.dispersion = desc.render.dispersion;
   o.path.technique = v.technique;
   o.budget.samplesPerPixel = kSpp;
   o.seed = seed;
@@ -201,9 +201,9 @@ TEST_P(SensorConsistency, SensorsAgreeForEveryTechniqueAndSampler) {
   auto measure = [&](const char* wavelengths, Technique t, std::uint32_t seed) {
     IrradianceOptions o;
     o.path.maxDepth = desc.render.maxDepth;
-    o.path.dispersion = dispersionModeFromName(desc.render.dispersion);
+    o.path.dispersion = desc.render.dispersion;
     o.path.technique = t;
-    o.wavelengths = wavelengths;
+    o.wavelengths = *fromName<WavelengthSampling>(wavelengths);
     o.sppOverride = t == Technique::kBsdf ? kBsdfSensorSpp : kSensorSpp;
     o.seed = seed;
     return validation::measureOverSeeds(scene, desc, o, kSeeds);

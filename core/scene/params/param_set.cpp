@@ -243,6 +243,11 @@ ParamSet ParamSet::requireObject(std::string_view key) const { return require(ke
 
 std::string ParamSet::getChoice(std::string_view key, std::string_view fallback,
                                 std::initializer_list<std::string_view> choices) const {
+  return getChoice(key, fallback, std::span<const std::string_view>(choices.begin(), choices.size()));
+}
+
+std::string ParamSet::getChoice(std::string_view key, std::string_view fallback,
+                                std::span<const std::string_view> choices) const {
   std::optional<ParamValue> v = find(key);
   if (!v) return std::string(fallback);
   const std::string& s = v->asString();

@@ -19,6 +19,7 @@
 #include <initializer_list>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -121,6 +122,8 @@ class ParamSet {
   // pinhole, thin_lens (found 'pinhle')".
   std::string getChoice(std::string_view key, std::string_view fallback,
                         std::initializer_list<std::string_view> choices) const;
+  std::string getChoice(std::string_view key, std::string_view fallback,
+                        std::span<const std::string_view> choices) const;
   std::string requireChoice(std::string_view key,
                             std::initializer_list<std::string_view> choices) const;
 
