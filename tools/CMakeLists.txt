@@ -3,7 +3,10 @@
 add_library(phosphor_cli STATIC
   batch_command.cpp
   batch_inputs.cpp
+  batch_jobs.cpp
   batch_manifest.cpp
+  batch_report.cpp
+  batch_slurm.cpp
   builtin_catalog.cpp
   color_difference.cpp
   command_limits.cpp

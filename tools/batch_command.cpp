@@ -9,7 +9,10 @@
 #include <stdexcept>
 
 #include "batch_inputs.h"
+#include "batch_jobs.h"
 #include "batch_manifest.h"
+#include "batch_report.h"
+#include "batch_slurm.h"
 #include "builtin_catalog.h"
 #include "core/scene/irradiance_sensors.h"
 #include "core/scene/scene_parser.h"
@@ -25,72 +28,6 @@ namespace phosphor {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct JobPaths {
-  fs::path dir, scene, image, preview, falsecolor, sensors, complete;
-};
-
-// Job folder names come from the manifest's parameter names and values:
-// made safe file names (output_paths.h: no '/', "..", control character or
-// leading '.'), after the job's index, which keeps them unique.
-std::vector<BatchJob> jobsOf(const BatchManifest& m) {
-  std::vector<BatchJob> jobs = m.jobs();
-  for (BatchJob& job : jobs) job.name = safeFileName(job.name);
-  return jobs;
-}
-
-JobPaths pathsOf(const fs::path& out, const BatchJob& job) {
-  fs::path dir = out / job.name;
-  return {dir, dir / "scene.json", dir / "image.exr", dir / "preview.png", dir / "falsecolor.png",
-          dir / "sensors.json", dir / "complete.json"};
-}
-
-bool hasSensors(const BatchJob& job) { return job.scene.contains("sensors"); }
-
-std::vector<fs::path> outputsOf(const BatchManifest& m, const BatchJob& job, const JobPaths& p) {
-  std::vector<fs::path> out;
-  if (m.renderSpp > 0) out.insert(out.end(), {p.image, p.preview, p.falsecolor});
-  if (hasSensors(job)) out.push_back(p.sensors);
-  return out;
-}
-
-nlohmann::json readJson(const fs::path& path);
-
-// What a marker records of the files the job wrote: their names and
-// content hashes, so that a rerun notices an output edited or replaced
-// since (a truncated sensors.json is not a finished job).
-nlohmann::json outputHashes(const std::vector<fs::path>& files) {
-  nlohmann::json out = nlohmann::json::array();
-  for (const fs::path& f : files) {
-    std::error_code ec;
-    if (!fs::is_regular_file(f, ec)) continue;
-    out.push_back({{"file", f.filename().string()}, {"fnv1a64", hashHex(hashInputFile(f, "output", kMaxImageBytes))}});
-  }
-  return out;
-}
-
-// A marker counts only if it records the inputs as they are now, and the
-// outputs as they are now.
-bool markerCurrent(const fs::path& marker, const nlohmann::json& inputs, const std::vector<fs::path>& outputs,
-                   const std::string& job, bool quiet) {
-  if (!fs::exists(marker)) return false;
-  nlohmann::json recorded = readJson(marker);
-  std::string change = batchInputsChange(recorded, inputs);
-  if (change.empty() && (!recorded.contains("outputHashes") || recorded["outputHashes"] != outputHashes(outputs)))
-    change = "its outputs differ from what its complete.json records";
-  if (change.empty()) return true;
-  if (!quiet) fmt::print(stderr, "phosphor: {}: {}; rendering it again\n", job, change);
-  return false;
-}
-
-bool isComplete(const BatchManifest& m, const BatchJob& job, const JobPaths& p, bool quiet) {
-  if (!fs::exists(p.complete)) return false;
-  std::vector<fs::path> outputs = outputsOf(m, job, p);
-  for (const fs::path& f : outputs)
-    if (!fs::exists(f)) return false;
-  outputs.push_back(p.scene);
-  return markerCurrent(p.complete, batchJobInputs(m, job), outputs, job.name, quiet);
-}
 
 int sensorSppOf(const BatchManifest& m, const BatchJob& job) {
   if (m.sensorSpp > 0) return m.sensorSpp;
@@ -123,8 +60,6 @@ std::pair<int, int> partRange(int spp, int part, int parts) {
   return {first, next - first};
 }
 
-
-fs::path partDir(const JobPaths& p, int part) { return p.dir / fmt::format("part-{}", part); }
 
 // A job's folders must stay under --output, real paths compared: a folder
 // that is a symbolic link to elsewhere is refused, not written through.
@@ -202,32 +137,6 @@ int renderSamples(const BatchManifest& m, const BatchJob& job, const JobPaths& p
   return 0;
 }
 
-void markComplete(const BatchManifest& m, const BatchJob& job, const JobPaths& p) {
-  nlohmann::json done;
-  done["job"] = job.index;
-  done["name"] = job.name;
-  done["parts"] = m.parts;
-  for (std::size_t k = 0; k < m.parameters.size(); ++k) done["parameters"][m.parameters[k].name] = job.valueLabels[k];
-  std::vector<fs::path> outputs = outputsOf(m, job, p);
-  for (const fs::path& f : outputs) done["outputs"].push_back(f.filename().string());
-  done["inputs"] = batchJobInputs(m, job);
-  outputs.push_back(p.scene);
-  done["outputHashes"] = outputHashes(outputs);
-  writeTextAtomically(p.complete, done.dump(2) + "\n");  // last: the job is complete
-}
-
-std::vector<fs::path> partOutputs(const BatchManifest& m, const BatchJob& job, const JobPaths& p, int part) {
-  std::vector<fs::path> out;
-  if (m.renderSpp > 0) out.push_back(partDir(p, part) / "image.exr");
-  if (hasSensors(job)) out.push_back(partDir(p, part) / "sensors.json");
-  return out;
-}
-
-bool partComplete(const BatchManifest& m, const BatchJob& job, const JobPaths& p, int part) {
-  return markerCurrent(partDir(p, part) / "complete.json", batchJobInputs(m, job), partOutputs(m, job, p, part),
-                       fmt::format("{} part {}", job.name, part), true);
-}
-
 // Merges a split job's parts into its outputs once every part is done
 // (phosphor merge, then the previews from the merged image). Returns false
 // while parts are missing.
@@ -264,145 +173,10 @@ int runJob(const BatchManifest& m, const BatchJob& job, const fs::path& out, con
     if ((onlyPart && k != *onlyPart) || partComplete(m, job, p, k)) continue;
     int code = renderSamples(m, job, p, partDir(p, k), k, out, o);
     if (code != 0) return code;
-    nlohmann::json marker = {{"part", k},
-                              {"inputs", batchJobInputs(m, job)},
-                              {"outputHashes", outputHashes(partOutputs(m, job, p, k))}};
-    writeTextAtomically(partDir(p, k) / "complete.json", marker.dump(2) + "\n");
+    markPartComplete(m, job, p, k);
   }
   if (!onlyPart) finishSplitJob(m, job, p, out);
   return 0;
-}
-
-nlohmann::json readJson(const fs::path& path) {
-  std::string text = readInputFile(path, "JSON file", kMaxJsonBytes);
-  try {
-    return nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception& e) {
-    throw std::runtime_error(path.string() + ": not valid JSON: " + e.what());
-  }
-}
-
-std::string htmlEscape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '&') out += "&amp;";
-    else out += c;
-  }
-  return out;
-}
-
-// One row per job: its parameters, then per grid the illuminance summary
-// and the average melanopic EDI, and per point its illuminance and
-// melanopic EDI, read back from the job's sensors.json.
-void writeReport(const BatchManifest& m, const std::vector<BatchJob>& jobs, const fs::path& out) {
-  std::vector<std::string> header = {"job"};
-  for (const BatchParameter& p : m.parameters) header.push_back(p.name);
-  std::vector<std::vector<std::string>> rows;
-  bool headerDone = false;
-  int missing = 0;
-  for (const BatchJob& job : jobs) {
-    JobPaths p = pathsOf(out, job);
-    if (!isComplete(m, job, p, true)) {
-      ++missing;
-      continue;
-    }
-    std::vector<std::string> row = {job.name};
-    row.insert(row.end(), job.valueLabels.begin(), job.valueLabels.end());
-    if (hasSensors(job)) {
-      nlohmann::json s = readJson(p.sensors);
-      for (const auto& g : s["grids"]) {
-        std::string n = g["name"];
-        const auto& e = g["illuminance_lx"];
-        for (const char* k : {"min", "average", "max", "U0"}) row.push_back(fmt::format("{:.6g}", e[k].get<double>()));
-        row.push_back(fmt::format("{:.6g}", g["melanopic_edi_lx"]["average"].get<double>()));
-        if (!headerDone)
-          for (const char* k : {"E min (lx)", "E avg (lx)", "E max (lx)", "U0", "mEDI avg (lx)"})
-            header.push_back(n + " " + k);
-      }
-      for (const auto& r : s["readings"]) {
-        std::string n = r["sensor"];
-        bool inGrid = false;
-        for (const auto& g : s["grids"]) inGrid = inGrid || g["name"] == n;
-        if (inGrid) continue;
-        row.push_back(fmt::format("{:.6g}", r["values"]["illuminance"]["mean"].get<double>()));
-        row.push_back(fmt::format("{:.6g}", r["values"]["melanopic_edi"]["mean"].get<double>()));
-        if (!headerDone) {
-          header.push_back(n + " E (lx)");
-          header.push_back(n + " mEDI (lx)");
-        }
-      }
-    }
-    headerDone = true;
-    rows.push_back(row);
-  }
-
-  std::string csv = fmt::format("{}\n", fmt::join(header, ","));
-  for (const auto& r : rows) csv += fmt::format("{}\n", fmt::join(r, ","));
-  writeTextAtomically(out / "report.csv", csv);
-
-  std::string html = "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>Phosphor batch</title>\n"
-                     "<style>body{font-family:sans-serif} td,th{padding:4px 8px;text-align:right}"
-                     " img{max-width:320px}</style></head><body>\n";
-  html += fmt::format("<h1>{}</h1>\n<p>Base scene {}; {} jobs{}.</p>\n<table border=\"1\" cellspacing=\"0\">\n<tr>",
-                      htmlEscape(m.file.filename().string()), htmlEscape(m.baseScene.string()), jobs.size(),
-                      missing ? fmt::format(", {} not finished", missing) : "");
-  for (const std::string& h : header) html += "<th>" + htmlEscape(h) + "</th>";
-  html += "</tr>\n";
-  for (const auto& r : rows) {
-    html += "<tr>";
-    for (const std::string& c : r) html += "<td>" + htmlEscape(c) + "</td>";
-    html += "</tr>\n";
-  }
-  html += "</table>\n";
-  for (const BatchJob& job : jobs) {
-    JobPaths p = pathsOf(out, job);
-    if (!isComplete(m, job, p, true)) continue;
-    html += fmt::format("<h2>{}</h2>\n<p>", htmlEscape(job.name));
-    std::vector<std::string> images;
-    if (m.renderSpp > 0) images = {"preview.png", "falsecolor.png"};
-    for (const auto& entry : fs::directory_iterator(p.dir)) {
-      std::string f = entry.path().filename().string();
-      if (f.rfind("sensors-", 0) == 0 && entry.path().extension() == ".png") images.push_back(f);
-    }
-    std::sort(images.begin() + (m.renderSpp > 0 ? 2 : 0), images.end());
-    for (const std::string& f : images) html += fmt::format("<img src=\"{}/{}\" alt=\"{}\"> ", job.name, f, f);
-    html += "</p>\n";
-  }
-  html += "</body></html>\n";
-  writeTextAtomically(out / "report.html", html);
-}
-
-std::string shellQuote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
-fs::path writeSlurmScript(const BatchManifest& m, std::size_t tasks, const fs::path& out,
-                          const BatchCommandOptions& o) {
-  fs::path self = fs::read_symlink("/proc/self/exe");
-  std::string cpus = o.threads ? std::to_string(*o.threads) : "2";
-  std::string script = fmt::format(
-      "#!/bin/bash\n"
-      "# Written by phosphor batch --slurm: one array task per job (and part) of {}.\n"
-      "#SBATCH --job-name=phosphor-batch\n"
-      "#SBATCH --array=0-{}\n"
-      "#SBATCH --cpus-per-task={}\n"
-      "#SBATCH --output={}/slurm-%A_%a.out\n"
-      "exec {} batch {} --output {} --task \"$SLURM_ARRAY_TASK_ID\" --threads {} -q\n",
-      m.file.string(), tasks - 1, cpus, out.string(), shellQuote(self.string()), shellQuote(m.file.string()),
-      shellQuote(out.string()), cpus);
-  fs::path path = out / "batch.sbatch";
-  writeTextAtomically(path, script);
-  fs::permissions(path, fs::perms::owner_exec, fs::perm_options::add);
-  std::string report = fmt::format(
-      "#!/bin/bash\n#SBATCH --job-name=phosphor-report\n#SBATCH --output={}/slurm-report-%j.out\n"
-      "exec {} batch {} --output {} --report-only\n",
-      out.string(), shellQuote(self.string()), shellQuote(m.file.string()), shellQuote(out.string()));
-  writeTextAtomically(out / "report.sbatch", report);
-  return path;
 }
 
 // The files the batch writes (its reports, and every job's files) replace
@@ -434,18 +208,21 @@ void checkBatchOutputs(const BatchManifest& m, const std::vector<BatchJob>& jobs
   if (fs::is_directory(out)) files.check();
 }
 
-std::string runCommand(const std::string& command) {
-  std::FILE* pipe = ::popen(command.c_str(), "r");
-  if (!pipe) throw std::runtime_error("cannot run: " + command);
-  std::string output;
-  char buf[256];
-  while (std::fgets(buf, sizeof buf, pipe)) output += buf;
-  if (::pclose(pipe) != 0) throw std::runtime_error("'" + command + "' failed: " + output);
-  while (!output.empty() && (output.back() == '\n' || output.back() == '\r')) output.pop_back();
-  return output;
-}
-
 }  // namespace
+
+CLI::App* addBatchCommand(CLI::App& app, BatchCommandOptions& o) {
+  CLI::App* c = app.add_subcommand("batch", "Run a sweep of jobs from a manifest (images, sensors, report)");
+  c->add_option("manifest", o.manifest, "Batch manifest (JSON)")->required();
+  c->add_option("--output", o.output, "Output folder")->required();
+  c->add_option("--job", o.job, "Run only this job");
+  c->add_option("--task", o.task, "Run only this part of a job (a Slurm array index)");
+  c->add_option("--threads", o.threads, "Worker threads per job (default: all cores)");
+  c->add_flag("--report-only", o.reportOnly, "Only rebuild the report from finished jobs");
+  c->add_flag("--slurm", o.slurm, "Write a Slurm array script instead of running");
+  c->add_flag("--submit", o.submit, "With --slurm: submit it with sbatch");
+  c->add_flag("-q,--quiet", o.quiet, "No progress lines");
+  return c;
+}
 
 int runBatch(const BatchCommandOptions& o) {
   if (o.output.empty()) throw std::runtime_error("no output folder (--output DIR)");
@@ -475,16 +252,14 @@ int runBatch(const BatchCommandOptions& o) {
     return 0;
   }
   if (o.slurm) {
-    fs::path script = writeSlurmScript(m, std::size_t(tasks), out, o);
+    fs::path script = writeSlurmScript(m, std::size_t(tasks), out, o.threads);
     if (!o.submit) {
       fmt::print(stderr, "phosphor: wrote {} ({} array tasks) and report.sbatch; submit with\n"
                  "  id=$(sbatch --parsable {}) && sbatch --dependency=afterok:$id {}\n",
                  script.string(), tasks, script.string(), (out / "report.sbatch").string());
       return 0;
     }
-    std::string id = runCommand("sbatch --parsable " + shellQuote(script.string()));
-    std::string report = runCommand("sbatch --parsable --dependency=afterok:" + id + " " +
-                                    shellQuote((out / "report.sbatch").string()));
+    auto [id, report] = submitSlurmScripts(out);
     fmt::print("{}\n", id);
     if (!o.quiet) fmt::print(stderr, "phosphor: submitted array job {} and report job {}\n", id, report);
     return 0;

@@ -22,6 +22,8 @@
 // DIR/batch.sbatch (an array over the jobs, then the report) and, with
 // --submit, submits it with sbatch.
 
+#include <CLI/CLI.hpp>
+
 #include <optional>
 #include <string>
 
@@ -33,6 +35,8 @@ struct BatchCommandOptions {
   bool reportOnly = false, slurm = false, submit = false, quiet = false;
 };
 
+// `phosphor batch` and its options, added to `app`.
+CLI::App* addBatchCommand(CLI::App& app, BatchCommandOptions& options);
 int runBatch(const BatchCommandOptions& options);
 
 }  // namespace phosphor

@@ -18,39 +18,14 @@ CommandLine::CommandLine() {
   });
   app_.require_subcommand(0, 1);
 
-  spectraCmd_ = app_.add_subcommand("spectra", "List the built-in spectra and sensors");
-  spectraCmd_->add_option("--kind", kind_, "Only this kind (illuminant, observer, camera, ...)");
-
-  infoCmd_ = app_.add_subcommand("info", "Describe a spectrum: range, rows, XYZ, chromaticity");
-  infoCmd_->add_option("spectrum", spectrum_, "A built-in name (see 'spectra') or a CSV file")->required();
-  infoCmd_->add_option("--observer", observer_, "Observer for the colorimetry")->capture_default_str();
-
+  // Each command declares its own options (the *_command.h files).
+  spectraCmd_ = addSpectraCommand(app_, spectrumOptions_);
+  infoCmd_ = addInfoCommand(app_, spectrumOptions_);
   renderCmd_ = addRenderCommand(app_, renderOptions_);
   measureCmd_ = addMeasureCommand(app_, measureOptions_);
-
-  batchCmd_ = app_.add_subcommand("batch", "Run a sweep of jobs from a manifest (images, sensors, report)");
-  batchCmd_->add_option("manifest", batchOptions_.manifest, "Batch manifest (JSON)")->required();
-  batchCmd_->add_option("--output", batchOptions_.output, "Output folder")->required();
-  batchCmd_->add_option("--job", batchOptions_.job, "Run only this job");
-  batchCmd_->add_option("--task", batchOptions_.task, "Run only this part of a job (a Slurm array index)");
-  batchCmd_->add_option("--threads", batchOptions_.threads, "Worker threads per job (default: all cores)");
-  batchCmd_->add_flag("--report-only", batchOptions_.reportOnly, "Only rebuild the report from finished jobs");
-  batchCmd_->add_flag("--slurm", batchOptions_.slurm, "Write a Slurm array script instead of running");
-  batchCmd_->add_flag("--submit", batchOptions_.submit, "With --slurm: submit it with sbatch");
-  batchCmd_->add_flag("-q,--quiet", batchOptions_.quiet, "No progress lines");
-
-  mergeCmd_ = app_.add_subcommand("merge", "Combine the parts of a split render (.exr) or measurement (.json)");
-  mergeCmd_->add_option("parts", mergeParts_, "The parts (rendered with --first-sample)")->required();
-  mergeCmd_->add_option("-o,--output", mergeOutput_, "The merged image or results")->required();
-  mergeCmd_->add_flag("-q,--quiet", mergeQuiet_, "No summary line");
-
-  compareCmd_ = app_.add_subcommand("compare", "Error metrics of an EXR against a reference EXR");
-  compareCmd_->add_option("image", compareOptions_.image, "The image")->required();
-  compareCmd_->add_option("reference", compareOptions_.reference, "The reference")->required();
-  compareCmd_->add_option("--channel", compareOptions_.channel, "Luminance channel")->capture_default_str();
-  compareCmd_->add_option("--white", compareOptions_.whiteLuminance,
-                         "Luminance of CIELAB white for CIEDE2000 (default: the reference's 99th percentile)");
-  compareCmd_->add_flag("--json", compareOptions_.json, "JSON instead of a table");
+  batchCmd_ = addBatchCommand(app_, batchOptions_);
+  mergeCmd_ = addMergeCommand(app_, mergeOptions_);
+  compareCmd_ = addCompareCommand(app_, compareOptions_);
 
   // CLI11 reads "010" as octal 8, "0x10" as 16 and "0x1p2" as 4: numbers
   // on the command line are decimal, as in the scene file.
@@ -114,9 +89,9 @@ int CommandLine::run() const {
   if (*compareCmd_) return runCompare(compareOptions_);
   if (*measureCmd_) return runMeasure(measureOptions_);
   if (*batchCmd_) return runBatch(batchOptions_);
-  if (*mergeCmd_) return runMerge(mergeParts_, mergeOutput_, mergeQuiet_);
-  if (*spectraCmd_) return listSpectra(kind_);
-  if (*infoCmd_) return describeSpectrum(spectrum_, observer_);
+  if (*mergeCmd_) return runMerge(mergeOptions_.parts, mergeOptions_.output, mergeOptions_.quiet);
+  if (*spectraCmd_) return listSpectra(spectrumOptions_.kind);
+  if (*infoCmd_) return describeSpectrum(spectrumOptions_.spectrum, spectrumOptions_.observer);
   fmt::print("{}", app_.help());
   return 0;
 }

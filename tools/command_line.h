@@ -12,7 +12,9 @@
 #include "batch_command.h"
 #include "compare_command.h"
 #include "measure_command.h"
+#include "merge_command.h"
 #include "render_command.h"
+#include "spectrum_commands.h"
 
 namespace phosphor {
 
@@ -44,13 +46,11 @@ class CommandLine {
 
   CLI::App app_{"Phosphor: a spectral renderer for peaky light", "phosphor"};
   CLI::App *spectraCmd_, *infoCmd_, *renderCmd_, *measureCmd_, *batchCmd_, *mergeCmd_, *compareCmd_;
-  std::string kind_, spectrum_, observer_ = "CIE1931-2";
+  SpectrumCommandOptions spectrumOptions_;
   RenderCommandOptions renderOptions_;
   MeasureCommandOptions measureOptions_;
   BatchCommandOptions batchOptions_;
-  std::vector<std::string> mergeParts_;
-  std::string mergeOutput_;
-  bool mergeQuiet_ = false;
+  MergeCommandOptions mergeOptions_;
   CompareOptions compareOptions_;
 };
 

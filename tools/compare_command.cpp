@@ -61,6 +61,17 @@ std::string jsonMetrics(const ChannelErrors& m) {
 
 }  // namespace
 
+CLI::App* addCompareCommand(CLI::App& app, CompareOptions& o) {
+  CLI::App* c = app.add_subcommand("compare", "Error metrics of an EXR against a reference EXR");
+  c->add_option("image", o.image, "The image")->required();
+  c->add_option("reference", o.reference, "The reference")->required();
+  c->add_option("--channel", o.channel, "Luminance channel")->capture_default_str();
+  c->add_option("--white", o.whiteLuminance,
+                "Luminance of CIELAB white for CIEDE2000 (default: the reference's 99th percentile)");
+  c->add_flag("--json", o.json, "JSON instead of a table");
+  return c;
+}
+
 int runCompare(const CompareOptions& o) {
   if (o.whiteLuminance && !(*o.whiteLuminance > 0.0 && std::isfinite(*o.whiteLuminance)))
     throw std::runtime_error("--white must be a positive luminance");

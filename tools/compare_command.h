@@ -6,6 +6,8 @@
 // Images of different size or different channels are an error naming both
 // files and what differs.
 
+#include <CLI/CLI.hpp>
+
 #include <optional>
 #include <string>
 
@@ -18,6 +20,8 @@ struct CompareOptions {
   bool json = false;
 };
 
+// `phosphor compare` and its options, added to `app`.
+CLI::App* addCompareCommand(CLI::App& app, CompareOptions& options);
 int runCompare(const CompareOptions& options);
 
 }  // namespace phosphor

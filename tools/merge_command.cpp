@@ -128,6 +128,14 @@ void mergeImages(const std::vector<std::string>& paths, const std::string& outpu
 
 }  // namespace
 
+CLI::App* addMergeCommand(CLI::App& app, MergeCommandOptions& o) {
+  CLI::App* c = app.add_subcommand("merge", "Combine the parts of a split render (.exr) or measurement (.json)");
+  c->add_option("parts", o.parts, "The parts (rendered with --first-sample)")->required();
+  c->add_option("-o,--output", o.output, "The merged image or results")->required();
+  c->add_flag("-q,--quiet", o.quiet, "No summary line");
+  return c;
+}
+
 int runMerge(const std::vector<std::string>& parts, const std::string& output, bool quiet,
              const std::string& outputRoot) {
   if (parts.size() < 2) throw std::runtime_error("merge needs at least two parts");

@@ -9,10 +9,21 @@
 // overlapping sample ranges, different settings, or an interrupted render
 // (pixels with n or n + 1 samples) are errors naming the part.
 
+#include <CLI/CLI.hpp>
+
 #include <string>
 #include <vector>
 
 namespace phosphor {
+
+struct MergeCommandOptions {
+  std::vector<std::string> parts;
+  std::string output;
+  bool quiet = false;
+};
+
+// `phosphor merge` and its options, added to `app`.
+CLI::App* addMergeCommand(CLI::App& app, MergeCommandOptions& options);
 
 // -o is checked before any part is read (output_paths.h): never one of the
 // parts; with `outputRoot`, it must lie under that folder (batch jobs).

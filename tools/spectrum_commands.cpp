@@ -12,6 +12,19 @@
 
 namespace phosphor {
 
+CLI::App* addSpectraCommand(CLI::App& app, SpectrumCommandOptions& o) {
+  CLI::App* c = app.add_subcommand("spectra", "List the built-in spectra and sensors");
+  c->add_option("--kind", o.kind, "Only this kind (illuminant, observer, camera, ...)");
+  return c;
+}
+
+CLI::App* addInfoCommand(CLI::App& app, SpectrumCommandOptions& o) {
+  CLI::App* c = app.add_subcommand("info", "Describe a spectrum: range, rows, XYZ, chromaticity");
+  c->add_option("spectrum", o.spectrum, "A built-in name (see 'spectra') or a CSV file")->required();
+  c->add_option("--observer", o.observer, "Observer for the colorimetry")->capture_default_str();
+  return c;
+}
+
 int listSpectra(const std::string& kind) {
   const SpectrumCatalog& catalog = builtinCatalog();
   fmt::print("{:<28} {:<16} {:>9} {:>9} {:>7}  {}\n", "name", "kind", "from nm", "to nm",

@@ -2,9 +2,21 @@
 // `phosphor spectra` and `phosphor info`: what a lighting user asks of the
 // built-in data before rendering with it.
 
+#include <CLI/CLI.hpp>
+
 #include <string>
 
 namespace phosphor {
+
+struct SpectrumCommandOptions {
+  std::string kind;                    // spectra --kind
+  std::string spectrum;                // info SPECTRUM
+  std::string observer = "CIE1931-2";  // info --observer
+};
+
+// `phosphor spectra` and `phosphor info`, added to `app`.
+CLI::App* addSpectraCommand(CLI::App& app, SpectrumCommandOptions& options);
+CLI::App* addInfoCommand(CLI::App& app, SpectrumCommandOptions& options);
 
 // Lists the built-in spectra (optionally one kind) with range and samples.
 int listSpectra(const std::string& kind);
