@@ -12,25 +12,31 @@ std::filesystem::path temporaryPathFor(const std::filesystem::path& path) {
   return path.parent_path() / name;
 }
 
-void writeTextAtomically(const std::filesystem::path& path, const std::string& text) {
-  std::filesystem::path tmp = temporaryPathFor(path);
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    out << text;
-    out.close();
-    if (!out) {
-      std::error_code ec;
-      std::filesystem::remove(tmp, ec);
-      throw std::runtime_error(path.string() + ": cannot write the file");
-    }
-  }
+void writeThroughTemporary(const std::filesystem::path& path,
+                           const std::function<void(const std::filesystem::path& temporary)>& write) {
+  const std::filesystem::path tmp = temporaryPathFor(path);
   std::error_code ec;
+  try {
+    write(tmp);
+  } catch (...) {
+    std::filesystem::remove(tmp, ec);
+    throw;
+  }
   std::filesystem::rename(tmp, path, ec);
   if (ec) {
     std::string why = ec.message();
     std::filesystem::remove(tmp, ec);
-    throw std::runtime_error(path.string() + ": cannot move the file into place: " + why);
+    throw std::runtime_error(path.string() + ": cannot move the finished file into place: " + why);
   }
+}
+
+void writeTextAtomically(const std::filesystem::path& path, const std::string& text) {
+  writeThroughTemporary(path, [&](const std::filesystem::path& tmp) {
+    std::ofstream out(tmp, std::ios::binary);
+    out << text;
+    out.close();
+    if (!out) throw std::runtime_error(path.string() + ": cannot write the file");
+  });
 }
 
 }  // namespace phosphor

@@ -9,12 +9,20 @@
 // (*.exr, *.png, *.json, *.csv) picks it up.
 
 #include <filesystem>
+#include <functional>
 #include <string>
 
 namespace phosphor {
 
 // The temporary name beside `path` that writes to `path` go through.
 std::filesystem::path temporaryPathFor(const std::filesystem::path& path);
+
+// Calls write(temporary), which writes the whole file there or throws, and
+// then moves the temporary over `path`. On any failure the temporary is
+// removed; a failed move throws std::runtime_error naming `path`. The one
+// copy of this dance for text, EXR and PNG files.
+void writeThroughTemporary(const std::filesystem::path& path,
+                           const std::function<void(const std::filesystem::path& temporary)>& write);
 
 // Throws std::runtime_error naming the path when it cannot be written.
 void writeTextAtomically(const std::filesystem::path& path, const std::string& text);

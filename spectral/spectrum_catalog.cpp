@@ -60,6 +60,7 @@ SpectrumCatalog SpectrumCatalog::load(const std::filesystem::path& dataDir) {
     catalog.entries_.push_back(std::move(e));
   }
   if (catalog.entries_.empty()) throw InputError(origin, 0, "lists no spectra");
+  if (catalog.find("V")) catalog.photopic_ = catalog.loadSpectrum("V");
   return catalog;
 }
 
@@ -98,6 +99,11 @@ SpectrumTable SpectrumCatalog::loadSpectrum(std::string_view name) const {
                      "built-in '" + e.name + "' has " + std::to_string(file.tables.size()) +
                          " columns; a single spectrum is expected here (it is a sensor)");
   return std::move(file.tables.front());
+}
+
+const SpectrumTable& SpectrumCatalog::photopic() const {
+  if (!photopic_) require("V");  // the error naming the index
+  return *photopic_;
 }
 
 Sensor SpectrumCatalog::loadSensor(std::string_view name) const {

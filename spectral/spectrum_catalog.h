@@ -5,6 +5,7 @@
 // double as built-in sensors, one channel per value column.
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -40,10 +41,16 @@ class SpectrumCatalog {
   // observers' channels are named X, Y, Z.
   Sensor loadSensor(std::string_view name) const;
 
+  // V(λ), which every scene with a photometric quantity (lux, lumens, nits)
+  // needs: read once with the catalog, not once per use. An InputError when
+  // the catalog has no "V".
+  const SpectrumTable& photopic() const;
+
  private:
   std::filesystem::path spectraDir_;
   std::string indexPath_;
   std::vector<CatalogEntry> entries_;
+  std::optional<SpectrumTable> photopic_;  // when the index has "V"
 };
 
 }  // namespace phosphor

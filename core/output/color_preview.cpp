@@ -17,18 +17,6 @@ namespace OCIO = OCIO_NAMESPACE;
 namespace phosphor {
 namespace {
 
-OCIO::ConstConfigRcPtr loadConfig(const std::filesystem::path& path) {
-  requireInputFile(path, "OpenColorIO config", kMaxJsonBytes);  // a FIFO would block OCIO
-  try {
-    OCIO::ConstConfigRcPtr config = OCIO::Config::CreateFromFile(path.c_str());
-    requireConfigFiles(config, path);
-    config->validate();
-    return config;
-  } catch (const OCIO::Exception& e) {
-    throw std::runtime_error(path.string() + ": not a usable OpenColorIO config: " + e.what());
-  }
-}
-
 void requireNames(const OCIO::ConstConfigRcPtr& config, const PreviewOptions& o, const std::filesystem::path& path) {
   std::vector<std::string> displays;
   for (int i = 0; i < config->getNumDisplays(); ++i) displays.emplace_back(config->getDisplay(i));
@@ -54,13 +42,12 @@ int channel(const Film& film, const char* name) {
 
 void validatePreviewOptions(const PreviewOptions& o) {
   std::filesystem::path path = ocioConfigPath(o.config);
-  if (!std::filesystem::exists(path)) throw std::runtime_error(path.string() + ": no such OpenColorIO config");
-  requireNames(loadConfig(path), o, path);
+  requireNames(loadOcioConfig(path), o, path);
 }
 
 std::vector<float> previewPixels(const Film& film, const PreviewOptions& o) {
   std::filesystem::path path = ocioConfigPath(o.config);
-  OCIO::ConstConfigRcPtr config = loadConfig(path);
+  OCIO::ConstConfigRcPtr config = loadOcioConfig(path);
   requireNames(config, o, path);
   int cx = channel(film, "X"), cy = channel(film, "Y"), cz = channel(film, "Z");
 

@@ -18,15 +18,7 @@ namespace {
 
 OCIO::ConstConfigRcPtr loadConfig(const ExrColorOptions& o) {
   std::filesystem::path path = ocioConfigPath(o.config);
-  if (!std::filesystem::exists(path)) throw std::runtime_error(path.string() + ": no such OpenColorIO config");
-  requireInputFile(path, "OpenColorIO config", kMaxJsonBytes);  // a FIFO would block OCIO
-  OCIO::ConstConfigRcPtr config;
-  try {
-    config = OCIO::Config::CreateFromFile(path.c_str());
-    requireConfigFiles(config, path);
-  } catch (const OCIO::Exception& e) {
-    throw std::runtime_error(path.string() + ": not a usable OpenColorIO config: " + e.what());
-  }
+  OCIO::ConstConfigRcPtr config = loadOcioConfig(path);
   if (!config->getColorSpace(o.colorspace.c_str())) {
     std::vector<std::string> names;
     for (int i = 0; i < config->getNumColorSpaces(); ++i) names.emplace_back(config->getColorSpaceNameByIndex(i));

@@ -50,23 +50,12 @@ void writeExr(const std::filesystem::path& path, const ExrImage& image, const Im
   if (image.chromaticities)
     spec.attribute("chromaticities", OIIO::TypeDesc(OIIO::TypeDesc::FLOAT, 8), image.chromaticities->data());
 
-  std::filesystem::path tmp = temporaryPathFor(path);  // hidden, no image extension
-  auto out = OIIO::ImageOutput::create("openexr");
-  if (!out) throw std::runtime_error(path.string() + ": OpenImageIO has no EXR writer");
-  if (!out->open(tmp.string(), spec) ||
-      !out->write_image(OIIO::TypeDesc::FLOAT, pixels.data()) || !out->close()) {
-    std::string why = out->geterror();
-    std::error_code ec;
-    std::filesystem::remove(tmp, ec);
-    throw std::runtime_error(path.string() + ": cannot write the image: " + why);
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::string why = ec.message();
-    std::filesystem::remove(tmp, ec);
-    throw std::runtime_error(path.string() + ": cannot move the finished image into place: " + why);
-  }
+  writeThroughTemporary(path, [&](const std::filesystem::path& tmp) {
+    auto out = OIIO::ImageOutput::create("openexr");
+    if (!out) throw std::runtime_error(path.string() + ": OpenImageIO has no EXR writer");
+    if (!out->open(tmp.string(), spec) || !out->write_image(OIIO::TypeDesc::FLOAT, pixels.data()) || !out->close())
+      throw std::runtime_error(path.string() + ": cannot write the image: " + out->geterror());
+  });
 }
 
 }  // namespace phosphor

@@ -1,5 +1,6 @@
 #include "core/render/ocio_files.h"
 
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -63,6 +64,19 @@ void requireConfigFiles(const OCIO::ConstConfigRcPtr& config, const std::filesys
     } catch (const InputError& e) {
       throw InputError(configPath.string(), 0, std::string("its LUT ") + e.what());
     }
+  }
+}
+
+OCIO::ConstConfigRcPtr loadOcioConfig(const std::filesystem::path& path) {
+  if (!std::filesystem::exists(path)) throw std::runtime_error(path.string() + ": no such OpenColorIO config");
+  requireInputFile(path, "OpenColorIO config", kMaxJsonBytes);  // a FIFO would block OpenColorIO
+  try {
+    OCIO::ConstConfigRcPtr config = OCIO::Config::CreateFromFile(path.c_str());
+    requireConfigFiles(config, path);
+    config->validate();
+    return config;
+  } catch (const OCIO::Exception& e) {
+    throw std::runtime_error(path.string() + ": not a usable OpenColorIO config: " + e.what());
   }
 }
 

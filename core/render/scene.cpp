@@ -46,7 +46,7 @@ SpectrumTable scaledEmission(const EmissionDesc& e, double scale, double powerFa
 
 Scene::Scene(const SceneDescription& desc, const SpectrumCatalog& catalog)
     : cameraDesc_(desc.camera), camera_(desc.camera), sensor_(desc.sensor) {
-  SpectrumTable photopic = catalog.loadSpectrum("V");
+  const SpectrumTable& photopic = catalog.photopic();
 
   for (const MaterialDesc& m : desc.materials) {
     try {

@@ -33,10 +33,7 @@ std::filesystem::path SpectrumResolver::resolvePath(const std::string& relative)
   return (std::filesystem::absolute(baseDir_) / p).lexically_normal();
 }
 
-const SpectrumTable& SpectrumResolver::photopic() const {
-  if (!photopic_) photopic_ = catalog_.loadSpectrum("V");
-  return *photopic_;
-}
+const SpectrumTable& SpectrumResolver::photopic() const { return catalog_.photopic(); }
 
 const RgbUpsampler& SpectrumResolver::upsampler() const {
   if (!upsampler_) upsampler_.emplace(catalog_.loadSpectrum("D65"), catalog_.loadSensor("CIE1931-2"));

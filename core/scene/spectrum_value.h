@@ -74,7 +74,6 @@ class SpectrumResolver {
 
   const SpectrumCatalog& catalog_;
   std::filesystem::path baseDir_;
-  mutable std::optional<SpectrumTable> photopic_;
   mutable std::optional<RgbUpsampler> upsampler_;
   mutable std::optional<SrgbBasis> srgbBasis_;
   mutable std::vector<std::filesystem::path> filesRead_;

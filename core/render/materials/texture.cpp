@@ -55,14 +55,13 @@ const OCIO::ConstCPUProcessorRcPtr& srgbDecoder() {
   static const OCIO::ConstCPUProcessorRcPtr cpu = [] {
     std::filesystem::path config = ocioConfigPath();
     try {
-      OCIO::ConstConfigRcPtr cfg = OCIO::Config::CreateFromFile(config.c_str());
-      requireConfigFiles(cfg, config);
+      OCIO::ConstConfigRcPtr cfg = loadOcioConfig(config);
       return cfg->getProcessor("sRGB - Texture", "Linear Rec.709 (sRGB)")->getDefaultCPUProcessor();
     } catch (const OCIO::Exception& e) {
       throw std::invalid_argument("the OpenColorIO config " + config.string() +
                                   " cannot decode sRGB textures ('sRGB - Texture' to 'Linear Rec.709 (sRGB)'): " +
                                   e.what());
-    } catch (const InputError& e) {
+    } catch (const std::runtime_error& e) {
       throw std::invalid_argument(e.what());
     }
   }();
