@@ -81,7 +81,9 @@ printf '"v "\n"vn "\n"vt "\n"f "\n"/"\n"//"\n"o "\n"g "\n"s 1"\n"mtllib x.mtl"\n
   printf '"{"\n"}"\n"["\n"]"\n":"\n"null"\n"true"\n"-1e38"\n"1e-300"\n'
 } > "$out/dict/scene_fuzzer.dict"
 {
-  grep -oE 'add_(option|flag)\("-[^"]*"' tools/command_line.cpp | sed 's/.*("//; s/"$//' | tr ',' '\n' |
+  # every command's flags, where each declares them (tools/*_command.cpp, settings_flags.cpp)
+  grep -ohE '(add_option|add_flag|addChoiceFlag)\(([a-z]+, )?"-[^"]*"' tools/*.cpp | sed 's/.*"\(-[^"]*\)"$/\1/' |
+    tr ',' '\n' |
     sed 's/.*/"&"/' | sort -u
   printf '"render"\n"measure"\n"merge"\n"batch"\n"compare"\n"info"\n"spectra"\n"\\x00"\n"-1"\n"1.5"\n"4294967296"\n"1e400"\n"nan"\n"out.exr"\n"out.png"\n"x.json"\n'
 } > "$out/dict/command_line_fuzzer.dict"
