@@ -12,7 +12,9 @@
 #include <vector>
 
 #include "core/output/render_progress.h"
-#include "integrators/path/path_integrator.h"
+#include "core/render/film.h"
+#include "core/render/scene.h"
+#include "integrators/render_outcome.h"
 #include "integrators/spectral_estimate.h"
 
 namespace phosphor {
@@ -37,21 +39,24 @@ inline RenderOutcome emptyOutcome(const Scene& scene) {
   return RenderOutcome{Film(scene.cameraDesc().width, scene.cameraDesc().height, channels)};
 }
 
-// The outcome a render starts from: empty, or the film it resumes.
-inline RenderOutcome startingOutcome(const Scene& scene, const PathRenderOptions& options) {
+// The outcome a render starts from: empty, or a copy of the film it
+// resumes (null: none).
+inline RenderOutcome startingOutcome(const Scene& scene, const Film* resume) {
   RenderOutcome outcome = emptyOutcome(scene);
-  if (options.resume) {
-    if (options.resume->channels() != outcome.film.channels() || options.resume->width() != outcome.film.width() ||
-        options.resume->height() != outcome.film.height())
+  if (resume) {
+    if (resume->channels() != outcome.film.channels() || resume->width() != outcome.film.width() ||
+        resume->height() != outcome.film.height())
       throw std::runtime_error("the image to resume has other channels or another size than this render");
-    outcome.film = *options.resume;
+    outcome.film = *resume;
   }
   return outcome;
 }
 
-// Whether a pixel already holds sample `sample` (resuming).
-inline bool alreadySampled(const Film& film, const PathRenderOptions& options, int x, int y, std::uint32_t sample) {
-  return options.resume && film.count(x, y) + options.resumeBase > sample;
+// Whether a pixel of `film` already holds sample `sample` when resuming
+// `resume` (null: not resuming), whose first sample index was resumeBase.
+inline bool alreadySampled(const Film& film, const Film* resume, std::uint32_t resumeBase, int x, int y,
+                           std::uint32_t sample) {
+  return resume && film.count(x, y) + resumeBase > sample;
 }
 
 // Adds every thread's path statistics (threads: TBB enumerable_thread_specific

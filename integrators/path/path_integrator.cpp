@@ -31,7 +31,7 @@ RenderOutcome renderPathTraced(const Scene& scene, const WavelengthDistribution&
   // capture bindings in the lambdas below.
   const PixelWindow window = pixelWindow(scene.cameraDesc());
   const int x0 = window.x0, y0 = window.y0, x1 = window.x1, y1 = window.y1;
-  RenderOutcome outcome = startingOutcome(scene, options);
+  RenderOutcome outcome = startingOutcome(scene, options.resume);
 
   PathTracer tracer(scene, options.path);
   tbb::enumerable_thread_specific<ThreadState> threads([&] { return ThreadState{tracer.makeScratch(), {}}; });
@@ -54,7 +54,7 @@ RenderOutcome renderPathTraced(const Scene& scene, const WavelengthDistribution&
         int tx = x0 + (tile % tilesX) * kTileSize, ty = y0 + (tile / tilesX) * kTileSize;
         for (int y = ty; y < std::min(ty + kTileSize, y1); ++y)
           for (int x = tx; x < std::min(tx + kTileSize, x1); ++x) {
-            if (alreadySampled(film, options, x, y, sample)) continue;
+            if (alreadySampled(film, options.resume, options.resumeBase, x, y, sample)) continue;
             sampler.start(x, y, sample);
             Vec2 pixel = sampler.next2D();
             Vec2 lens = sampler.next2D();

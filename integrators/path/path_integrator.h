@@ -13,30 +13,13 @@
 #include <cstdint>
 #include <string>
 
-#include "core/output/render_progress.h"
 #include "core/render/film.h"
 #include "core/render/scene.h"
 #include "integrators/path/path_settings.h"
+#include "integrators/render_outcome.h"  // RenderBudget, RenderOutcome
 #include "spectral/wavelength_distribution.h"
 
 namespace phosphor {
-
-struct RenderBudget {
-  int samplesPerPixel = 64;
-  double seconds = 0.0;  // 0: no time limit
-  // Sample index of the first pass: a render split into parts with
-  // disjoint sample ranges and the same seed merges (phosphor merge) into
-  // the render of the whole range.
-  std::uint32_t firstSample = 0;
-};
-
-struct RenderOutcome {
-  Film film;
-  std::uint64_t paths = 0, rays = 0, nonFinite = 0;
-  int passes = 0;  // passes finished over every pixel
-  double seconds = 0.0;
-  bool interrupted = false;
-};
 
 struct PathRenderOptions {
   PathSettings path;

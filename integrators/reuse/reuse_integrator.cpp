@@ -43,7 +43,7 @@ RenderOutcome renderWithReuse(const Scene& scene, const WavelengthDistribution& 
   // capture bindings in the lambdas below.
   const PixelWindow window = pixelWindow(scene.cameraDesc());
   const int x0 = window.x0, y0 = window.y0, x1 = window.x1, y1 = window.y1;
-  RenderOutcome outcome = startingOutcome(scene, options);
+  RenderOutcome outcome = startingOutcome(scene, options.resume);
 
   PathTracer tracer(scene, options.path);
   ReuseBlock gatherer(scene);
@@ -75,7 +75,8 @@ RenderOutcome renderWithReuse(const Scene& scene, const WavelengthDistribution& 
           for (int bx = ix; bx < std::min(ix + blocksPerItem, blocksX); ++bx) {
             // A block lies in one work item, so an interrupt leaves all its
             // pixels with the same count: resuming skips or renders it whole.
-            if (alreadySampled(film, options, std::max(x0, bx0 + bx * b), std::max(y0, by0 + by * b), sample))
+            if (alreadySampled(film, options.resume, options.resumeBase, std::max(x0, bx0 + bx * b),
+                               std::max(y0, by0 + by * b), sample))
               continue;
             int n = 0;
             WavelengthSample lambda{};
