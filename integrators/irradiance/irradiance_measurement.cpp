@@ -11,6 +11,7 @@
 
 #include "core/render/embree_scene.h"
 #include "core/render/sampling.h"
+#include "core/render/surface_point.h"
 #include "integrators/path/path_tracer.h"
 #include "integrators/spectral_estimate.h"
 #include "integrators/wavelength_samplers.h"
@@ -20,6 +21,30 @@ namespace phosphor {
 namespace {
 
 constexpr int kSensorRow = -7;  // the sampler's pixel row for sensors: no camera pixel has it
+
+// The virtual receiver: white Lambertian, so its outgoing radiance is E / π.
+Material whiteReceiver() {
+  MaterialDesc d;
+  d.name = "sensor receiver";
+  d.model = DiffuseDesc{SpectrumTable::constant(1.0, 100.0, 10000.0, "white"), std::nullopt};
+  return makeMaterial(d);
+}
+
+// The receiver at a sensor point, where its paths start, seen along its normal.
+SurfaceStart receiverAt(const Vec3& position, const Vec3& normal, const Material& receiver) {
+  SurfaceStart start;
+  start.hit.position = position;
+  start.hit.geometricNormal = start.hit.shadingNormal = normal;
+  // No surface lies under a virtual receiver, but one may lie at it (a
+  // sensor placed on a desk top): its rays start off by the coordinates'
+  // rounding scale, as a surface point's would, so that such a sensor
+  // measures the side its normal faces. Relative, never absolute: a fixed
+  // floor (5 µm) made a sensor 5 µm under a 0.5 mm lamp read above πL.
+  start.hit.positionError = coordinateError(position);
+  start.material = &receiver;
+  start.wo = normal;
+  return start;
+}
 
 struct ThreadState {
   PathScratch scratch;
@@ -85,6 +110,7 @@ IrradianceResults measureIrradiance(const Scene& scene, const SceneDescription& 
 
   WavelengthDistribution wavelengths = makeWavelengthSampler(o.wavelengths, lighting, scene.lights(), o.cmisEpsilon);
   PathTracer tracer(scene, o.path);
+  const Material receiver = whiteReceiver();
   tbb::enumerable_thread_specific<ThreadState> threads([&] {
     ThreadState t;
     t.scratch = tracer.makeScratch();
@@ -102,10 +128,11 @@ IrradianceResults measureIrradiance(const Scene& scene, const SceneDescription& 
       IrradianceReading& r = res.readings[i];
       std::fill(mean.begin(), mean.end(), 0.0);
       std::fill(m2.begin(), m2.end(), 0.0);
+      const SurfaceStart receiverStart = receiverAt(r.position, r.normal, receiver);
       for (int s = 0; s < res.spp; ++s) {
         sampler.start(int(i), kSensorRow, o.firstSample + static_cast<std::uint32_t>(s));
         WavelengthSample lambda = wavelengths.sampleTuple(sampler.next1D());
-        LaneSpectrum l = tracer.traceFromSensor(r.position, r.normal, lambda, sampler, ts.scratch, ts.stats);
+        LaneSpectrum l = tracer.trace(receiverStart, lambda, sampler, ts.scratch, ts.stats);
         ts.weights->set(lighting, lambda, kPiD);  // E = π L_o of the white receiver
         ts.weights->apply(l, values);
         for (std::size_t c = 0; c < channels; ++c) {  // Welford

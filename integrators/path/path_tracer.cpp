@@ -43,41 +43,11 @@ namespace phosphor {
 // whose material disperses (smooth or rough), the mainstream alternative, so
 // the two can be compared.
 
-namespace {
+PathTracer::PathTracer(const Scene& scene, const PathSettings& settings) : scene_(scene), settings_(settings) {}
 
-constexpr int kSensorReceiver = -2;  // SurfaceHit::material of traceFromSensor's start
-
-Material whiteReceiver() {
-  MaterialDesc d;
-  d.name = "sensor receiver";
-  d.model = DiffuseDesc{SpectrumTable::constant(1.0, 100.0, 10000.0, "white"), std::nullopt};
-  return makeMaterial(d);
-}
-
-}  // namespace
-
-PathTracer::PathTracer(const Scene& scene, const PathSettings& settings)
-    : scene_(scene), settings_(settings), sensorReceiver_(whiteReceiver()) {}
-
-LaneSpectrum PathTracer::traceFromSensor(const Vec3& position, const Vec3& normal, const WavelengthSample& lambda,
-                                         PixelSampler& sampler, PathScratch& scratch, PathStats& stats) const {
-  SurfaceHit start;
-  start.position = position;
-  start.geometricNormal = start.shadingNormal = normal;
-  start.material = kSensorReceiver;
-  // No surface lies under a virtual receiver, but one may lie at it (a
-  // sensor placed on a desk top): its rays start off by the coordinates'
-  // rounding scale, as a surface point's would, so that such a sensor
-  // measures the side its normal faces. Relative, never absolute: a fixed
-  // floor (5 µm) made a sensor 5 µm under a 0.5 mm lamp read above πL.
-  start.positionError = coordinateError(position);
-  // A "camera ray" arriving along −normal: wo is the normal.
-  return traceImpl(CameraRay{position + normal, -normal}, lambda, sampler, scratch, stats, nullptr, &start);
-}
-
-LaneSpectrum PathTracer::trace(const CameraRay& ray, const WavelengthSample& lambda, PixelSampler& sampler,
+LaneSpectrum PathTracer::trace(const PathStart& start, const WavelengthSample& lambda, PixelSampler& sampler,
                                PathScratch& scratch, PathStats& stats) const {
-  return traceImpl(ray, lambda, sampler, scratch, stats, nullptr);
+  return traceImpl(start, lambda, sampler, scratch, stats, nullptr);
 }
 
 LaneSpectrum PathTracer::traceForReuse(const CameraRay& ray, const WavelengthSample& lambda,
@@ -93,9 +63,8 @@ LaneSpectrum PathTracer::traceForReuse(const CameraRay& ray, const WavelengthSam
 // prefix's pdf (cosine sampling at a diffuse x) is the same on every lane
 // and reuse replaces its throughput by the balance heuristic over the
 // neighbours' primary vertices.
-LaneSpectrum PathTracer::traceImpl(const CameraRay& cameraRay, const WavelengthSample& lambda,
-                                   PixelSampler& sampler, PathScratch& scratch, PathStats& stats,
-                                   ReuseVertices* reuse, const SurfaceHit* start) const {
+LaneSpectrum PathTracer::traceImpl(const PathStart& start, const WavelengthSample& lambda, PixelSampler& sampler,
+                                   PathScratch& scratch, PathStats& stats, ReuseVertices* reuse) const {
   const LightSet& lights = scene_.lights();
   lights.evaluate(lambda, scratch.powers);
   const LanePowers& powers = scratch.powers;
@@ -105,13 +74,20 @@ LaneSpectrum PathTracer::traceImpl(const CameraRay& cameraRay, const WavelengthS
   // The prefix's beta and pi, which a reuse suffix leaves out of its own.
   LaneSpectrum prefixBeta(1.0), prefixPi(1.0);
   bool lastDelta = true;  // the camera vertex: no light-sampling technique competes
-  Vec3 origin = cameraRay.origin, direction = cameraRay.direction;
+  const SurfaceStart* surface = std::get_if<SurfaceStart>(&start);
+  Vec3 origin(0.0f), direction(0.0f);  // a surface start traces its first ray from its own vertex
+  if (surface) {
+    direction = -surface->wo;
+  } else {
+    origin = std::get<CameraRay>(start).origin;
+    direction = std::get<CameraRay>(start).direction;
+  }
   ++stats.paths;
 
   for (int depth = 0;; ++depth) {
     std::optional<SurfaceHit> hit;
-    if (depth == 0 && start) {
-      hit = *start;
+    if (depth == 0 && surface) {
+      hit = surface->hit;
     } else {
       ++stats.rays;
       hit = scene_.intersect(origin, direction);
@@ -134,7 +110,10 @@ LaneSpectrum PathTracer::traceImpl(const CameraRay& cameraRay, const WavelengthS
         if (sum > 0.0) *sink += beta * le * (1.0 / sum);
       }
     }
-    if (depth >= settings_.maxDepth || (hit->material < 0 && hit->material != kSensorReceiver)) break;
+    const Material* scatters = depth == 0 && surface ? surface->material
+                               : hit->material >= 0  ? &scene_.materials()[hit->material]
+                                                     : nullptr;
+    if (depth >= settings_.maxDepth || !scatters) break;
 
     // Draw this bounce's random numbers together, so that every path uses
     // the same dimensions for the same purpose (stratification); not before
@@ -145,8 +124,7 @@ LaneSpectrum PathTracer::traceImpl(const CameraRay& cameraRay, const WavelengthS
     double uLight = uChoices.x, uLobe = uChoices.y;
     double uRoulette = sampler.next1D();
 
-    const Material& material =
-        hit->material == kSensorReceiver ? sensorReceiver_ : scene_.materials()[hit->material];
+    const Material& material = *scatters;
     Frame frame = Frame::fromNormal(hit->shadingNormal);
     Vec3 wo = frame.toLocal(-direction);
     if (reuse && depth <= 1 && std::holds_alternative<DiffuseMaterial>(material.model())) {

@@ -19,6 +19,7 @@
 // hero and continuous MIS run the same tracer.
 
 #include <cstdint>
+#include <variant>
 
 #include "core/render/camera.h"
 #include "core/render/lane_spectrum.h"
@@ -39,15 +40,31 @@ struct PathStats {
   std::uint64_t paths = 0, rays = 0, nonFinite = 0;
 };
 
+// A path's first vertex given directly instead of found by a ray: a point
+// on a surface that is not part of the scene (the virtual receiver of an
+// irradiance sensor). The path scatters there by `material` as at a
+// surface a camera ray hit, arriving along −wo.
+struct SurfaceStart {
+  SurfaceHit hit;  // position, normals and positionError; hit.material is not read
+  const Material* material = nullptr;
+  Vec3 wo{0.0f};  // unit: the direction toward the path's observer
+};
+
+// Where a path starts: a camera ray (its first vertex is what it hits), or
+// a surface point.
+using PathStart = std::variant<CameraRay, SurfaceStart>;
+
 class PathTracer {
  public:
   PathTracer(const Scene& scene, const PathSettings& settings);
 
   PathScratch makeScratch() const { return {scene_.lights().makeScratch()}; }
 
-  // Returns R_j per lane for one camera ray (never NaN or Inf: a
-  // non-finite estimate is counted in stats and returned as zero).
-  LaneSpectrum trace(const CameraRay& ray, const WavelengthSample& lambda, PixelSampler& sampler,
+  // Returns R_j per lane for one path (never NaN or Inf: a non-finite
+  // estimate is counted in stats and returned as zero). From a surface
+  // start it is the outgoing radiance along wo, estimated as at any
+  // vertex: next-event estimation and BSDF sampling under MIS, every lane.
+  LaneSpectrum trace(const PathStart& start, const WavelengthSample& lambda, PixelSampler& sampler,
                      PathScratch& scratch, PathStats& stats) const;
 
   // The same path for path reuse (integrators/reuse/): when the primary
@@ -60,21 +77,12 @@ class PathTracer {
   LaneSpectrum traceForReuse(const CameraRay& ray, const WavelengthSample& lambda, PixelSampler& sampler,
                              PathScratch& scratch, PathStats& stats, ReuseVertices& vertices) const;
 
-  // The outgoing radiance L_o, along the normal, of a virtual white
-  // Lambertian receiver at `position` (irradiance sensors: E = π L_o). The
-  // path starts at the receiver as at a surface the camera ray hit: next-
-  // event estimation and BSDF sampling under MIS, every lane.
-  LaneSpectrum traceFromSensor(const Vec3& position, const Vec3& normal, const WavelengthSample& lambda,
-                               PixelSampler& sampler, PathScratch& scratch, PathStats& stats) const;
-
- private:
-  LaneSpectrum traceImpl(const CameraRay& ray, const WavelengthSample& lambda, PixelSampler& sampler,
-                         PathScratch& scratch, PathStats& stats, ReuseVertices* reuse,
-                         const SurfaceHit* start = nullptr) const;
+  private:
+  LaneSpectrum traceImpl(const PathStart& start, const WavelengthSample& lambda, PixelSampler& sampler,
+                         PathScratch& scratch, PathStats& stats, ReuseVertices* reuse) const;
 
   const Scene& scene_;
   PathSettings settings_;
-  Material sensorReceiver_;  // white Lambertian, for traceFromSensor
 };
 
 }  // namespace phosphor
