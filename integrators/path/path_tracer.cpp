@@ -45,26 +45,14 @@ namespace phosphor {
 
 PathTracer::PathTracer(const Scene& scene, const PathSettings& settings) : scene_(scene), settings_(settings) {}
 
-LaneSpectrum PathTracer::trace(const PathStart& start, const WavelengthSample& lambda, PixelSampler& sampler,
-                               PathScratch& scratch, PathStats& stats) const {
-  return traceImpl(start, lambda, sampler, scratch, stats, nullptr);
-}
-
-LaneSpectrum PathTracer::traceForReuse(const CameraRay& ray, const WavelengthSample& lambda,
-                                       PixelSampler& sampler, PathScratch& scratch, PathStats& stats,
-                                       ReuseVertices& vertices) const {
-  vertices = ReuseVertices{};
-  return traceImpl(ray, lambda, sampler, scratch, stats, &vertices);
-}
-
-// Path reuse splits the path at its secondary vertex y (DESIGN.md §4): from
-// a diffuse y on, contributions go to the suffix instead of the pixel, and
-// the suffix restarts the MIS bookkeeping with beta = pi = 1, because the
+// Path reuse splits the path at its secondary vertex y (DESIGN.md §4): when
+// the observer takes y, contributions from there on go to the suffix
+// instead of the pixel, and the suffix restarts the MIS bookkeeping with beta = pi = 1, because the
 // prefix's pdf (cosine sampling at a diffuse x) is the same on every lane
 // and reuse replaces its throughput by the balance heuristic over the
 // neighbours' primary vertices.
-LaneSpectrum PathTracer::traceImpl(const PathStart& start, const WavelengthSample& lambda, PixelSampler& sampler,
-                                   PathScratch& scratch, PathStats& stats, ReuseVertices* reuse) const {
+LaneSpectrum PathTracer::trace(const PathStart& start, const WavelengthSample& lambda, PixelSampler& sampler,
+                               PathScratch& scratch, PathStats& stats, PathObserver* observer) const {
   const LightSet& lights = scene_.lights();
   lights.evaluate(lambda, scratch.powers);
   const LanePowers& powers = scratch.powers;
@@ -127,38 +115,19 @@ LaneSpectrum PathTracer::traceImpl(const PathStart& start, const WavelengthSampl
     const Material& material = *scatters;
     Frame frame = Frame::fromNormal(hit->shadingNormal);
     Vec3 wo = frame.toLocal(-direction);
-    if (reuse && depth <= 1 && std::holds_alternative<DiffuseMaterial>(material.model())) {
-      if (depth == 0 && (wo.z > 0.0f || material.twoSided())) {
-        reuse->primary = true;
-        reuse->x = hit->position;
-        reuse->xShadingNormal = hit->shadingNormal;
-        reuse->xGeometricNormal = hit->geometricNormal;
-        reuse->xWo = -direction;
-        reuse->xUv = hit->uv;
-        reuse->xMaterial = hit->material;
-        reuse->xError = hit->positionError;
-        reuse->xPrimitive = hit->primitive;
-      } else if (depth == 1 && reuse->primary) {
-        reuse->y = hit->position;
-        reuse->yShadingNormal = hit->shadingNormal;
-        reuse->yGeometricNormal = hit->geometricNormal;
-        reuse->yError = hit->positionError;
-        reuse->yPrimitive = hit->primitive;
-        reuse->secondary = true;
-        // Offered only where x's own technique covers it (float rounding at
-        // grazing angles aside, always): otherwise the path goes on as usual.
-        if (reuseTechniquePdf(*reuse, *reuse) > 0.0) {
-          // Roulette keeps deciding on the whole path's throughput, as it
-          // would without reuse (any survival probability is unbiased; this
-          // one keeps the path lengths, and so the cost, of the path tracer).
-          prefixBeta = beta;
-          prefixPi = pi;
-          beta = pi = LaneSpectrum(1.0);
-          piBefore = LaneSpectrum(0.0);
-          sink = &reuse->suffix;
-        } else {
-          reuse->secondary = false;
-        }
+    if (observer && depth == 0) {
+      observer->primary(*hit, material, -direction);
+    } else if (observer && depth == 1) {
+      if (LaneSpectrum* suffix = observer->secondary(*hit, material)) {
+        // Roulette keeps deciding on the whole path's throughput, as it
+        // would without reuse (any survival probability is unbiased; this
+        // one keeps the path lengths, and so the cost, of the path tracer).
+        prefixBeta = beta;
+        prefixPi = pi;
+        beta = pi = LaneSpectrum(1.0);
+        piBefore = LaneSpectrum(0.0);
+        sink = suffix;
+        *sink = LaneSpectrum(0.0);
       }
     }
     ShadingPoint sp{hit->uv};
@@ -230,9 +199,9 @@ LaneSpectrum PathTracer::traceImpl(const PathStart& start, const WavelengthSampl
     direction = glm::normalize(wiWorld);
   }
 
-  if (reuse && !reuse->suffix.isFinite()) {
+  if (sink != &radiance && !sink->isFinite()) {
     ++stats.nonFinite;
-    reuse->suffix = LaneSpectrum(0.0);
+    *sink = LaneSpectrum(0.0);
   }
   if (!radiance.isFinite()) {
     ++stats.nonFinite;

@@ -26,8 +26,8 @@
 #include "core/render/lights.h"
 #include "core/render/sampler.h"
 #include "core/render/scene.h"
+#include "integrators/path/path_observer.h"
 #include "integrators/path/path_settings.h"
-#include "integrators/reuse/reuse_vertices.h"
 
 namespace phosphor {
 
@@ -64,23 +64,14 @@ class PathTracer {
   // estimate is counted in stats and returned as zero). From a surface
   // start it is the outgoing radiance along wo, estimated as at any
   // vertex: next-event estimation and BSDF sampling under MIS, every lane.
+  // An observer (path reuse) sees the first two vertices and may take the
+  // suffix from the second (path_observer.h); the returned value keeps the
+  // rest: emission seen directly, next-event estimation at the primary
+  // vertex, emission hit at the secondary one.
   LaneSpectrum trace(const PathStart& start, const WavelengthSample& lambda, PixelSampler& sampler,
-                     PathScratch& scratch, PathStats& stats) const;
+                     PathScratch& scratch, PathStats& stats, PathObserver* observer = nullptr) const;
 
-  // The same path for path reuse (integrators/reuse/): when the primary
-  // vertex x is diffuse it is recorded as a technique, and when its BSDF
-  // sample reaches a diffuse secondary vertex y, the radiance reflected at
-  // y goes to `vertices.suffix` (with the suffix's pdfs only: DESIGN.md §4)
-  // instead of the returned value, which keeps everything else: emission
-  // seen directly, next-event estimation at x, emission hit at y, and the
-  // whole path through a y that is not diffuse.
-  LaneSpectrum traceForReuse(const CameraRay& ray, const WavelengthSample& lambda, PixelSampler& sampler,
-                             PathScratch& scratch, PathStats& stats, ReuseVertices& vertices) const;
-
-  private:
-  LaneSpectrum traceImpl(const PathStart& start, const WavelengthSample& lambda, PixelSampler& sampler,
-                         PathScratch& scratch, PathStats& stats, ReuseVertices* reuse) const;
-
+ private:
   const Scene& scene_;
   PathSettings settings_;
 };

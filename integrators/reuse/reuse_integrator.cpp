@@ -88,7 +88,8 @@ RenderOutcome renderWithReuse(const Scene& scene, const WavelengthDistribution& 
                 double uLambda = sampler.next1D();  // drawn by every pixel: the dimensions stay aligned
                 if (n == 0) lambda = wavelengths.sampleTuple(uLambda);
                 CameraRay ray = scene.camera().generateRay(x + pixel.x, y + pixel.y, lens);
-                ts.radiance[n] = tracer.traceForReuse(ray, lambda, sampler, ts.scratch, ts.stats, ts.vertices[n]);
+                ReuseRecorder recorder(ts.vertices[n]);
+                ts.radiance[n] = tracer.trace(ray, lambda, sampler, ts.scratch, ts.stats, &recorder);
                 ts.pixel[2 * n] = x;
                 ts.pixel[2 * n + 1] = y;
                 ++n;

@@ -1,6 +1,7 @@
 #include "reuse_vertices.h"
 
 #include <cmath>
+#include <variant>
 
 #include "core/render/sampling.h"
 
@@ -23,6 +24,35 @@ double reuseTechniquePdf(const ReuseVertices& l, const ReuseVertices& k) {
   if ((glm::dot(k.yShadingNormal, w) < 0.0f) != (glm::dot(k.yShadingNormal, toOwner) > 0.0f)) return 0.0;
   double cosY = std::abs(double(glm::dot(k.yGeometricNormal, w)));
   return std::abs(double(cosL)) * kInvPiD * cosY / double(d2);
+}
+
+void ReuseRecorder::primary(const SurfaceHit& x, const Material& material, const Vec3& wo) {
+  if (!std::holds_alternative<DiffuseMaterial>(material.model())) return;
+  if (!(glm::dot(wo, x.shadingNormal) > 0.0f || material.twoSided())) return;
+  v_.primary = true;
+  v_.x = x.position;
+  v_.xShadingNormal = x.shadingNormal;
+  v_.xGeometricNormal = x.geometricNormal;
+  v_.xWo = wo;
+  v_.xUv = x.uv;
+  v_.xMaterial = x.material;
+  v_.xError = x.positionError;
+  v_.xPrimitive = x.primitive;
+}
+
+LaneSpectrum* ReuseRecorder::secondary(const SurfaceHit& y, const Material& material) {
+  if (!v_.primary || !std::holds_alternative<DiffuseMaterial>(material.model())) return nullptr;
+  v_.y = y.position;
+  v_.yShadingNormal = y.shadingNormal;
+  v_.yGeometricNormal = y.geometricNormal;
+  v_.yError = y.positionError;
+  v_.yPrimitive = y.primitive;
+  v_.secondary = true;
+  // Offered only where x's own technique covers it (float rounding at
+  // grazing angles aside, always): otherwise the path goes on as usual.
+  if (reuseTechniquePdf(v_, v_) > 0.0) return &v_.suffix;
+  v_.secondary = false;
+  return nullptr;
 }
 
 }  // namespace phosphor

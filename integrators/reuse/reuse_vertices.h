@@ -14,6 +14,7 @@
 #include "core/math.h"
 #include "core/render/lane_spectrum.h"
 #include "core/render/surface_point.h"
+#include "integrators/path/path_observer.h"
 
 namespace phosphor {
 
@@ -50,5 +51,21 @@ struct ReuseVertices {
 // shading and geometric normals agreeing, as the path tracer requires), or
 // when x_l sees the other side of y_k than x_k did.
 double reuseTechniquePdf(const ReuseVertices& technique, const ReuseVertices& sample);
+
+// Fills one pixel's ReuseVertices while the path tracer traces its camera
+// path: a diffuse x seen from its front (or two-sided), then a diffuse y
+// that x's own technique covers, whose suffix it takes. Anything else
+// leaves the path to go on as usual.
+class ReuseRecorder final : public PathObserver {
+ public:
+  // Clears `vertices`: a path that records nothing takes no part.
+  explicit ReuseRecorder(ReuseVertices& vertices) : v_(vertices) { v_ = ReuseVertices{}; }
+
+  void primary(const SurfaceHit& x, const Material& material, const Vec3& wo) override;
+  LaneSpectrum* secondary(const SurfaceHit& y, const Material& material) override;
+
+ private:
+  ReuseVertices& v_;
+};
 
 }  // namespace phosphor
