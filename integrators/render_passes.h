@@ -22,6 +22,8 @@ namespace phosphor {
 // The pixels a render covers: the camera's crop window, or the whole image.
 struct PixelWindow {
   int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+
+  std::uint64_t pixels() const { return std::uint64_t(x1 - x0) * std::uint64_t(y1 - y0); }
 };
 
 inline PixelWindow pixelWindow(const CameraDesc& cam) {
