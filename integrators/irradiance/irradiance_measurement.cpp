@@ -1,19 +1,19 @@
 #include "irradiance_measurement.h"
 
 #include <fmt/core.h>
-#include <oneapi/tbb/blocked_range.h>
 #include <oneapi/tbb/enumerable_thread_specific.h>
-#include <oneapi/tbb/parallel_for.h>
 
+#include <algorithm>
 #include <chrono>
-#include <memory>
+#include <cmath>
 #include <stdexcept>
+#include <vector>
 
-#include "core/render/embree_scene.h"
 #include "core/render/sampling.h"
 #include "core/render/surface_point.h"
+#include "integrators/path/path_thread.h"
 #include "integrators/path/path_tracer.h"
-#include "integrators/spectral_estimate.h"
+#include "integrators/tile_loop.h"
 #include "integrators/wavelength_samplers.h"
 #include "spectral/alpha_opic.h"
 
@@ -46,10 +46,11 @@ SurfaceStart receiverAt(const Vec3& position, const Vec3& normal, const Material
   return start;
 }
 
-struct ThreadState {
-  PathScratch scratch;
-  PathStats stats;
-  std::unique_ptr<SensorLaneWeights> weights = std::make_unique<SensorLaneWeights>();
+struct MeasureThread : PathThread {
+  MeasureThread(const PathTracer& tracer, std::uint32_t seed, std::size_t channels)
+      : PathThread(tracer, seed), mean(channels), m2(channels) {}
+
+  std::vector<double> mean, m2;  // Welford's running mean and squared deviations, per channel
 };
 
 std::vector<IrradianceReading> layOut(const IrradianceSensorsDesc& s, std::vector<IrradianceGrid>& grids) {
@@ -111,42 +112,33 @@ IrradianceResults measureIrradiance(const Scene& scene, const SceneDescription& 
   WavelengthDistribution wavelengths = makeWavelengthSampler(o.wavelengths, lighting, scene.lights(), o.cmisEpsilon);
   PathTracer tracer(scene, o.path);
   const Material receiver = whiteReceiver();
-  tbb::enumerable_thread_specific<ThreadState> threads([&] {
-    ThreadState t;
-    t.scratch = tracer.makeScratch();
-    return t;
-  });
   const std::size_t channels = lighting.size();
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, res.readings.size(), 1),
-                    [&](const tbb::blocked_range<std::size_t>& range) {
-    enableFlushToZero();
-    ThreadState& ts = threads.local();
-    PixelSampler sampler(o.seed);
-    double values[kMaxSensorChannels];
-    std::vector<double> mean(channels), m2(channels);
-    for (std::size_t i = range.begin(); i != range.end(); ++i) {
-      IrradianceReading& r = res.readings[i];
-      std::fill(mean.begin(), mean.end(), 0.0);
-      std::fill(m2.begin(), m2.end(), 0.0);
-      const SurfaceStart receiverStart = receiverAt(r.position, r.normal, receiver);
-      for (int s = 0; s < res.spp; ++s) {
-        sampler.start(int(i), kSensorRow, o.firstSample + static_cast<std::uint32_t>(s));
-        WavelengthSample lambda = wavelengths.sampleTuple(sampler.next1D());
-        LaneSpectrum l = tracer.trace(receiverStart, lambda, sampler, ts.scratch, ts.stats);
-        ts.weights->set(lighting, lambda, kPiD);  // E = π L_o of the white receiver
-        ts.weights->apply(l, values);
-        for (std::size_t c = 0; c < channels; ++c) {  // Welford
-          double d = values[c] - mean[c];
-          mean[c] += d / double(s + 1);
-          m2[c] += d * (values[c] - mean[c]);
-        }
+  tbb::enumerable_thread_specific<MeasureThread> threads([&] { return MeasureThread(tracer, o.seed, channels); });
+  // No interrupt polling: a measurement writes no partial results.
+  forEachItem(int(res.readings.size()), threads, [&](int i, MeasureThread& ts) {
+    IrradianceReading& r = res.readings[std::size_t(i)];
+    std::vector<double>& mean = ts.mean;
+    std::vector<double>& m2 = ts.m2;
+    std::fill(mean.begin(), mean.end(), 0.0);
+    std::fill(m2.begin(), m2.end(), 0.0);
+    const SurfaceStart receiverStart = receiverAt(r.position, r.normal, receiver);
+    for (int s = 0; s < res.spp; ++s) {
+      ts.sampler.start(i, kSensorRow, o.firstSample + static_cast<std::uint32_t>(s));
+      WavelengthSample lambda = wavelengths.sampleTuple(ts.sampler.next1D());
+      LaneSpectrum l = tracer.trace(receiverStart, lambda, ts.sampler, ts.scratch, ts.stats);
+      ts.weights->set(lighting, lambda, kPiD);  // E = π L_o of the white receiver
+      ts.weights->apply(l, ts.values.data());
+      for (std::size_t c = 0; c < channels; ++c) {  // Welford
+        double d = ts.values[c] - mean[c];
+        mean[c] += d / double(s + 1);
+        m2[c] += d * (ts.values[c] - mean[c]);
       }
-      r.samples = std::uint64_t(res.spp);
-      r.mean = mean;
-      r.standardError.resize(channels);
-      for (std::size_t c = 0; c < channels; ++c)
-        r.standardError[c] = res.spp > 1 ? std::sqrt(m2[c] / double(res.spp - 1) / double(res.spp)) : 0.0;
     }
+    r.samples = std::uint64_t(res.spp);
+    r.mean = mean;
+    r.standardError.resize(channels);
+    for (std::size_t c = 0; c < channels; ++c)
+      r.standardError[c] = res.spp > 1 ? std::sqrt(m2[c] / double(res.spp - 1) / double(res.spp)) : 0.0;
   });
   res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return res;
