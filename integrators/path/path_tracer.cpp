@@ -47,10 +47,10 @@ PathTracer::PathTracer(const Scene& scene, const PathSettings& settings) : scene
 
 // Path reuse splits the path at its secondary vertex y (DESIGN.md §4): when
 // the observer takes y, contributions from there on go to the suffix
-// instead of the pixel, and the suffix restarts the MIS bookkeeping with beta = pi = 1, because the
-// prefix's pdf (cosine sampling at a diffuse x) is the same on every lane
-// and reuse replaces its throughput by the balance heuristic over the
-// neighbours' primary vertices.
+// instead of the pixel, and the suffix restarts the MIS bookkeeping with
+// beta = pi = 1, because the prefix's pdf (cosine sampling at a diffuse x)
+// is the same on every lane and reuse replaces its throughput by the
+// balance heuristic over the neighbours' primary vertices.
 LaneSpectrum PathTracer::trace(const PathStart& start, const WavelengthSample& lambda, PixelSampler& sampler,
                                PathScratch& scratch, PathStats& stats, PathObserver* observer) const {
   const LightSet& lights = scene_.lights();

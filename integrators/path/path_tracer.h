@@ -45,9 +45,9 @@ struct PathStats {
 // irradiance sensor). The path scatters there by `material` as at a
 // surface a camera ray hit, arriving along −wo.
 struct SurfaceStart {
-  SurfaceHit hit;  // position, normals and positionError; hit.material is not read
+  SurfaceHit hit;  // position, normals, positionError (light −1: no emission); material is not read
   const Material* material = nullptr;
-  Vec3 wo{0.0f};  // unit: the direction toward the path's observer
+  Vec3 wo{0.0f};  // unit: the direction estimated (a sensor: its normal)
 };
 
 // Where a path starts: a camera ray (its first vertex is what it hits), or

@@ -19,6 +19,7 @@
 namespace phosphor {
 namespace {
 
+// A block's records and gather scratch, per thread: nothing per image.
 struct ReuseThread : PathThread {
   using PathThread::PathThread;
 
