@@ -1,6 +1,7 @@
 // The hot path allocates nothing: tracing camera paths through a scene with
-// every material kind and light kind, and adding them to the film, makes no
-// call to operator new once the per-thread scratch exists. Global operator
+// every material kind and light kind (plain, observed by path reuse, and
+// from a surface start), and adding them to the film, makes no call to
+// operator new once the per-thread scratch exists. Global operator
 // new is replaced in this binary (and only here) to count.
 
 #include <gtest/gtest.h>
@@ -11,6 +12,7 @@
 #include <new>
 
 #include "integrators/path/path_tracer.h"
+#include "integrators/reuse/reuse_vertices.h"
 #include "integrators/spectral_estimate.h"
 #include "render/render_test_scenes.h"
 
@@ -77,6 +79,11 @@ TEST(HotPath, TracingAndAccumulatingAllocatesNothing) {
   PixelSampler sampler(3);
   double values[kMaxSensorChannels];
   auto weights = std::make_unique<SensorLaneWeights>();
+  ReuseVertices vertices;
+  SurfaceStart receiver;
+  receiver.hit.position = Vec3(0.0f, 0.01f, 0.0f);
+  receiver.hit.geometricNormal = receiver.hit.shadingNormal = receiver.wo = Vec3(0, 1, 0);
+  receiver.material = &scene.materials()[0];
 
   long before = allocations.load();
   ::operator delete(::operator new(4));  // the counter counts (a call, which cannot be elided)
@@ -91,6 +98,9 @@ TEST(HotPath, TracingAndAccumulatingAllocatesNothing) {
         WavelengthSample lambda = hero.sampleTuple(sampler.next1D());
         CameraRay ray = scene.camera().generateRay(x + pixel.x, y + pixel.y, lens);
         LaneSpectrum r = tracer.trace(ray, lambda, sampler, scratch, stats);
+        ReuseRecorder recorder(vertices);
+        r += tracer.trace(ray, lambda, sampler, scratch, stats, &recorder) + vertices.suffix;
+        r += tracer.trace(receiver, lambda, sampler, scratch, stats);
         weights->set(scene.sensor(), lambda, 1.0);
         weights->apply(r, values);
         film.add(x, y, values);
