@@ -15,7 +15,7 @@
 
 #include <array>
 
-#include "core/render/lane_spectrum.h"
+#include "core/render/shared/lane_spectrum.h"
 #include "spectral/sensor.h"
 #include "spectral/wavelength_distribution.h"
 

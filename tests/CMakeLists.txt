@@ -301,3 +301,9 @@ add_test(NAME cli.edited_inputs_are_noticed
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/batch/input_change_test.sh $<TARGET_FILE:phosphor>
           ${CMAKE_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/input-change)
 set_tests_properties(cli.edited_inputs_are_noticed PROPERTIES LABELS render TIMEOUT 300)
+
+# The layers and folders of docs/architecture.md, read from the includes: no
+# file includes a layer above its own, and no folder includes another in a
+# circle (tools/check_includes.py).
+add_test(NAME layers.includes_point_down COMMAND python3 ${CMAKE_SOURCE_DIR}/tools/check_includes.py ${CMAKE_SOURCE_DIR})
+set_tests_properties(layers.includes_point_down PROPERTIES LABELS unit)

@@ -14,7 +14,7 @@
 #include "core/scene/setting_ranges.h"
 #include "builtin_catalog.h"
 #include "command_limits.h"
-#include "integrators/render_job.h"
+#include "integrators/job/render_job.h"
 #include "integrators/irradiance/irradiance_report.h"
 #include "output_paths.h"
 

@@ -23,7 +23,7 @@
 #include "core/scene/scene_parser.h"
 #include "core/scene/setting_ranges.h"
 #include "core/output/version.h"
-#include "integrators/render_job.h"
+#include "integrators/job/render_job.h"
 #include "spectral/text.h"
 #include "builtin_catalog.h"
 #include "command_limits.h"

@@ -8,7 +8,7 @@
 
 #include "core/output/png_output.h"
 #include "spectral/data_directory.h"
-#include "core/render/ocio_files.h"
+#include "core/render/shared/ocio_files.h"
 #include "spectral/input_files.h"
 #include "spectral/text.h"
 

@@ -19,7 +19,7 @@ add_library(phosphor_core STATIC
   materials/parameter_checks.cpp
   materials/texture.cpp
   obj_mesh.cpp
-  ocio_files.cpp
+  shared/ocio_files.cpp
   sampler.cpp
   scene.cpp
   shape_builder.cpp

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "core/render/frame.h"
-#include "core/render/lane_spectrum.h"
+#include "core/render/shared/lane_spectrum.h"
 #include "core/render/surface_point.h"
 #include "core/render/triangle_mesh.h"
 #include "spectral/spectrum_table.h"

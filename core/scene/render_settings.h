@@ -2,7 +2,7 @@
 // The render settings, typed: read once from the scene's "render" block
 // (scene_parser.cpp) and once from the command line (tools/settings_flags.h),
 // both against the ranges of setting_ranges.h and the names below, and
-// converted once to each integrator's settings (integrators/render_job.h).
+// converted once to each integrator's settings (integrators/job/render_job.h).
 // Nothing downstream parses a setting's name again.
 
 #include <cstdint>

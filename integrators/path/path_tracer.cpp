@@ -43,59 +43,16 @@ namespace phosphor {
 // whose material disperses (smooth or rough), the mainstream alternative, so
 // the two can be compared.
 
-namespace {
+PathTracer::PathTracer(const Scene& scene, const PathSettings& settings) : scene_(scene), settings_(settings) {}
 
-constexpr int kSensorReceiver = -2;  // SurfaceHit::material of traceFromSensor's start
-
-Material whiteReceiver() {
-  MaterialDesc d;
-  d.name = "sensor receiver";
-  d.model = DiffuseDesc{SpectrumTable::constant(1.0, 100.0, 10000.0, "white"), std::nullopt};
-  return makeMaterial(d);
-}
-
-}  // namespace
-
-PathTracer::PathTracer(const Scene& scene, const PathSettings& settings)
-    : scene_(scene), settings_(settings), sensorReceiver_(whiteReceiver()) {}
-
-LaneSpectrum PathTracer::traceFromSensor(const Vec3& position, const Vec3& normal, const WavelengthSample& lambda,
-                                         PixelSampler& sampler, PathScratch& scratch, PathStats& stats) const {
-  SurfaceHit start;
-  start.position = position;
-  start.geometricNormal = start.shadingNormal = normal;
-  start.material = kSensorReceiver;
-  // No surface lies under a virtual receiver, but one may lie at it (a
-  // sensor placed on a desk top): its rays start off by the coordinates'
-  // rounding scale, as a surface point's would, so that such a sensor
-  // measures the side its normal faces. Relative, never absolute: a fixed
-  // floor (5 µm) made a sensor 5 µm under a 0.5 mm lamp read above πL.
-  start.positionError = coordinateError(position);
-  // A "camera ray" arriving along −normal: wo is the normal.
-  return traceImpl(CameraRay{position + normal, -normal}, lambda, sampler, scratch, stats, nullptr, &start);
-}
-
-LaneSpectrum PathTracer::trace(const CameraRay& ray, const WavelengthSample& lambda, PixelSampler& sampler,
-                               PathScratch& scratch, PathStats& stats) const {
-  return traceImpl(ray, lambda, sampler, scratch, stats, nullptr);
-}
-
-LaneSpectrum PathTracer::traceForReuse(const CameraRay& ray, const WavelengthSample& lambda,
-                                       PixelSampler& sampler, PathScratch& scratch, PathStats& stats,
-                                       ReuseVertices& vertices) const {
-  vertices = ReuseVertices{};
-  return traceImpl(ray, lambda, sampler, scratch, stats, &vertices);
-}
-
-// Path reuse splits the path at its secondary vertex y (DESIGN.md §4): from
-// a diffuse y on, contributions go to the suffix instead of the pixel, and
-// the suffix restarts the MIS bookkeeping with beta = pi = 1, because the
-// prefix's pdf (cosine sampling at a diffuse x) is the same on every lane
-// and reuse replaces its throughput by the balance heuristic over the
-// neighbours' primary vertices.
-LaneSpectrum PathTracer::traceImpl(const CameraRay& cameraRay, const WavelengthSample& lambda,
-                                   PixelSampler& sampler, PathScratch& scratch, PathStats& stats,
-                                   ReuseVertices* reuse, const SurfaceHit* start) const {
+// Path reuse splits the path at its secondary vertex y (DESIGN.md §4): when
+// the observer takes y, contributions from there on go to the suffix
+// instead of the pixel, and the suffix restarts the MIS bookkeeping with
+// beta = pi = 1, because the prefix's pdf (cosine sampling at a diffuse x)
+// is the same on every lane and reuse replaces its throughput by the
+// balance heuristic over the neighbours' primary vertices.
+LaneSpectrum PathTracer::trace(const PathStart& start, const WavelengthSample& lambda, PixelSampler& sampler,
+                               PathScratch& scratch, PathStats& stats, PathObserver* observer) const {
   const LightSet& lights = scene_.lights();
   lights.evaluate(lambda, scratch.powers);
   const LanePowers& powers = scratch.powers;
@@ -105,13 +62,20 @@ LaneSpectrum PathTracer::traceImpl(const CameraRay& cameraRay, const WavelengthS
   // The prefix's beta and pi, which a reuse suffix leaves out of its own.
   LaneSpectrum prefixBeta(1.0), prefixPi(1.0);
   bool lastDelta = true;  // the camera vertex: no light-sampling technique competes
-  Vec3 origin = cameraRay.origin, direction = cameraRay.direction;
+  const SurfaceStart* surface = std::get_if<SurfaceStart>(&start);
+  Vec3 origin(0.0f), direction(0.0f);  // a surface start traces its first ray from its own vertex
+  if (surface) {
+    direction = -surface->wo;
+  } else {
+    origin = std::get<CameraRay>(start).origin;
+    direction = std::get<CameraRay>(start).direction;
+  }
   ++stats.paths;
 
   for (int depth = 0;; ++depth) {
     std::optional<SurfaceHit> hit;
-    if (depth == 0 && start) {
-      hit = *start;
+    if (depth == 0 && surface) {
+      hit = surface->hit;
     } else {
       ++stats.rays;
       hit = scene_.intersect(origin, direction);
@@ -134,7 +98,10 @@ LaneSpectrum PathTracer::traceImpl(const CameraRay& cameraRay, const WavelengthS
         if (sum > 0.0) *sink += beta * le * (1.0 / sum);
       }
     }
-    if (depth >= settings_.maxDepth || (hit->material < 0 && hit->material != kSensorReceiver)) break;
+    const Material* scatters = depth == 0 && surface ? surface->material
+                               : hit->material >= 0  ? &scene_.materials()[hit->material]
+                                                     : nullptr;
+    if (depth >= settings_.maxDepth || !scatters) break;
 
     // Draw this bounce's random numbers together, so that every path uses
     // the same dimensions for the same purpose (stratification); not before
@@ -145,42 +112,22 @@ LaneSpectrum PathTracer::traceImpl(const CameraRay& cameraRay, const WavelengthS
     double uLight = uChoices.x, uLobe = uChoices.y;
     double uRoulette = sampler.next1D();
 
-    const Material& material =
-        hit->material == kSensorReceiver ? sensorReceiver_ : scene_.materials()[hit->material];
+    const Material& material = *scatters;
     Frame frame = Frame::fromNormal(hit->shadingNormal);
     Vec3 wo = frame.toLocal(-direction);
-    if (reuse && depth <= 1 && std::holds_alternative<DiffuseMaterial>(material.model())) {
-      if (depth == 0 && (wo.z > 0.0f || material.twoSided())) {
-        reuse->primary = true;
-        reuse->x = hit->position;
-        reuse->xShadingNormal = hit->shadingNormal;
-        reuse->xGeometricNormal = hit->geometricNormal;
-        reuse->xWo = -direction;
-        reuse->xUv = hit->uv;
-        reuse->xMaterial = hit->material;
-        reuse->xError = hit->positionError;
-        reuse->xPrimitive = hit->primitive;
-      } else if (depth == 1 && reuse->primary) {
-        reuse->y = hit->position;
-        reuse->yShadingNormal = hit->shadingNormal;
-        reuse->yGeometricNormal = hit->geometricNormal;
-        reuse->yError = hit->positionError;
-        reuse->yPrimitive = hit->primitive;
-        reuse->secondary = true;
-        // Offered only where x's own technique covers it (float rounding at
-        // grazing angles aside, always): otherwise the path goes on as usual.
-        if (reuseTechniquePdf(*reuse, *reuse) > 0.0) {
-          // Roulette keeps deciding on the whole path's throughput, as it
-          // would without reuse (any survival probability is unbiased; this
-          // one keeps the path lengths, and so the cost, of the path tracer).
-          prefixBeta = beta;
-          prefixPi = pi;
-          beta = pi = LaneSpectrum(1.0);
-          piBefore = LaneSpectrum(0.0);
-          sink = &reuse->suffix;
-        } else {
-          reuse->secondary = false;
-        }
+    if (observer && depth == 0) {
+      observer->primary(*hit, material, -direction);
+    } else if (observer && depth == 1) {
+      if (LaneSpectrum* suffix = observer->secondary(*hit, material)) {
+        // Roulette keeps deciding on the whole path's throughput, as it
+        // would without reuse (any survival probability is unbiased; this
+        // one keeps the path lengths, and so the cost, of the path tracer).
+        prefixBeta = beta;
+        prefixPi = pi;
+        beta = pi = LaneSpectrum(1.0);
+        piBefore = LaneSpectrum(0.0);
+        sink = suffix;
+        *sink = LaneSpectrum(0.0);
       }
     }
     ShadingPoint sp{hit->uv};
@@ -252,9 +199,9 @@ LaneSpectrum PathTracer::traceImpl(const CameraRay& cameraRay, const WavelengthS
     direction = glm::normalize(wiWorld);
   }
 
-  if (reuse && !reuse->suffix.isFinite()) {
+  if (sink != &radiance && !sink->isFinite()) {
     ++stats.nonFinite;
-    reuse->suffix = LaneSpectrum(0.0);
+    *sink = LaneSpectrum(0.0);
   }
   if (!radiance.isFinite()) {
     ++stats.nonFinite;

@@ -4,7 +4,7 @@
 #include <variant>
 
 #include "core/render/frame.h"
-#include "core/render/sampling.h"
+#include "core/render/shared/sampling.h"
 
 namespace phosphor {
 

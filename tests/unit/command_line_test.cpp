@@ -59,7 +59,7 @@ int run(std::vector<std::string> words) {
 
 // Round 1's `measure` dropped the scene's render.dispersion, which `render`
 // honoured: the settings went through each command by hand. Now both take
-// them from one place (settings_flags.h, integrators/render_job.h); the
+// them from one place (settings_flags.h, integrators/job/render_job.h); the
 // sensors' report records what they ran with.
 TEST(CommandLineTest, MeasureHonoursEveryRenderSettingOfTheScene) {
   TempFolder dir;

@@ -30,7 +30,7 @@
 #include <optional>
 
 #include "core/math.h"
-#include "core/render/lane_spectrum.h"
+#include "core/render/shared/lane_spectrum.h"
 
 namespace phosphor {
 

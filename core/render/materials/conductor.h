@@ -25,7 +25,7 @@
 
 #include <optional>
 
-#include "core/render/lane_spectrum.h"
+#include "core/render/shared/lane_spectrum.h"
 #include "core/render/materials/bsdf.h"
 #include "core/render/materials/microfacet.h"
 #include "core/scene/scene_description.h"

@@ -50,7 +50,7 @@
 
 #include <optional>
 
-#include "core/render/lane_spectrum.h"
+#include "core/render/shared/lane_spectrum.h"
 #include "core/render/materials/bsdf.h"
 #include "core/render/materials/ior.h"
 #include "core/render/materials/microfacet.h"

@@ -5,7 +5,7 @@
 #include "core/render/materials/local_directions.h"
 #include "core/render/materials/material.h"
 #include "core/render/materials/parameter_checks.h"
-#include "core/render/sampling.h"
+#include "core/render/shared/sampling.h"
 
 namespace phosphor {
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "core/render/sampling.h"
+#include "core/render/shared/sampling.h"
 
 namespace phosphor {
 namespace {

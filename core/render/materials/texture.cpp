@@ -13,7 +13,7 @@
 #include <string>
 #include <system_error>
 
-#include "core/render/ocio_files.h"
+#include "core/render/shared/ocio_files.h"
 #include "spectral/atomic_file.h"
 #include "spectral/data_directory.h"
 #include "spectral/input_error.h"

@@ -1,4 +1,4 @@
-#include "render_job.h"
+#include "integrators/job/render_job.h"
 
 #include "integrators/irradiance/irradiance_measurement.h"
 #include "integrators/reuse/reuse_integrator.h"

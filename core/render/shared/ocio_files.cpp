@@ -1,4 +1,4 @@
-#include "core/render/ocio_files.h"
+#include "core/render/shared/ocio_files.h"
 
 #include <stdexcept>
 #include <string>
