@@ -1,5 +1,6 @@
 #include "falsecolor_preview.h"
 
+#include <OpenColorIO/OpenColorIO.h>
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 #include <fmt/core.h>
@@ -11,6 +12,8 @@
 
 #include "core/output/png_output.h"
 #include "spectral/text.h"
+
+namespace OCIO = OCIO_NAMESPACE;
 
 namespace phosphor {
 namespace {
@@ -36,7 +39,28 @@ float scalePosition(double cdPerM2, const LuminanceRange& r) {
   return float(std::min(t, 1.0));
 }
 
-// Colours positions through the OIIO map; NaN positions become black.
+// OpenImageIO's maps hold linear values (its knots are the published sRGB
+// tables decoded), and the PNG stores display values: encoded here with the
+// sRGB curve (IEC 61966-2-1), as OpenColorIO's exponent-with-linear
+// transform, inverted. Built once.
+void encodeSrgb(OIIO::ImageBuf& rgb) {
+  static const OCIO::ConstCPUProcessorRcPtr encode = [] {
+    OCIO::ExponentWithLinearTransformRcPtr curve = OCIO::ExponentWithLinearTransform::Create();
+    curve->setGamma({2.4, 2.4, 2.4, 1.0});
+    curve->setOffset({0.055, 0.055, 0.055, 0.0});
+    curve->setDirection(OCIO::TRANSFORM_DIR_INVERSE);
+    return OCIO::Config::CreateRaw()->getProcessor(curve)->getDefaultCPUProcessor();
+  }();
+  const OIIO::ROI roi = rgb.roi();
+  std::vector<float> pixels(roi.npixels() * 3);
+  rgb.get_pixels(roi, OIIO::TypeDesc::FLOAT, pixels.data());
+  OCIO::PackedImageDesc desc(pixels.data(), roi.width(), roi.height(), 3);
+  encode->apply(desc);
+  rgb.set_pixels(roi, OIIO::TypeDesc::FLOAT, pixels.data());
+}
+
+// Colours positions through the OIIO map, sRGB-encoded; NaN positions
+// become black.
 OIIO::ImageBuf colourise(const std::vector<float>& t, int width, int height, const std::string& map) {
   OIIO::ImageBuf positions(OIIO::ImageSpec(width, height, 1, OIIO::TypeDesc::FLOAT));
   std::vector<float> finite(t);
@@ -45,6 +69,7 @@ OIIO::ImageBuf colourise(const std::vector<float>& t, int width, int height, con
   positions.set_pixels(OIIO::ROI(0, width, 0, height, 0, 1, 0, 1), OIIO::TypeDesc::FLOAT, finite.data());
   OIIO::ImageBuf rgb = OIIO::ImageBufAlgo::color_map(positions, 0, map);
   if (rgb.has_error()) throw std::runtime_error("false colour map '" + map + "': " + rgb.geterror());
+  encodeSrgb(rgb);
   for (int y = 0; y < height; ++y)
     for (int x = 0; x < width; ++x)
       if (std::isnan(t[std::size_t(y) * width + x])) {

@@ -5,7 +5,8 @@
 //
 // The colour map is one of OpenImageIO's (ImageBufAlgo::color_map; "turbo"
 // by default, or the perceptually uniform "viridis", "inferno", "magma",
-// "plasma"), and the labels are drawn with OpenImageIO's render_text.
+// "plasma"), sRGB-encoded as the published maps are (OpenImageIO holds
+// them linear), and the labels are drawn with OpenImageIO's render_text.
 // Luminance below the range takes the map's first colour, above it the last;
 // non-finite pixels are black, so they stand out.
 

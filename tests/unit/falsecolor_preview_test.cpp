@@ -27,13 +27,19 @@ Film luminanceFilm(const std::vector<double>& luminance) {
   return f;
 }
 
-// The map's colour at position t, straight from OpenImageIO.
+// The sRGB encoding of a linear value, IEC 61966-2-1's closed form.
+float srgbEncoded(float linear) {
+  return linear <= 0.0031308f ? 12.92f * linear : 1.055f * std::pow(linear, 1.0f / 2.4f) - 0.055f;
+}
+
+// The map's colour at position t: OpenImageIO's (linear) value, sRGB-encoded.
 std::array<float, 3> mapColour(float t, const std::string& map = "turbo") {
   OIIO::ImageBuf one(OIIO::ImageSpec(1, 1, 1, OIIO::TypeDesc::FLOAT));
   one.setpixel(0, 0, &t);
   OIIO::ImageBuf rgb = OIIO::ImageBufAlgo::color_map(one, 0, map);
   std::array<float, 3> c{};
   rgb.getpixel(0, 0, c.data());
+  for (float& v : c) v = srgbEncoded(v);
   return c;
 }
 
@@ -58,6 +64,37 @@ TEST(FalseColor, LuminanceSitsOnTheLogScale) {
   expectColour(img, 5, 0, mapColour(0.0f), "below the range");
   expectColour(img, 6, 0, mapColour(1.0f), "above the range");
   expectColour(img, 7, 0, mapColour(0.0f), "no light");
+}
+
+// The colours the maps are published with (sRGB; matplotlib 3.6.3's
+// tables, Turbo by Mikhailov 2019, viridis and inferno by van der Walt and
+// Smith 2015) at the bottom, middle and top of the scale. Round 1 wrote
+// OpenImageIO's linear values as they were: the middle of turbo came out
+// (95, 249, 11) instead of (164, 252, 60), and viridis was no longer
+// perceptually uniform. OpenImageIO's maps interpolate fewer knots than
+// the 256-entry tables, hence the tolerance of 0.01.
+TEST(FalseColor, ColoursAreThePublishedMapsInSrgb) {
+  struct Published {
+    const char* map;
+    std::array<std::array<float, 3>, 3> rgb;  // at 1, 10 and 100 cd/m²: t = 0, 0.5, 1
+  };
+  const Published published[] = {
+      {"turbo", {{{0.18995f, 0.07176f, 0.23217f}, {0.64362f, 0.98999f, 0.23356f}, {0.47960f, 0.01583f, 0.01055f}}}},
+      {"viridis", {{{0.26700f, 0.00487f, 0.32942f}, {0.12757f, 0.56695f, 0.55056f}, {0.99325f, 0.90616f, 0.14394f}}}},
+      {"inferno", {{{0.00146f, 0.00047f, 0.01387f}, {0.73568f, 0.21591f, 0.33025f}, {0.98836f, 0.99836f, 0.64492f}}}},
+  };
+  for (const Published& p : published) {
+    FalseColorOptions o;
+    o.map = p.map;
+    o.minLuminance = 1.0;
+    o.maxLuminance = 100.0;
+    o.legend = false;
+    FalseColorImage img = falseColorImage(luminanceFilm({1.0, 10.0, 100.0}), o);
+    for (int x = 0; x < 3; ++x)
+      for (int k = 0; k < 3; ++k)
+        EXPECT_NEAR(img.rgb[std::size_t(x) * 3 + k], p.rgb[std::size_t(x)][std::size_t(k)], 0.01f)
+            << p.map << " at t = " << x * 0.5 << ", channel " << k;
+  }
 }
 
 TEST(FalseColor, NonFinitePixelsAreBlack) {
