@@ -106,11 +106,13 @@ bool drawLegend(OIIO::ImageBuf& canvas, int x0, int height, int fontSize, const 
   const float white[3] = {1, 1, 1};
   bool labelled = true;
   std::vector<double> ticks = tickValues(range);
-  for (double v : ticks) {
+  std::vector<std::string> labels = legendLabels(ticks);
+  for (std::size_t i = 0; i < ticks.size(); ++i) {
+    double v = ticks[i];
     int y = top + int(std::lround((1.0 - scalePosition(v, range)) * (barH - 1)));
     fillRect(canvas, barX + barW, barX + barW + fontSize / 3, y, y + 1, white);
     labelled = labelled && OIIO::ImageBufAlgo::render_text(canvas, barX + barW + fontSize / 2, y,
-                                                            luminanceLabel(v), fontSize, kFont, white,
+                                                            labels[i], fontSize, kFont, white,
                                                             OIIO::ImageBufAlgo::TextAlignX::Left,
                                                             OIIO::ImageBufAlgo::TextAlignY::Center);
   }
@@ -121,9 +123,24 @@ bool drawLegend(OIIO::ImageBuf& canvas, int x0, int height, int fontSize, const 
 
 }  // namespace
 
-std::string luminanceLabel(double v) {
-  if (v >= 1e-3 && v < 1e5) return fmt::format("{:g}", v);
-  return fmt::format("{:.3g}", v);
+std::vector<std::string> legendLabels(const std::vector<double>& values) {
+  // Plain decimals where every label has one of at most six digits before
+  // or four after the point; otherwise every label in powers of ten.
+  bool plain = std::all_of(values.begin(), values.end(), [](double v) { return v >= 1e-4 && v < 1e6; });
+  std::vector<std::string> labels;
+  for (double v : values) {
+    if (plain) {
+      labels.push_back(fmt::format("{:g}", v));
+      continue;
+    }
+    std::string e = fmt::format("{:.2e}", v);  // "1.00e+07": drop the mantissa's trailing zeros
+    std::size_t exp = e.find('e');
+    std::string mantissa = e.substr(0, exp);
+    while (mantissa.back() == '0') mantissa.pop_back();
+    if (mantissa.back() == '.') mantissa.pop_back();
+    labels.push_back(mantissa + e.substr(exp));
+  }
+  return labels;
 }
 
 void validateFalseColorOptions(const FalseColorOptions& o) {

@@ -54,7 +54,9 @@ FalseColorImage falseColorImage(const Film& film, const FalseColorOptions& optio
 // Writes the false-colour PNG atomically; returns the image's warning.
 std::string writeFalseColorPng(const std::filesystem::path& path, const Film& film, const FalseColorOptions& options);
 
-// Legend label of a luminance: "0.01", "1", "250", "1e+05".
-std::string luminanceLabel(double cdPerM2);
+// The legend's labels, in one number format: plain decimals ("0.01", "1",
+// "100000") when every value allows it, else all in powers of ten
+// ("1e-06", "1e-05", "2.5e+07").
+std::vector<std::string> legendLabels(const std::vector<double>& values);
 
 }  // namespace phosphor

@@ -182,13 +182,14 @@ TEST(FalseColor, LegendShowsTheBarAndItsLabels) {
   EXPECT_GT(light, 200);
 }
 
-TEST(FalseColor, LabelsReadAsNumbers) {
-  EXPECT_EQ(luminanceLabel(0.01), "0.01");
-  EXPECT_EQ(luminanceLabel(1.0), "1");
-  EXPECT_EQ(luminanceLabel(250.0), "250");
-  EXPECT_EQ(luminanceLabel(1e4), "10000");
-  EXPECT_EQ(luminanceLabel(1e5), "1e+05");
-  EXPECT_EQ(luminanceLabel(1e-4), "0.0001");
+TEST(FalseColor, LabelsReadAsNumbersInOneFormat) {
+  using Labels = std::vector<std::string>;
+  EXPECT_EQ(legendLabels({0.01, 1.0, 250.0, 1e4, 1e5}), (Labels{"0.01", "1", "250", "10000", "100000"}));
+  EXPECT_EQ(legendLabels({1e-4, 1e-3}), (Labels{"0.0001", "0.001"}));
+  // One label beyond plain decimals puts the whole legend in powers of ten
+  // (round 1 mixed "10000" with "1e+05" on one bar).
+  EXPECT_EQ(legendLabels({1e3, 1e4, 1e5, 1e6}), (Labels{"1e+03", "1e+04", "1e+05", "1e+06"}));
+  EXPECT_EQ(legendLabels({1e-6, 2.5e-5}), (Labels{"1e-06", "2.5e-05"}));
 }
 
 TEST(FalseColor, WritesThePng) {
