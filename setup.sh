@@ -35,11 +35,12 @@ done
 
 # fonts-dejavu-core: the false-colour legend's labels (OpenImageIO render_text);
 # python3-matplotlib: tools/bench.py's plots.
+# openexr: the OpenEXR utilities (exr2aces, exrheader) that test the files read right.
 packages=(
   cmake ninja-build g++ pkg-config
   libembree-dev libopenexr-dev libimath-dev libopencolorio-dev libopenimageio-dev
   libglm-dev libtbb-dev libfmt-dev nlohmann-json3-dev libcli11-dev libtinyobjloader-dev
-  libgtest-dev libgmock-dev opencolorio-tools openimageio-tools
+  libgtest-dev libgmock-dev opencolorio-tools openimageio-tools openexr
   fonts-dejavu-core python3 python3-matplotlib
   ${extra_packages[@]+"${extra_packages[@]}"}
 )

@@ -307,3 +307,11 @@ set_tests_properties(cli.edited_inputs_are_noticed PROPERTIES LABELS render TIME
 # circle (tools/check_includes.py).
 add_test(NAME layers.includes_point_down COMMAND python3 ${CMAKE_SOURCE_DIR}/tools/check_includes.py ${CMAKE_SOURCE_DIR})
 set_tests_properties(layers.includes_point_down PROPERTIES LABELS unit)
+
+# Phosphor's EXR through OpenEXR's own utilities (Debian openexr): exr2aces
+# keeps the colour (issue 17: a lone Y channel made RgbaInputFile read the
+# file as luminance). Skipped without the utilities.
+add_test(NAME cli.openexr_tools_read_the_colour
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/openexr_tools_test.sh $<TARGET_FILE:phosphor>
+          ${CMAKE_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/openexr-tools)
+set_tests_properties(cli.openexr_tools_read_the_colour PROPERTIES LABELS render SKIP_RETURN_CODE 77 TIMEOUT 120)

@@ -49,9 +49,16 @@ void requireSameShape(const FloatImage& a, const FloatImage& r, const CompareOpt
                          fmt::join(notInImage, ", "), o.image);
     throw std::runtime_error("the images have different channels: " + why);
   }
-  if (a.channel(o.channel) < 0)
-    throw std::runtime_error(fmt::format("no channel '{}' to take as luminance (channels: {})", o.channel,
-                                         fmt::join(a.channels, ", ")));
+}
+
+// The luminance channel: --channel, else the XYZ layer's Y (Phosphor's
+// images), else a lone Y (older images, other renderers').
+std::string luminanceChannel(const FloatImage& a, const CompareOptions& o) {
+  std::string name = o.channel.value_or(a.channel("XYZ.Y") >= 0 ? "XYZ.Y" : "Y");
+  if (a.channel(name) < 0)
+    throw std::runtime_error(fmt::format("no channel '{}' to take as luminance (channels: {}){}", name,
+                                         fmt::join(a.channels, ", "), o.channel ? "" : "; name one with --channel"));
+  return name;
 }
 
 std::string jsonMetrics(const ChannelErrors& m) {
@@ -65,7 +72,7 @@ CLI::App* addCompareCommand(CLI::App& app, CompareOptions& o) {
   CLI::App* c = app.add_subcommand("compare", "Error metrics of an EXR against a reference EXR");
   c->add_option("image", o.image, "The image")->required();
   c->add_option("reference", o.reference, "The reference")->required();
-  c->add_option("--channel", o.channel, "Luminance channel")->capture_default_str();
+  c->add_option("--channel", o.channel, "Luminance channel (default: XYZ.Y, else Y)");
   c->add_option("--white", o.whiteLuminance,
                 "Luminance of CIELAB white for CIEDE2000 (default: the reference's 99th percentile)");
   c->add_flag("--json", o.json, "JSON instead of a table");
@@ -81,13 +88,14 @@ int runCompare(const CompareOptions& o) {
   auto errorsOf = [&](const std::string& name) {
     return channelErrors(image, image.channel(name), reference, reference.channel(name));
   };
-  ChannelErrors lum = errorsOf(o.channel);
+  const std::string luminance = luminanceChannel(image, o);
+  ChannelErrors lum = errorsOf(luminance);
   std::optional<ColourErrors> colour = colourErrors(image, reference, o.whiteLuminance);
 
   if (o.json) {
     fmt::print("{{\n  \"image\": \"{}\",\n  \"reference\": \"{}\",\n  \"width\": {},\n  \"height\": {},\n",
                o.image, o.reference, image.width, image.height);
-    fmt::print("  \"luminance\": {{\"channel\": \"{}\", {}}},\n", o.channel, jsonMetrics(lum));
+    fmt::print("  \"luminance\": {{\"channel\": \"{}\", {}}},\n", luminance, jsonMetrics(lum));
     if (colour)
       fmt::print("  \"CIEDE2000\": {{\"mean\": {:.9g}, \"whiteLuminance\": {:.9g}, \"nonFinite\": {}}},\n",
                  colour->meanDeltaE2000, colour->whiteLuminance, colour->nonFinite);
@@ -106,7 +114,7 @@ int runCompare(const CompareOptions& o) {
     fmt::print("{:<16} {:>12.6g} {:>12.6g} {:>10.5f} {:>10.5f} {:>10}\n", name, m.relMse, m.mse, m.smape, m.mape,
                m.nonFinite);
   };
-  row("luminance (" + o.channel + ")", lum);
+  row("luminance (" + luminance + ")", lum);
   for (const std::string& c : image.channels) row(c, errorsOf(c));
   if (colour)
     fmt::print("mean CIEDE2000 {:.4f} (CIELAB against D65 white of Y = {:.6g}; {} non-finite pixels)\n",

@@ -1,7 +1,7 @@
 #pragma once
-// `phosphor compare IMAGE.exr REFERENCE.exr [--channel Y] [--white Y_w] [--json]`:
-// the error metrics of tools/image_metrics.h on luminance (the Y channel, or
-// the one named by --channel) and on every channel, the mean CIEDE2000 of
+// `phosphor compare IMAGE.exr REFERENCE.exr [--channel C] [--white Y_w] [--json]`:
+// the error metrics of tools/image_metrics.h on luminance (XYZ.Y, else a
+// lone Y, or the channel named by --channel) and on every channel, the mean CIEDE2000 of
 // the colour when both have XYZ, and the count of non-finite pixels.
 // Images of different size or different channels are an error naming both
 // files and what differs.
@@ -15,7 +15,7 @@ namespace phosphor {
 
 struct CompareOptions {
   std::string image, reference;
-  std::string channel = "Y";
+  std::optional<std::string> channel;  // none: XYZ.Y when the image has it, else Y
   std::optional<double> whiteLuminance;
   bool json = false;
 };

@@ -79,7 +79,10 @@ ExrImage exrImageFromFilm(const Film& film, const ExrColorOptions& o) {
   }
   img.chromaticities = chroma;
 
-  img.channels = {"R", "G", "B", "XYZ.X", "XYZ.Y", "XYZ.Z", "Y"};
+  // No lone "Y" beside R, G, B: OpenEXR's RgbaInputFile (exr2aces,
+  // exrmakepreview, every tool built on it) then reads the file as a
+  // luminance image. Luminance is the XYZ layer's Y.
+  img.channels = {"R", "G", "B", "XYZ.X", "XYZ.Y", "XYZ.Z"};
   std::vector<int> extra;  // the sensor's other channels (alpha-opic, scotopic, ...), by name
   for (std::size_t c = 0; c < nc; ++c)
     if (int(c) != cx && int(c) != cy && int(c) != cz) {
@@ -96,8 +99,7 @@ ExrImage exrImageFromFilm(const Film& film, const ExrColorOptions& o) {
     float* px = &img.pixels[out * p];
     for (int c = 0; c < 3; ++c) px[c] = std::isfinite(rgb[3 * p + c]) ? rgb[3 * p + c] : 0.0f;
     for (int c = 0; c < 3; ++c) px[3 + c] = xyz[3 * p + c];
-    px[6] = xyz[3 * p + 1];
-    for (std::size_t e = 0; e < extra.size(); ++e) px[7 + e] = mean[p * nc + extra[e]];
+    for (std::size_t e = 0; e < extra.size(); ++e) px[6 + e] = mean[p * nc + extra[e]];
     if (counts) px[out - 1] = float(film.count(int(p % std::size_t(film.width())), int(p / std::size_t(film.width()))));
   }
   img.metadata = {{"oiio:ColorSpace", o.colorspace}, {"phosphor:colorspace", o.colorspace},

@@ -19,7 +19,7 @@ grep -q "complete, skipped" "$work/resume.log" || { echo "resume skipped nothing
 cmp "$work/straight/report.csv" "$work/resumed/report.csv" || { echo "reports differ"; exit 1; }
 for f in "$work"/straight/*/image.exr; do
   job=$(basename "$(dirname "$f")")
-  "$phosphor" compare "$f" "$work/resumed/$job/image.exr" --json | grep -q '"luminance": {"channel": "Y", "relMSE": 0,' ||
+  "$phosphor" compare "$f" "$work/resumed/$job/image.exr" --json | grep -q '"luminance": {"channel": "XYZ.Y", "relMSE": 0,' ||
     { echo "$job: images differ"; exit 1; }
 done
 "$phosphor" batch "$manifest" --output "$work/straight" 2> "$work/again.log"

@@ -77,7 +77,7 @@ TEST(SpectralExr, BinsHoldTheMeanSpectralRadianceAndReadBack) {
   const int w = film.width(), hgt = film.height();
   std::vector<float> bin(std::size_t(w) * hgt), y(std::size_t(w) * hgt);
   Imf::FrameBuffer fb;
-  fb.insert("Y", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(y.data()), sizeof(float), sizeof(float) * w));
+  fb.insert("XYZ.Y", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(y.data()), sizeof(float), sizeof(float) * w));
   in.setFrameBuffer(fb);
   in.readPixels(0, hgt - 1);
   double yFromBins = 0.0, yLayer = 0.0;

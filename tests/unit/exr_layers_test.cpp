@@ -26,7 +26,7 @@ TEST(ExrLayers, D65WhiteIsRgbWhiteInAcescgAndRec709) {
     ExrColorOptions o;
     o.colorspace = space;
     ExrImage img = exrImageFromFilm(whiteFilm(1.0), o);
-    ASSERT_EQ(img.channels, (std::vector<std::string>{"R", "G", "B", "XYZ.X", "XYZ.Y", "XYZ.Z", "Y"}));
+    ASSERT_EQ(img.channels, (std::vector<std::string>{"R", "G", "B", "XYZ.X", "XYZ.Y", "XYZ.Z"}));
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(img.pixels[c], 1.0f, 1e-4f) << space;
     ASSERT_TRUE(img.chromaticities);
     EXPECT_NEAR((*img.chromaticities)[6], 0.3127f, 1e-3f);  // white point: D65
