@@ -16,10 +16,12 @@ add_executable(phosphor_unit_tests
   unit/emission_scale_test.cpp
   unit/exr_layers_test.cpp
   unit/exr_output_test.cpp
+  unit/exr_rgb_space_test.cpp
   unit/falsecolor_preview_test.cpp
   unit/fresnel_test.cpp
   unit/ior_test.cpp
   unit/material_test.cpp
+  unit/ocio_roles_test.cpp
   unit/microfacet_test.cpp
   unit/piecewise_quadratic_distribution_test.cpp
   unit/sampler_test.cpp
@@ -315,3 +317,12 @@ add_test(NAME cli.openexr_tools_read_the_colour
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/openexr_tools_test.sh $<TARGET_FILE:phosphor>
           ${CMAKE_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/openexr-tools)
 set_tests_properties(cli.openexr_tools_read_the_colour PROPERTIES LABELS render SKIP_RETURN_CODE 77 TIMEOUT 120)
+
+# The ACES pipeline's own tools read Phosphor's files (issue 17, items 3
+# and 4): the OpenColorIO project's CG and studio configs found by roles
+# and defaults, oiiotool converting and previewing the XYZ layers the same
+# way, the SMPTE ST 2065-4 container, non-linear spaces refused.
+add_test(NAME cli.aces_pipeline_tools_agree
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/aces_interop_test.sh $<TARGET_FILE:phosphor>
+          ${CMAKE_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/aces-interop)
+set_tests_properties(cli.aces_pipeline_tools_agree PROPERTIES LABELS render SKIP_RETURN_CODE 77 TIMEOUT 120)

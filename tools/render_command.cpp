@@ -52,13 +52,13 @@ CLI::App* addRenderCommand(CLI::App& app, RenderCommandOptions& o) {
   c->add_option("-o,--output", o.output, "Output EXR (or a .png: the preview only)")->required();
   c->add_option("--preview", o.preview, "Also write a display-referred PNG through OpenColorIO");
   c->add_option("--ocio-config", o.ocioConfig, "OpenColorIO config (default: $OCIO, else Phosphor's)");
-  c->add_option("--colorspace", o.colorspace, "Scene-linear OCIO colour space of the EXR's R, G, B (default ACEScg)");
+  c->add_option("--colorspace", o.colorspace, "Linear OCIO colour space of the EXR's R, G, B (default: the config's scene_linear role, ACEScg in Phosphor's)");
   c->add_option("--compression", o.compression, "EXR compression: zip, piz, dwaa or none")->capture_default_str();
   c->add_flag("--half", o.half, "Half-float EXR pixels (default float)");
   c->add_option("--spectral-bins", o.spectralBins, "Also write N spectral channels (JCGT 2021 layout)");
   c->add_option("--spectral-range", o.spectralRange, "Range of the spectral bins, LO:HI nm")->capture_default_str();
-  c->add_option("--display", o.display, "OCIO display of the preview (default sRGB)");
-  c->add_option("--view", o.view, "OCIO view of the preview (default 'ACES 1.0 - SDR Video')");
+  c->add_option("--display", o.display, "OCIO display of the preview (default: the config's default display)");
+  c->add_option("--view", o.view, "OCIO view of the preview (default: the display's default view)");
   c->add_option("--exposure", o.exposure, "Preview exposure in stops (default: automatic)");
   c->add_option("--falsecolor", o.falsecolor, "Also write a false-colour luminance PNG (log cd/m^2, with legend)");
   c->add_option("--falsecolor-range", o.falsecolorRange,
@@ -119,13 +119,13 @@ int runRender(const RenderCommandOptions& o) {
 
   PreviewOptions preview;
   if (o.ocioConfig) preview.config = *o.ocioConfig;
-  if (o.display) preview.display = *o.display;
-  if (o.view) preview.view = *o.view;
+  preview.display = o.display;
+  preview.view = o.view;
   preview.stops = o.exposure;
   if (!previewPath.empty()) validatePreviewOptions(preview);
   ExrColorOptions exrColor;
   if (o.ocioConfig) exrColor.config = *o.ocioConfig;
-  if (o.colorspace) exrColor.colorspace = *o.colorspace;
+  exrColor.colorspace = o.colorspace;
   if (!pngOnly) validateExrColorOptions(exrColor);
   FalseColorOptions falsecolor;
   falsecolor.map = o.falsecolorMap;

@@ -6,9 +6,11 @@ configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/core/output/ph
 
 add_library(phosphor_output STATIC
   color_preview.cpp
+  exr_rgb_space.cpp
   exr_layers.cpp
   exr_output.cpp
   falsecolor_preview.cpp
+  ocio_roles.cpp
   png_output.cpp
   render_progress.cpp
   version.cpp

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/output/ocio_roles.h"
 #include "core/output/png_output.h"
 #include "spectral/data_directory.h"
 #include "core/render/shared/ocio_files.h"
@@ -17,18 +18,32 @@ namespace OCIO = OCIO_NAMESPACE;
 namespace phosphor {
 namespace {
 
-void requireNames(const OCIO::ConstConfigRcPtr& config, const PreviewOptions& o, const std::filesystem::path& path) {
+struct LoadedPreview {
+  std::filesystem::path path;
+  OCIO::ConstConfigRcPtr config;
+  std::string xyz;
+  PreviewTransform transform;
+};
+
+LoadedPreview loadPreview(const PreviewOptions& o) {
+  LoadedPreview l;
+  l.path = ocioConfigPath(o.config);
+  l.config = loadOcioConfig(l.path);
+  const std::string& path = l.path.string();
   std::vector<std::string> displays;
-  for (int i = 0; i < config->getNumDisplays(); ++i) displays.emplace_back(config->getDisplay(i));
-  if (std::find(displays.begin(), displays.end(), o.display) == displays.end())
-    throw std::runtime_error(path.string() + ": no display '" + o.display + "' (displays: " + joinNames(displays) + ")");
+  for (int i = 0; i < l.config->getNumDisplays(); ++i) displays.emplace_back(l.config->getDisplay(i));
+  std::string display = o.display ? *o.display : defaultDisplay(l.config, l.path);
+  if (std::find(displays.begin(), displays.end(), display) == displays.end())
+    throw std::runtime_error(path + ": no display '" + display + "' (displays: " + joinNames(displays) + ")");
   std::vector<std::string> views;
-  for (int i = 0; i < config->getNumViews(o.display.c_str()); ++i) views.emplace_back(config->getView(o.display.c_str(), i));
-  if (std::find(views.begin(), views.end(), o.view) == views.end())
-    throw std::runtime_error(path.string() + ": display '" + o.display + "' has no view '" + o.view +
-                             "' (views: " + joinNames(views) + ")");
-  if (!config->getColorSpace("CIE-XYZ-D65"))
-    throw std::runtime_error(path.string() + ": the config has no 'CIE-XYZ-D65' colour space, which the film holds");
+  for (int i = 0; i < l.config->getNumViews(display.c_str()); ++i) views.emplace_back(l.config->getView(display.c_str(), i));
+  std::string view = o.view ? *o.view : defaultView(l.config, l.path, display);
+  if (std::find(views.begin(), views.end(), view) == views.end())
+    throw std::runtime_error(path + ": display '" + display + "' has no view '" + view + "' (views: " +
+                             joinNames(views) + ")");
+  l.xyz = filmXyzSpace(l.config, l.path);
+  l.transform = {display, view};
+  return l;
 }
 
 int channel(const Film& film, const char* name) {
@@ -40,15 +55,12 @@ int channel(const Film& film, const char* name) {
 
 }  // namespace
 
-void validatePreviewOptions(const PreviewOptions& o) {
-  std::filesystem::path path = ocioConfigPath(o.config);
-  requireNames(loadOcioConfig(path), o, path);
-}
+void validatePreviewOptions(const PreviewOptions& o) { loadPreview(o); }
+
+PreviewTransform previewTransform(const PreviewOptions& o) { return loadPreview(o).transform; }
 
 std::vector<float> previewPixels(const Film& film, const PreviewOptions& o) {
-  std::filesystem::path path = ocioConfigPath(o.config);
-  OCIO::ConstConfigRcPtr config = loadOcioConfig(path);
-  requireNames(config, o, path);
+  const LoadedPreview loaded = loadPreview(o);
   int cx = channel(film, "X"), cy = channel(film, "Y"), cz = channel(film, "Z");
 
   std::size_t n = std::size_t(film.width()) * film.height();
@@ -76,15 +88,15 @@ std::vector<float> previewPixels(const Film& film, const PreviewOptions& o) {
   }
 
   OCIO::DisplayViewTransformRcPtr t = OCIO::DisplayViewTransform::Create();
-  t->setSrc("CIE-XYZ-D65");
-  t->setDisplay(o.display.c_str());
-  t->setView(o.view.c_str());
+  t->setSrc(loaded.xyz.c_str());
+  t->setDisplay(loaded.transform.display.c_str());
+  t->setView(loaded.transform.view.c_str());
   try {
-    OCIO::ConstCPUProcessorRcPtr cpu = config->getProcessor(t)->getDefaultCPUProcessor();
+    OCIO::ConstCPUProcessorRcPtr cpu = loaded.config->getProcessor(t)->getDefaultCPUProcessor();
     OCIO::PackedImageDesc image(rgb.data(), film.width(), film.height(), 3);
     cpu->apply(image);
   } catch (const OCIO::Exception& e) {
-    throw std::runtime_error(path.string() + ": OpenColorIO cannot build the view: " + e.what());
+    throw std::runtime_error(loaded.path.string() + ": OpenColorIO cannot build the view: " + e.what());
   }
   for (float& v : rgb) v = std::isfinite(v) ? std::clamp(v, 0.0f, 1.0f) : 0.0f;
   return rgb;

@@ -4,7 +4,8 @@
 // OpenImageIO. All colour conversions are OCIO's; nothing is hand-written.
 //
 // The config is ocioConfigPath (spectral/data_directory.h): --ocio-config,
-// $OCIO, or data/ocio/config.ocio.
+// $OCIO, or data/ocio/config.ocio; the film's XYZ is the config's
+// cie_xyz_d65_interchange role (ocio_roles.h).
 // Exposure: `stops` scales the film by 2^stops before the view; without it
 // the image is scaled so that its log-average luminance maps to 0.18
 // (Reinhard et al. 2002's key value), which is what a preview of absolute
@@ -21,14 +22,21 @@ namespace phosphor {
 
 struct PreviewOptions {
   std::optional<std::filesystem::path> config;  // else $OCIO, else data/ocio/config.ocio
-  std::string display = "sRGB";
-  std::string view = "ACES 1.0 - SDR Video";
+  std::optional<std::string> display;  // else the config's default display
+  std::optional<std::string> view;     // else the display's default view
   std::optional<double> stops;  // none: automatic exposure
 };
 
 // Checks the config, display and view now, so that a bad name fails before
 // a long render (std::runtime_error listing the valid names).
 void validatePreviewOptions(const PreviewOptions& options);
+
+// The display and view a preview goes through: the chosen ones, else the
+// config's defaults. Throws as validatePreviewOptions.
+struct PreviewTransform {
+  std::string display, view;
+};
+PreviewTransform previewTransform(const PreviewOptions& options);
 
 // The film's display-referred values in [0, 1], interleaved RGB. The film
 // must have channels X, Y, Z.

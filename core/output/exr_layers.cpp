@@ -7,6 +7,8 @@
 #include <stdexcept>
 
 #include "spectral/data_directory.h"
+#include "core/output/exr_rgb_space.h"
+#include "core/output/ocio_roles.h"
 #include "core/render/shared/ocio_files.h"
 #include "spectral/input_files.h"
 #include "spectral/text.h"
@@ -16,18 +18,20 @@ namespace OCIO = OCIO_NAMESPACE;
 namespace phosphor {
 namespace {
 
-OCIO::ConstConfigRcPtr loadConfig(const ExrColorOptions& o) {
-  std::filesystem::path path = ocioConfigPath(o.config);
-  OCIO::ConstConfigRcPtr config = loadOcioConfig(path);
-  if (!config->getColorSpace(o.colorspace.c_str())) {
-    std::vector<std::string> names;
-    for (int i = 0; i < config->getNumColorSpaces(); ++i) names.emplace_back(config->getColorSpaceNameByIndex(i));
-    throw std::runtime_error(path.string() + ": no colour space '" + o.colorspace + "' (colour spaces: " +
-                             joinNames(names) + ")");
-  }
-  if (!config->getColorSpace("CIE-XYZ-D65"))
-    throw std::runtime_error(path.string() + ": the config has no 'CIE-XYZ-D65' colour space, which the film holds");
-  return config;
+struct ExrColor {
+  std::filesystem::path path;
+  OCIO::ConstConfigRcPtr config;
+  std::string xyz;
+  ExrRgbSpace rgb;
+};
+
+ExrColor loadColor(const ExrColorOptions& o) {
+  ExrColor c;
+  c.path = ocioConfigPath(o.config);
+  c.config = loadOcioConfig(c.path);
+  c.xyz = filmXyzSpace(c.config, c.path);
+  c.rgb = describeExrRgbSpace(c.config, c.path, o.colorspace ? *o.colorspace : sceneLinearSpace(c.config, c.path), c.xyz);
+  return c;
 }
 
 int channel(const Film& f, const char* name) {
@@ -37,7 +41,7 @@ int channel(const Film& f, const char* name) {
 
 }  // namespace
 
-void validateExrColorOptions(const ExrColorOptions& o) { loadConfig(o); }
+void validateExrColorOptions(const ExrColorOptions& o) { loadColor(o); }
 
 ExrImage exrImageFromFilm(const Film& film, const ExrColorOptions& o) {
   ExrImage img;
@@ -50,7 +54,7 @@ ExrImage exrImageFromFilm(const Film& film, const ExrColorOptions& o) {
     img.pixels = std::move(mean);
     return img;
   }
-  OCIO::ConstConfigRcPtr config = loadConfig(o);
+  const ExrColor color = loadColor(o);
   std::size_t n = std::size_t(img.width) * img.height, nc = film.channelCount();
   std::vector<float> rgb(3 * n);
   for (std::size_t p = 0; p < n; ++p) {
@@ -61,23 +65,22 @@ ExrImage exrImageFromFilm(const Film& film, const ExrColorOptions& o) {
   std::vector<float> xyz = rgb;
   // The scene-linear conversion is linear, so it applies to absolute values.
   OCIO::ConstCPUProcessorRcPtr toRgb =
-      config->getProcessor("CIE-XYZ-D65", o.colorspace.c_str())->getDefaultCPUProcessor();
+      color.config->getProcessor(color.xyz.c_str(), color.rgb.name.c_str())->getDefaultCPUProcessor();
   OCIO::PackedImageDesc desc(rgb.data(), img.width, img.height, 3);
   toRgb->apply(desc);
-
-  // Primaries and white of the output space, as OCIO sees them.
-  OCIO::ConstCPUProcessorRcPtr toXyz =
-      config->getProcessor(o.colorspace.c_str(), "CIE-XYZ-D65")->getDefaultCPUProcessor();
-  std::vector<float> chroma;
-  const float corners[4][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 1}};
-  for (const auto& c : corners) {
-    float v[3] = {c[0], c[1], c[2]};
-    toXyz->applyRGB(v);
-    float sum = v[0] + v[1] + v[2];
-    chroma.push_back(v[0] / sum);
-    chroma.push_back(v[1] / sum);
+  img.chromaticities = std::vector<float>(color.rgb.chromaticities.begin(), color.rgb.chromaticities.end());
+  const std::filesystem::path config = std::filesystem::absolute(color.path).lexically_normal();
+  img.metadata = {{"oiio:ColorSpace", color.rgb.name}, {"phosphor:colorspace", color.rgb.name},
+                  {"phosphor:ocioConfig", config.string()}};
+  if (color.rgb.acesContainer) {
+    // SMPTE ST 2065-4 allows R, G, B (and A) only: the XYZ layers and the
+    // sensor's other channels stay out of an ACES container.
+    img.acesContainer = true;
+    img.channels = {"R", "G", "B"};
+    img.pixels.resize(3 * n);
+    for (std::size_t i = 0; i < 3 * n; ++i) img.pixels[i] = std::isfinite(rgb[i]) ? rgb[i] : 0.0f;
+    return img;
   }
-  img.chromaticities = chroma;
 
   // No lone "Y" beside R, G, B: OpenEXR's RgbaInputFile (exr2aces,
   // exrmakepreview, every tool built on it) then reads the file as a
@@ -102,8 +105,6 @@ ExrImage exrImageFromFilm(const Film& film, const ExrColorOptions& o) {
     for (std::size_t e = 0; e < extra.size(); ++e) px[6 + e] = mean[p * nc + extra[e]];
     if (counts) px[out - 1] = float(film.count(int(p % std::size_t(film.width())), int(p / std::size_t(film.width()))));
   }
-  img.metadata = {{"oiio:ColorSpace", o.colorspace}, {"phosphor:colorspace", o.colorspace},
-                  {"phosphor:ocioConfig", ocioConfigPath(o.config).string()}};
   for (const std::string& c : img.channels)
     if (c.rfind("S0.", 0) == 0) {
       // Fichet, Pacanowski and Wilkie 2021: the layout's version and units.

@@ -1,12 +1,13 @@
 #pragma once
 // What the EXR holds (README "Output"): for a CIE observer sensor,
-//   R, G, B      the scene-linear colour in the chosen OCIO colour space
-//                (default ACEScg), converted from XYZ by OpenColorIO, with
-//                the space's chromaticities in the header;
-//   XYZ.X/Y/Z    absolute CIE XYZ (Y in cd/m²);
-//   Y            luminance in cd/m² (the same as XYZ.Y, where pipelines look);
+//   R, G, B      the colour in a linear OCIO colour space (the config's
+//                scene_linear role unless one is chosen; exr_rgb_space.h),
+//                converted from XYZ by OpenColorIO, with the space's
+//                chromaticities in the header;
+//   XYZ.X/Y/Z    absolute CIE XYZ (XYZ.Y is the luminance in cd/m²);
 //   then every extra sensor channel by name (melanopic, scotopic, ...);
-// for a sensor without X, Y, Z, its own channels by name.
+// for a sensor without X, Y, Z, its own channels by name. In ACES2065-1
+// the file is a SMPTE ST 2065-4 container, which allows R, G, B only.
 
 #include <filesystem>
 #include <optional>
@@ -24,15 +25,17 @@ struct ExrImage {
   std::vector<float> pixels;  // interleaved
   std::vector<std::pair<std::string, std::string>> metadata;  // oiio:ColorSpace and the like
   std::optional<std::vector<float>> chromaticities;           // 8 floats: R, G, B, white (x, y)
+  bool acesContainer = false;  // SMPTE ST 2065-4: half, uncompressed, acesImageContainerFlag
 };
 
 struct ExrColorOptions {
   std::optional<std::filesystem::path> config;  // else $OCIO, else data/ocio/config.ocio
-  std::string colorspace = "ACEScg";
+  std::optional<std::string> colorspace;        // else the config's scene_linear role
 };
 
 // Throws std::runtime_error listing the config's colour spaces when the
-// name does not exist.
+// name does not exist, and its scene-linear ones when the space is data or
+// not linear.
 void validateExrColorOptions(const ExrColorOptions& options);
 
 ExrImage exrImageFromFilm(const Film& film, const ExrColorOptions& options);

@@ -25,8 +25,11 @@ void validateExrStorage(const ExrStorage& storage) {
 }
 
 void writeExr(const std::filesystem::path& path, const ExrImage& image, const ImageMetadata& metadata,
-              const ExrStorage& storage) {
-  validateExrStorage(storage);
+              const ExrStorage& chosen) {
+  validateExrStorage(chosen);
+  ExrStorage storage = chosen;
+  // SMPTE ST 2065-4: an ACES container holds half floats, uncompressed.
+  if (image.acesContainer) storage = ExrStorage{"none", true};
   std::vector<float> pixels = image.pixels;
   for (float v : pixels)
     if (!std::isfinite(v)) throw std::logic_error("non-finite value reached the film");
@@ -47,6 +50,7 @@ void writeExr(const std::filesystem::path& path, const ExrImage& image, const Im
   for (const auto& [key, value] : metadata) spec.attribute(key, value);
   for (const auto& [key, value] : image.metadata) spec.attribute(key, value);
   if (storage.half) spec.attribute("phosphor:halfClampedValues", std::to_string(clamped));
+  if (image.acesContainer) spec.attribute("acesImageContainerFlag", 1);
   if (image.chromaticities)
     spec.attribute("chromaticities", OIIO::TypeDesc(OIIO::TypeDesc::FLOAT, 8), image.chromaticities->data());
 

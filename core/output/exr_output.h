@@ -22,7 +22,9 @@ using ImageMetadata = std::vector<std::pair<std::string, std::string>>;
 // (lossless), "dwaa" (lossy, and by the EXR library's design only on
 // channels named R, G, B and Y; the XYZ layers stay exact) or "none"; half
 // or float pixels. Half pixels clamp at ±65504 (the count goes in the
-// metadata as phosphor:halfClampedValues), so no value becomes Inf.
+// metadata as phosphor:halfClampedValues), so no value becomes Inf. An
+// ACES container (ExrImage::acesContainer) is always half and uncompressed,
+// as SMPTE ST 2065-4 requires.
 struct ExrStorage {
   std::string compression = "zip";
   bool half = false;

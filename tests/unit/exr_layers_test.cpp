@@ -1,7 +1,8 @@
 // The EXR's layers: R, G, B through OpenColorIO (D65 white is (1, 1, 1) in
 // ACEScg and in linear Rec.709, to 1e-4), absolute XYZ and Y kept exactly,
-// the space's chromaticities in the header, other sensors' channels as they
-// are, and unknown colour spaces an error listing the valid ones.
+// other sensors' channels as they are, and unknown colour spaces an error
+// listing the valid ones. The header's chromaticities are tested in
+// exr_rgb_space_test.cpp.
 
 #include <gtest/gtest.h>
 
@@ -29,8 +30,6 @@ TEST(ExrLayers, D65WhiteIsRgbWhiteInAcescgAndRec709) {
     ASSERT_EQ(img.channels, (std::vector<std::string>{"R", "G", "B", "XYZ.X", "XYZ.Y", "XYZ.Z"}));
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(img.pixels[c], 1.0f, 1e-4f) << space;
     ASSERT_TRUE(img.chromaticities);
-    EXPECT_NEAR((*img.chromaticities)[6], 0.3127f, 1e-3f);  // white point: D65
-    EXPECT_NEAR((*img.chromaticities)[7], 0.3290f, 1e-3f);
   }
 }
 

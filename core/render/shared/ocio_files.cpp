@@ -1,5 +1,8 @@
 #include "core/render/shared/ocio_files.h"
 
+#include <cstdio>
+#include <mutex>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -13,6 +16,21 @@ namespace phosphor {
 namespace {
 
 constexpr std::uintmax_t kMaxLutBytes = std::uintmax_t(1) << 30;
+
+// OpenColorIO logs each warning about a config every time it reads the
+// config or builds a processor (the ACES configs made for 2.1 name inactive
+// display spaces that 2.1.2 warns about dozens of times per render). Say
+// each once, in Phosphor's warning format.
+void logOnce(const char* message) {
+  static std::mutex mutex;
+  static std::set<std::string> said;
+  std::string text = message;
+  const std::string prefix = "[OpenColorIO Warning]: ";
+  if (text.rfind(prefix, 0) == 0) text.erase(0, prefix.size());
+  while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
+  std::lock_guard<std::mutex> lock(mutex);
+  if (said.insert(text).second) std::fprintf(stderr, "phosphor: warning: OpenColorIO: %s\n", text.c_str());
+}
 
 void collectFiles(const OCIO::ConstTransformRcPtr& t, std::vector<std::string>& files) {
   if (!t) return;
@@ -70,6 +88,8 @@ void requireConfigFiles(const OCIO::ConstConfigRcPtr& config, const std::filesys
 OCIO::ConstConfigRcPtr loadOcioConfig(const std::filesystem::path& path) {
   if (!std::filesystem::exists(path)) throw std::runtime_error(path.string() + ": no such OpenColorIO config");
   requireInputFile(path, "OpenColorIO config", kMaxJsonBytes);  // a FIFO would block OpenColorIO
+  static std::once_flag logging;
+  std::call_once(logging, [] { OCIO::SetLoggingFunction(logOnce); });
   try {
     OCIO::ConstConfigRcPtr config = OCIO::Config::CreateFromFile(path.c_str());
     requireConfigFiles(config, path);
