@@ -8,6 +8,7 @@ target_link_libraries(phosphor_test_support PUBLIC phosphor_warnings GTest::gtes
 add_executable(phosphor_unit_tests
   unit/bsdf_reciprocity_test.cpp
   unit/bsdf_sample_consistency_test.cpp
+  unit/camera_matrices_test.cpp
   unit/camera_test.cpp
   unit/catalog_test.cpp
   unit/color_preview_test.cpp

@@ -4,6 +4,11 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include <optional>
+#include <type_traits>
+#include <variant>
+
+#include "core/output/image_metadata.h"
 #include "spectral/input_files.h"
 
 namespace phosphor {
@@ -40,7 +45,18 @@ std::unique_ptr<OIIO::ImageInput> openInputImage(const std::filesystem::path& pa
 
 double headerNumber(const OIIO::ImageSpec& spec, const std::filesystem::path& path, const char* key,
                     const char* fallback) {
-  std::string text = spec.get_string_attribute(key, fallback ? fallback : "");
+  // Typed (an int, a float) since issue 17; a string in round-1 files.
+  std::optional<MetadataValue> value = headerValue(spec, key);
+  if (value && !std::holds_alternative<std::string>(*value) && !std::holds_alternative<Matrix44>(*value)) {
+    double v = std::visit([](auto x) -> double {
+      if constexpr (std::is_arithmetic_v<decltype(x)>) return double(x);
+      else return -1.0;
+    }, *value);
+    if (!std::isfinite(v) || v < 0.0)
+      throw std::runtime_error(path.string() + ": " + key + " " + metadataText(*value) + " in its header is not a number");
+    return v;
+  }
+  std::string text = value ? metadataText(*value) : std::string(fallback ? fallback : "");
   if (text.empty() && !fallback)
     throw std::runtime_error(path.string() + ": no " + key + " in its header (not a Phosphor render?)");
   char* end = nullptr;

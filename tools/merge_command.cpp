@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "core/output/image_metadata.h"
 #include "core/render/sample_range.h"
 #include "core/scene/scene_inputs.h"
 #include "input_image.h"
@@ -27,9 +28,7 @@ struct ExrPart {
   std::uint64_t spp = 0, first = 0;
 };
 
-std::string attribute(const OIIO::ImageSpec& spec, const char* name) {
-  return spec.get_string_attribute(name);
-}
+std::string attribute(const OIIO::ImageSpec& spec, const char* name) { return headerText(spec, name); }
 
 std::uint64_t number(const ExrPart& p, const char* name) { return headerCount(p.spec, p.path, name); }
 
@@ -104,11 +103,9 @@ void mergeImages(const std::vector<std::string>& paths, const std::string& outpu
     merged[i] = float(sum / double(total));
   }
   OIIO::ImageSpec spec = a.spec;
-  spec.attribute("phosphor:spp", std::to_string(total));
-  spec.attribute("phosphor:sppMin", std::to_string(total));
-  spec.attribute("phosphor:sppMax", std::to_string(total));
-  spec.attribute("phosphor:firstSample", std::to_string(parts[order[0]].first));
-  spec.attribute("phosphor:seconds", fmt::format("{:.3f}", seconds));
+  for (const char* key : {"phosphor:spp", "phosphor:sppMin", "phosphor:sppMax"}) setAttribute(spec, key, countValue(total));
+  setAttribute(spec, "phosphor:firstSample", countValue(parts[order[0]].first));
+  setAttribute(spec, "phosphor:seconds", float(seconds));
   std::vector<std::string> names;
   for (const ExrPart& p : parts) names.push_back(fs::path(p.path).filename().string());
   spec.attribute("phosphor:mergedFrom", fmt::format("{}", fmt::join(names, ", ")));

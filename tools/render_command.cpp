@@ -14,6 +14,7 @@
 #include <stdexcept>
 
 #include "core/output/color_preview.h"
+#include "core/output/camera_matrices.h"
 #include "core/output/exr_output.h"
 #include "core/output/falsecolor_preview.h"
 #include "core/output/render_progress.h"
@@ -192,18 +193,21 @@ int runRender(const RenderCommandOptions& o) {
 
   const InputHashes inputs = hashSceneInputs(desc);
   // What makes two renders the same render: a resume must match them all.
-  const std::map<std::string, std::string> identity = {
+  // Numbers as numbers (image_metadata.h); a setting that does not apply
+  // (the block size of path tracing) is "n/a".
+  const std::map<std::string, MetadataValue> identity = {
       {"phosphor:scene", std::filesystem::absolute(o.scene).string()},
       {"phosphor:integrator", nameOf(settings.integrator)},
-      {"phosphor:reuseBlock",
-       settings.integrator == IntegratorKind::kReuse ? std::to_string(settings.reuseBlock) : "n/a"},
+      {"phosphor:reuseBlock", settings.integrator == IntegratorKind::kReuse ? MetadataValue(int(settings.reuseBlock))
+                                                                             : MetadataValue("n/a")},
       {"phosphor:wavelengths", nameOf(settings.wavelengths)},
-      {"phosphor:cmisEpsilon",
-       settings.wavelengths == WavelengthSampling::kCmis ? fmt::format("{}", settings.cmisEpsilon) : "n/a"},
+      {"phosphor:cmisEpsilon", settings.wavelengths == WavelengthSampling::kCmis
+                                   ? MetadataValue(float(settings.cmisEpsilon))
+                                   : MetadataValue("n/a")},
       {"phosphor:dispersion", nameOf(settings.dispersion)},
       {"phosphor:technique", nameOf(settings.technique)},
-      {"phosphor:seed", std::to_string(settings.seed)},
-      {"phosphor:maxDepth", std::to_string(settings.maxDepth)},
+      {"phosphor:seed", countValue(settings.seed)},
+      {"phosphor:maxDepth", int(settings.maxDepth)},
       {"phosphor:sensor", scene.sensor().name()},
       {kInputsAttribute, encodeInputHashes(inputs)},
       {kSceneHashAttribute, combinedInputHash(inputs)},
@@ -245,23 +249,35 @@ int runRender(const RenderCommandOptions& o) {
   const std::uint32_t before = resumed ? resumed->samples : 0;
   ImageMetadata meta(identity.begin(), identity.end());
   meta.insert(meta.begin(), {"phosphor:version", version()});
-  const std::pair<std::string, std::string> run[] = {
-      {"phosphor:spp", std::to_string(before + std::uint32_t(out.passes))},
-      {"phosphor:firstSample", std::to_string(resumed ? resumed->firstSample : firstSample.value_or(0))},
-      {"phosphor:sppMin", std::to_string(out.film.minCount())},
-      {"phosphor:sppMax", std::to_string(out.film.maxCount())},
-      {"phosphor:seconds", fmt::format("{:.3f}", out.seconds + (resumed ? resumed->seconds : 0.0))},
-      {"phosphor:nonFiniteSamples", std::to_string(out.nonFinite)},
+  const std::pair<std::string, MetadataValue> run[] = {
+      {"phosphor:spp", countValue(before + std::uint32_t(out.passes))},
+      {"phosphor:firstSample", countValue(resumed ? resumed->firstSample : firstSample.value_or(0))},
+      {"phosphor:sppMin", countValue(out.film.minCount())},
+      {"phosphor:sppMax", countValue(out.film.maxCount())},
+      {"phosphor:seconds", float(out.seconds + (resumed ? resumed->seconds : 0.0))},
+      {"phosphor:nonFiniteSamples", countValue(out.nonFinite)},
       {"phosphor:interrupted", out.interrupted ? "yes" : "no"},
       {"phosphor:resumed", resumed ? fmt::format("from {} samples per pixel", before) : "no"},
       {"phosphor:units", scene.sensor().units()},
       {"phosphor:date", nowUtc()},
   };
   meta.insert(meta.end(), std::begin(run), std::end(run));
+  const CameraMatrices camera = cameraMatrices(desc.camera);
+  meta.push_back({"worldToCamera", camera.worldToCamera});
+  meta.push_back({"worldToNDC", camera.worldToNDC});
   // Every output to its hidden temporary first; the outputs are replaced
   // only once all are written, so a preview that fails costs nothing.
+  // The preview's display, view and exposure go in the EXR too, so that it
+  // can be made again from the file.
+  std::optional<PreviewImage> shown;
+  if (!previewPath.empty()) {
+    shown = renderPreview(out.film, preview);
+    meta.push_back({"phosphor:previewDisplay", shown->transform.display});
+    meta.push_back({"phosphor:previewView", shown->transform.view});
+    meta.push_back({"phosphor:previewStops", float(shown->stops)});
+  }
   if (!pngOnly) writeExr(files.stagingPath(o.output), exrImageFromFilm(out.film, exrColor), meta, storage);
-  if (!previewPath.empty()) writePreviewPng(files.stagingPath(previewPath), out.film, preview);
+  if (shown) writePreviewPng(files.stagingPath(previewPath), *shown, out.film.width(), out.film.height());
   if (!o.falsecolor.empty()) {
     falsecolor.luminanceScale = 1.0 / desc.camera.exposure;
     std::string warning = writeFalseColorPng(files.stagingPath(o.falsecolor), out.film, falsecolor);

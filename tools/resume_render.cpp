@@ -17,21 +17,23 @@
 namespace phosphor {
 
 ResumedRender readRenderToResume(const std::filesystem::path& exr, const Scene& scene,
-                                 const std::map<std::string, std::string>& settings) {
+                                 const std::map<std::string, MetadataValue>& settings) {
   const std::string name = exr.string();
   if (!std::filesystem::exists(exr)) throw std::runtime_error(name + ": no such image to resume");
   auto in = openInputImage(exr);
   const OIIO::ImageSpec& spec = in->spec();
   for (const auto& [key, value] : settings) {
     if (key == kInputsAttribute) {
-      std::string change = describeInputChange(spec.get_string_attribute(key), value);
+      std::string change = describeInputChange(headerText(spec, key), metadataText(value));
       if (!change.empty()) throw std::runtime_error(name + ": cannot resume: " + change);
       continue;
     }
-    if (spec.get_string_attribute(key) != value)
+    if (headerText(spec, key) != metadataText(value))
       throw std::runtime_error(fmt::format("{}: cannot resume: {} is '{}' there and '{}' here", name, key,
-                                           spec.get_string_attribute(key), value));
+                                           headerText(spec, key), metadataText(value)));
   }
+  if (spec.get_int_attribute("acesImageContainerFlag") == 1)
+    throw std::runtime_error(name + ": cannot resume an ACES container (it holds R, G, B only: render to ACEScg to resume)");
   for (int c = 0; c < spec.nchannels; ++c)
     if (spec.channelformat(c) != OIIO::TypeDesc::FLOAT)
       throw std::runtime_error(name + ": cannot resume a half-float image (render without --half)");
@@ -55,10 +57,10 @@ ResumedRender readRenderToResume(const std::filesystem::path& exr, const Scene& 
   int countChannel = countIt == spec.channelnames.end() ? -1 : int(countIt - spec.channelnames.begin());
   // Without a count channel every pixel has sppMin samples (an interrupt
   // that came after the last tile of a pass leaves spp one short of it).
-  std::uint64_t spp = headerCount(spec, exr, spec.get_string_attribute("phosphor:sppMin").empty() ? "phosphor:spp" : "phosphor:sppMin", "0");
+  std::uint64_t spp = headerCount(spec, exr, headerText(spec, "phosphor:sppMin").empty() ? "phosphor:spp" : "phosphor:sppMin", "0");
   requireSampleRange(0, spp, name);
-  if (countChannel < 0 && spec.get_string_attribute("phosphor:sppMin") != spec.get_string_attribute("phosphor:sppMax") &&
-      spec.get_string_attribute("phosphor:sppMin") != "0")
+  if (countChannel < 0 && headerText(spec, "phosphor:sppMin") != headerText(spec, "phosphor:sppMax") &&
+      headerText(spec, "phosphor:sppMin") != "0")
     throw std::runtime_error(name + ": cannot resume: pixels have different sample counts and the image does not say which");
   std::uint64_t first = headerCount(spec, exr, "phosphor:firstSample", "0");
   requireSampleRange(first, spp, name);

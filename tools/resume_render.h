@@ -7,6 +7,7 @@
 #include <map>
 #include <string>
 
+#include "core/output/image_metadata.h"
 #include "core/render/film.h"
 #include "core/render/scene.h"
 
@@ -23,6 +24,6 @@ struct ResumedRender {
 // (scene, seed, integrator, ...). Throws std::runtime_error naming the file
 // and what differs.
 ResumedRender readRenderToResume(const std::filesystem::path& exr, const Scene& scene,
-                                 const std::map<std::string, std::string>& settings);
+                                 const std::map<std::string, MetadataValue>& settings);
 
 }  // namespace phosphor

@@ -5,11 +5,13 @@
 configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/core/output/phosphor_version.h @ONLY)
 
 add_library(phosphor_output STATIC
+  camera_matrices.cpp
   color_preview.cpp
   exr_rgb_space.cpp
   exr_layers.cpp
   exr_output.cpp
   falsecolor_preview.cpp
+  image_metadata.cpp
   ocio_roles.cpp
   png_output.cpp
   render_progress.cpp

@@ -1,6 +1,7 @@
 #include "color_preview.h"
 
 #include <OpenColorIO/OpenColorIO.h>
+#include <fmt/core.h>
 
 #include <algorithm>
 #include <cmath>
@@ -53,13 +54,43 @@ int channel(const Film& film, const char* name) {
   return int(it - c.begin());
 }
 
+
+// Whether the display's colour space is sRGB: its conversion from the
+// display reference (CIE XYZ D65 in every OCIO 2 config) equals OCIO's
+// built-in CIE-XYZ-D65 to sRGB on greys and primaries, to 1e-4.
+bool isSrgbDisplay(const LoadedPreview& l) {
+  try {
+    const char* name = l.config->getDisplayViewColorSpaceName(l.transform.display.c_str(), l.transform.view.c_str());
+    OCIO::ConstColorSpaceRcPtr cs = name ? l.config->getColorSpace(name) : nullptr;
+    if (!cs || cs->getReferenceSpaceType() != OCIO::REFERENCE_SPACE_DISPLAY) return false;
+    OCIO::ConstTransformRcPtr from = cs->getTransform(OCIO::COLORSPACE_DIR_FROM_REFERENCE);
+    if (!from) return false;
+    OCIO::BuiltinTransformRcPtr srgb = OCIO::BuiltinTransform::Create();
+    srgb->setStyle("DISPLAY - CIE-XYZ-D65_to_sRGB");
+    OCIO::ConstCPUProcessorRcPtr a = l.config->getProcessor(from)->getDefaultCPUProcessor();
+    OCIO::ConstCPUProcessorRcPtr b = l.config->getProcessor(srgb)->getDefaultCPUProcessor();
+    const float colours[5][3] = {{0.01f, 0.01f, 0.01f}, {0.2f, 0.21f, 0.23f}, {0.9505f, 1.0f, 1.089f},
+                                 {0.41f, 0.21f, 0.02f}, {0.18f, 0.07f, 0.95f}};
+    for (const auto& c : colours) {
+      float u[3] = {c[0], c[1], c[2]}, v[3] = {c[0], c[1], c[2]};
+      a->applyRGB(u);
+      b->applyRGB(v);
+      for (int k = 0; k < 3; ++k)
+        if (!(std::abs(u[k] - v[k]) < 1e-4f)) return false;
+    }
+    return true;
+  } catch (const OCIO::Exception&) {
+    return false;
+  }
+}
+
 }  // namespace
 
 void validatePreviewOptions(const PreviewOptions& o) { loadPreview(o); }
 
 PreviewTransform previewTransform(const PreviewOptions& o) { return loadPreview(o).transform; }
 
-std::vector<float> previewPixels(const Film& film, const PreviewOptions& o) {
+PreviewImage renderPreview(const Film& film, const PreviewOptions& o) {
   const LoadedPreview loaded = loadPreview(o);
   int cx = channel(film, "X"), cy = channel(film, "Y"), cz = channel(film, "Z");
 
@@ -75,6 +106,11 @@ std::vector<float> previewPixels(const Film& film, const PreviewOptions& o) {
       logSum += std::log(1e-6 + std::max(0.0, film.mean(x, y, cy)));
     }
   double scale = o.stops ? std::exp2(*o.stops) : 0.18 / std::exp(logSum / double(n));
+  PreviewImage out;
+  out.transform = loaded.transform;
+  out.stops = std::log2(scale);
+  out.automatic = !o.stops;
+  out.srgb = isSrgbDisplay(loaded);
   // The ACES view is not monotone far past white: there OCIO returns
   // near-black (issue 15: +20 stops darkened the preview instead).
   // Every display view is saturated long before kBrightest, so a pixel
@@ -99,11 +135,24 @@ std::vector<float> previewPixels(const Film& film, const PreviewOptions& o) {
     throw std::runtime_error(loaded.path.string() + ": OpenColorIO cannot build the view: " + e.what());
   }
   for (float& v : rgb) v = std::isfinite(v) ? std::clamp(v, 0.0f, 1.0f) : 0.0f;
-  return rgb;
+  out.rgb = std::move(rgb);
+  return out;
+}
+
+std::vector<float> previewPixels(const Film& film, const PreviewOptions& o) { return renderPreview(film, o).rgb; }
+
+void writePreviewPng(const std::filesystem::path& path, const PreviewImage& preview, int width, int height) {
+  PngTags tags;
+  tags.srgb = preview.srgb;
+  tags.text = {{"phosphor_display", preview.transform.display},
+               {"phosphor_view", preview.transform.view},
+               {"phosphor_exposure_stops", fmt::format("{:.4f}", preview.stops)},
+               {"phosphor_exposure", preview.automatic ? "automatic (log-average luminance to 0.18)" : "chosen"}};
+  writePng8(path, width, height, preview.rgb, tags);
 }
 
 void writePreviewPng(const std::filesystem::path& path, const Film& film, const PreviewOptions& o) {
-  writePng8(path, film.width(), film.height(), previewPixels(film, o));
+  writePreviewPng(path, renderPreview(film, o), film.width(), film.height());
 }
 
 }  // namespace phosphor

@@ -38,11 +38,27 @@ struct PreviewTransform {
 };
 PreviewTransform previewTransform(const PreviewOptions& options);
 
+// A preview and how it was made: the display and view, the exposure in
+// stops (chosen, or automatic), and whether the display is sRGB (its
+// conversion from XYZ is OCIO's built-in sRGB one), so the PNG can say so.
+struct PreviewImage {
+  std::vector<float> rgb;  // display values in [0, 1], interleaved
+  PreviewTransform transform;
+  double stops = 0.0;
+  bool automatic = true;
+  bool srgb = false;
+};
+PreviewImage renderPreview(const Film& film, const PreviewOptions& options);
+
 // The film's display-referred values in [0, 1], interleaved RGB. The film
 // must have channels X, Y, Z.
 std::vector<float> previewPixels(const Film& film, const PreviewOptions& options);
 
-// Writes the preview PNG atomically (temporary file, then rename).
+// Writes the preview PNG atomically (temporary file, then rename), tagged
+// sRGB (the sRGB chunk) when the display is, and with the display, view and
+// exposure as text chunks (phosphor_display, phosphor_view,
+// phosphor_exposure_stops, phosphor_exposure).
 void writePreviewPng(const std::filesystem::path& path, const Film& film, const PreviewOptions& options);
+void writePreviewPng(const std::filesystem::path& path, const PreviewImage& preview, int width, int height);
 
 }  // namespace phosphor

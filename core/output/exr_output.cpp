@@ -47,9 +47,9 @@ void writeExr(const std::filesystem::path& path, const ExrImage& image, const Im
                        storage.half ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::FLOAT);
   spec.channelnames = image.channels;
   spec.attribute("compression", storage.compression);
-  for (const auto& [key, value] : metadata) spec.attribute(key, value);
+  for (const auto& [key, value] : metadata) setAttribute(spec, key, value);
   for (const auto& [key, value] : image.metadata) spec.attribute(key, value);
-  if (storage.half) spec.attribute("phosphor:halfClampedValues", std::to_string(clamped));
+  if (storage.half) setAttribute(spec, "phosphor:halfClampedValues", countValue(clamped));
   if (image.acesContainer) spec.attribute("acesImageContainerFlag", 1);
   if (image.chromaticities)
     spec.attribute("chromaticities", OIIO::TypeDesc(OIIO::TypeDesc::FLOAT, 8), image.chromaticities->data());

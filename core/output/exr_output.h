@@ -1,7 +1,7 @@
 #pragma once
 // Writes a film to a float EXR through OpenImageIO: one channel per sensor
 // channel (X, Y, Z for a CIE observer) in absolute units, and the render's
-// metadata as string attributes ("phosphor:spp", ...). The write is atomic:
+// metadata as typed attributes (image_metadata.h: "phosphor:spp" an int). The write is atomic:
 // the image goes to a temporary file beside the target, which is renamed
 // over it only once complete, so a crash never leaves a truncated EXR under
 // the final name.
@@ -12,11 +12,10 @@
 #include <vector>
 
 #include "core/output/exr_layers.h"
+#include "core/output/image_metadata.h"
 #include "core/render/film.h"
 
 namespace phosphor {
-
-using ImageMetadata = std::vector<std::pair<std::string, std::string>>;
 
 // Storage of the EXR: compression "zip" (default, lossless), "piz"
 // (lossless), "dwaa" (lossy, and by the EXR library's design only on

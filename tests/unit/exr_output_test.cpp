@@ -49,14 +49,14 @@ TEST(ExrOutput, WritesChannelsAndMetadataAtomically) {
   ASSERT_TRUE(half->read_image(0, 0, 0, 3, OIIO::TypeDesc::FLOAT, px.data()));
   half->close();
   EXPECT_EQ(px[(1 * 3 + 1) * 3 + 1], 2.0f);
-  EXPECT_EQ(half->spec().get_string_attribute("phosphor:halfClampedValues"), "0");
+  EXPECT_EQ(half->spec().get_int_attribute("phosphor:halfClampedValues", -1), 0);  // a number, not a string
   EXPECT_THROW(validateExrStorage(ExrStorage{"lzma", false}), std::runtime_error);
   // Beyond the half range: clamped, counted, never Inf.
   image.pixels[0] = 1e6f;
   writeExr(path, image, {}, ExrStorage{"zip", true});
   auto big = OIIO::ImageInput::open(path.string());
   ASSERT_TRUE(big);
-  EXPECT_EQ(big->spec().get_string_attribute("phosphor:halfClampedValues"), "1");
+  EXPECT_EQ(big->spec().get_int_attribute("phosphor:halfClampedValues", -1), 1);
   ASSERT_TRUE(big->read_image(0, 0, 0, 3, OIIO::TypeDesc::FLOAT, px.data()));
   big->close();
   EXPECT_EQ(px[0], 65504.0f);
