@@ -13,10 +13,14 @@ elif ! sinfo -h -o %T 2>/dev/null | grep -q idle; then
   echo "slurm_test: no Slurm here and not root to start one: skipped"; exit 77
 fi
 rm -rf "$work" && mkdir -p "$work"
+# Jobs already queued (another user's, or a stale one of an earlier run)
+# are not this test's to wait for.
+before=$(squeue -h -o %i 2>/dev/null | sort || true)
+ours() { comm -13 <(echo "$before") <(squeue -h -o %i 2>/dev/null | sort); }
 id=$("$phosphor" batch "$manifest" --output "$work/slurm" --slurm --submit -q)
 echo "slurm_test: array job $id"
 for _ in $(seq 1 300); do
-  [[ -f "$work/slurm/report.csv" ]] && ! squeue -h 2>/dev/null | grep -q . && break
+  [[ -f "$work/slurm/report.csv" ]] && ! ours | grep -q . && break
   sleep 1
 done
 [[ -f "$work/slurm/report.csv" ]] || { echo "no report after 300 s"; squeue; cat "$work"/slurm/slurm-*.out; exit 1; }
