@@ -13,32 +13,23 @@
 
 #include "core/output/render_progress.h"
 #include "core/render/film.h"
+#include "core/render/pixel_window.h"
 #include "core/render/scene.h"
 #include "integrators/render_outcome.h"
 #include "integrators/spectral_estimate.h"
 
 namespace phosphor {
 
-// The pixels a render covers: the camera's crop window, or the whole image.
-struct PixelWindow {
-  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
-
-  std::uint64_t pixels() const { return std::uint64_t(x1 - x0) * std::uint64_t(y1 - y0); }
-};
-
-inline PixelWindow pixelWindow(const CameraDesc& cam) {
-  if (cam.crop[2] > 0) return {cam.crop[0], cam.crop[1], cam.crop[2], cam.crop[3]};
-  return {0, 0, cam.width, cam.height};
-}
-
-// An empty outcome whose film has one channel per sensor channel. Throws
+// An empty outcome whose film has one channel per sensor channel and holds
+// the camera's pixel window (the crop, else the whole image). Throws
 // when the sensor has more channels than the estimate can hold.
 inline RenderOutcome emptyOutcome(const Scene& scene) {
   if (scene.sensor().size() > kMaxSensorChannels)
     throw std::runtime_error("the sensor has more than " + std::to_string(kMaxSensorChannels) + " channels");
   std::vector<std::string> channels;
   for (const SensorChannel& c : scene.sensor().channels()) channels.push_back(c.name);
-  return RenderOutcome{Film(scene.cameraDesc().width, scene.cameraDesc().height, channels)};
+  const CameraDesc& cam = scene.cameraDesc();
+  return RenderOutcome{Film(cam.width, cam.height, pixelWindow(cam), channels)};
 }
 
 // The outcome a render starts from: empty, or a copy of the film it
@@ -47,8 +38,8 @@ inline RenderOutcome startingOutcome(const Scene& scene, const Film* resume) {
   RenderOutcome outcome = emptyOutcome(scene);
   if (resume) {
     if (resume->channels() != outcome.film.channels() || resume->width() != outcome.film.width() ||
-        resume->height() != outcome.film.height())
-      throw std::runtime_error("the image to resume has other channels or another size than this render");
+        resume->height() != outcome.film.height() || resume->window() != outcome.film.window())
+      throw std::runtime_error("the image to resume has other channels, another size or another crop than this render");
     outcome.film = *resume;
   }
   return outcome;

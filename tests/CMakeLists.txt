@@ -315,3 +315,16 @@ add_test(NAME cli.openexr_tools_read_the_colour
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/openexr_tools_test.sh $<TARGET_FILE:phosphor>
           ${CMAKE_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/openexr-tools)
 set_tests_properties(cli.openexr_tools_read_the_colour PROPERTIES LABELS render SKIP_RETURN_CODE 77 TIMEOUT 120)
+
+# A crop is the EXR's data window (issue 17): exrheader and oiiotool read
+# its windows, its pixels equal the whole render's same pixels, previews and
+# compare take the crop; cropped renders resume and merge. Skipped without
+# the utilities.
+add_test(NAME cli.crop_is_the_data_window
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/crop_window_test.sh $<TARGET_FILE:phosphor>
+          ${CMAKE_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/crop-window)
+add_test(NAME cli.cropped_renders_resume_and_merge
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/batch/crop_resume_merge_test.sh $<TARGET_FILE:phosphor>
+          ${CMAKE_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/crop-resume-merge)
+set_tests_properties(cli.crop_is_the_data_window cli.cropped_renders_resume_and_merge PROPERTIES
+  LABELS render SKIP_RETURN_CODE 77 TIMEOUT 300)

@@ -15,17 +15,46 @@
 namespace phosphor {
 namespace {
 
-FloatImage readImage(const std::string& path) {
+// An image's pixels (its data window) and where they lie in the image.
+struct WindowedImage {
+  FloatImage pixels;
+  ImageWindows windows;
+};
+
+WindowedImage readImage(const std::string& path) {
   auto in = openInputImage(path);
-  FloatImage img;
+  WindowedImage img;
   const OIIO::ImageSpec& spec = in->spec();
-  img.width = spec.width;
-  img.height = spec.height;
-  img.channels = spec.channelnames;
-  img.pixels.resize(std::size_t(spec.width) * spec.height * spec.nchannels);
-  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, img.pixels.data()))
+  img.windows = imageWindows(spec, path);
+  img.pixels.width = spec.width;
+  img.pixels.height = spec.height;
+  img.pixels.channels = spec.channelnames;
+  img.pixels.pixels.resize(std::size_t(spec.width) * spec.height * spec.nchannels);
+  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, img.pixels.pixels.data()))
     throw std::runtime_error(path + ": cannot read the pixels: " + in->geterror());
   return img;
+}
+
+// The reference's pixels of the image's data window: a crop compares with
+// the same pixels of a whole reference (or of a crop that holds it).
+FloatImage referencePixelsOf(const WindowedImage& image, const WindowedImage& reference, const CompareOptions& o) {
+  const ImageWindows &a = image.windows, &r = reference.windows;
+  if (a.width != r.width || a.height != r.height)
+    throw std::runtime_error(fmt::format("{} is {}x{} but {} is {}x{}", o.image, a.width, a.height, o.reference,
+                                         r.width, r.height));
+  if (a.data.x0 < r.data.x0 || a.data.y0 < r.data.y0 || a.data.x1 > r.data.x1 || a.data.y1 > r.data.y1)
+    throw std::runtime_error(fmt::format("{} holds {} but the reference {} only {}", o.image, describeWindows(a),
+                                         o.reference, describeWindows(r)));
+  if (a.data == r.data) return reference.pixels;
+  const FloatImage& full = reference.pixels;
+  FloatImage cut{a.data.width(), a.data.height(), full.channels, {}};
+  const std::size_t nc = full.channels.size();
+  cut.pixels.reserve(cut.pixelCount() * nc);
+  for (int y = a.data.y0; y < a.data.y1; ++y) {
+    const float* row = &full.pixels[(std::size_t(y - r.data.y0) * full.width + (a.data.x0 - r.data.x0)) * nc];
+    cut.pixels.insert(cut.pixels.end(), row, row + std::size_t(a.data.width()) * nc);
+  }
+  return cut;
 }
 
 std::vector<std::string> missingFrom(const FloatImage& img, const std::vector<std::string>& names) {
@@ -35,10 +64,7 @@ std::vector<std::string> missingFrom(const FloatImage& img, const std::vector<st
   return missing;
 }
 
-void requireSameShape(const FloatImage& a, const FloatImage& r, const CompareOptions& o) {
-  if (a.width != r.width || a.height != r.height)
-    throw std::runtime_error(fmt::format("{} is {}x{} but {} is {}x{}", o.image, a.width, a.height, o.reference,
-                                         r.width, r.height));
+void requireSameChannels(const FloatImage& a, const FloatImage& r, const CompareOptions& o) {
   std::vector<std::string> notInReference = missingFrom(r, a.channels), notInImage = missingFrom(a, r.channels);
   if (!notInReference.empty() || !notInImage.empty()) {
     std::string why;
@@ -82,8 +108,10 @@ CLI::App* addCompareCommand(CLI::App& app, CompareOptions& o) {
 int runCompare(const CompareOptions& o) {
   if (o.whiteLuminance && !(*o.whiteLuminance > 0.0 && std::isfinite(*o.whiteLuminance)))
     throw std::runtime_error("--white must be a positive luminance");
-  FloatImage image = readImage(o.image), reference = readImage(o.reference);
-  requireSameShape(image, reference, o);
+  const WindowedImage windowed = readImage(o.image);
+  const FloatImage& image = windowed.pixels;
+  const FloatImage reference = referencePixelsOf(windowed, readImage(o.reference), o);
+  requireSameChannels(image, reference, o);
 
   auto errorsOf = [&](const std::string& name) {
     return channelErrors(image, image.channel(name), reference, reference.channel(name));
@@ -93,8 +121,10 @@ int runCompare(const CompareOptions& o) {
   std::optional<ColourErrors> colour = colourErrors(image, reference, o.whiteLuminance);
 
   if (o.json) {
+    const PixelWindow& w = windowed.windows.data;
     fmt::print("{{\n  \"image\": \"{}\",\n  \"reference\": \"{}\",\n  \"width\": {},\n  \"height\": {},\n",
                o.image, o.reference, image.width, image.height);
+    fmt::print("  \"window\": [{}, {}, {}, {}],\n", w.x0, w.y0, w.x1, w.y1);
     fmt::print("  \"luminance\": {{\"channel\": \"{}\", {}}},\n", luminance, jsonMetrics(lum));
     if (colour)
       fmt::print("  \"CIEDE2000\": {{\"mean\": {:.9g}, \"whiteLuminance\": {:.9g}, \"nonFinite\": {}}},\n",

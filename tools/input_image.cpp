@@ -1,5 +1,7 @@
 #include "input_image.h"
 
+#include <fmt/core.h>
+
 #include <cmath>
 #include <cstdlib>
 #include <stdexcept>
@@ -36,6 +38,23 @@ std::unique_ptr<OIIO::ImageInput> openInputImage(const std::filesystem::path& pa
   const OIIO::ImageSpec& spec = in->spec();
   requireImageSize(path, spec.width, spec.height, spec.nchannels);
   return in;
+}
+
+ImageWindows imageWindows(const OIIO::ImageSpec& spec, const std::filesystem::path& path) {
+  ImageWindows w{spec.full_width, spec.full_height, {spec.x, spec.y, spec.x + spec.width, spec.y + spec.height}};
+  if (spec.full_x != 0 || spec.full_y != 0)
+    throw std::runtime_error(fmt::format("{}: its display window starts at ({}, {}), not at pixel (0, 0)",
+                                         path.string(), spec.full_x, spec.full_y));
+  if (w.data.x0 < 0 || w.data.y0 < 0 || w.data.x1 > w.width || w.data.y1 > w.height)
+    throw std::runtime_error(fmt::format("{}: its data window [{}, {}, {}, {}] does not lie inside its {}x{} display window",
+                                         path.string(), w.data.x0, w.data.y0, w.data.x1, w.data.y1, w.width, w.height));
+  return w;
+}
+
+std::string describeWindows(const ImageWindows& w) {
+  if (w.data == PixelWindow{0, 0, w.width, w.height}) return fmt::format("the whole {}x{} image", w.width, w.height);
+  return fmt::format("the crop [{}, {}, {}, {}] of a {}x{} image", w.data.x0, w.data.y0, w.data.x1, w.data.y1, w.width,
+                     w.height);
 }
 
 double headerNumber(const OIIO::ImageSpec& spec, const std::filesystem::path& path, const char* key,

@@ -62,6 +62,11 @@ void mergeImages(const std::vector<std::string>& paths, const std::string& outpu
   for (const std::string& p : paths) parts.push_back(readPart(p));
   const ExrPart& a = parts[0];
   for (const ExrPart& p : parts) {
+    // The same pixels of the same image: a crop is the data window.
+    const ImageWindows pw = imageWindows(p.spec, p.path), aw = imageWindows(a.spec, a.path);
+    if (pw != aw)
+      throw std::runtime_error(fmt::format("{}: cannot merge: it holds {} and {} {}", p.path, describeWindows(pw),
+                                           a.path, describeWindows(aw)));
     if (p.spec.width != a.spec.width || p.spec.height != a.spec.height || p.spec.channelnames != a.spec.channelnames)
       throw std::runtime_error(p.path + ": its size or channels differ from " + a.path + "'s");
     // Parts of one render read the same scene and files, byte for byte.

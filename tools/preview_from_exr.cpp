@@ -27,12 +27,14 @@ void writePreviewsFromExr(const std::filesystem::path& exr, const std::filesyste
     if (it == spec.channelnames.end()) throw std::runtime_error(exr.string() + ": no " + name + " layer to preview");
     c[k] = int(it - spec.channelnames.begin());
   }
-  Film film(spec.width, spec.height, {"X", "Y", "Z"});
+  // A crop's data window is the film's window: the previews show its pixels.
+  const ImageWindows windows = imageWindows(spec, exr);
+  Film film(windows.width, windows.height, windows.data, {"X", "Y", "Z"});
   for (int y = 0; y < spec.height; ++y)
     for (int x = 0; x < spec.width; ++x) {
       const float* p = &px[(std::size_t(y) * spec.width + x) * spec.nchannels];
       double v[3] = {p[c[0]], p[c[1]], p[c[2]]};
-      film.add(x, y, v);
+      film.add(windows.data.x0 + x, windows.data.y0 + y, v);
     }
   writePreviewPng(preview, film, PreviewOptions{});
   FalseColorOptions f;

@@ -270,8 +270,12 @@ int runRender(const RenderCommandOptions& o) {
   files.commit();
 
   double rate = out.seconds > 0 ? out.paths / out.seconds : 0.0;
-  fmt::print(stderr, "phosphor: {}x{}, {} spp in {:.2f} s, {:.3f} Msamples/s, {:.3f} Mrays/s{}{} -> {}\n",
-             scene.camera().width(), scene.camera().height(), out.passes, out.seconds, rate * 1e-6,
+  const PixelWindow& crop = out.film.window();
+  fmt::print(stderr, "phosphor: {}x{}{}, {} spp in {:.2f} s, {:.3f} Msamples/s, {:.3f} Mrays/s{}{} -> {}\n",
+             scene.camera().width(), scene.camera().height(),
+             out.film.holdsWholeImage() ? ""
+                 : fmt::format(" (the crop [{}, {}, {}, {}])", crop.x0, crop.y0, crop.x1, crop.y1),
+             out.passes, out.seconds, rate * 1e-6,
              out.seconds > 0 ? out.rays / out.seconds * 1e-6 : 0.0,
              out.nonFinite ? fmt::format(", {} non-finite samples discarded", out.nonFinite) : "",
              out.interrupted ? ", interrupted" : "",

@@ -22,6 +22,15 @@ ResumedRender readRenderToResume(const std::filesystem::path& exr, const Scene& 
   if (!std::filesystem::exists(exr)) throw std::runtime_error(name + ": no such image to resume");
   auto in = openInputImage(exr);
   const OIIO::ImageSpec& spec = in->spec();
+  // The pixels first: a crop is the file's data window, and a resume
+  // continues those pixels only (before the settings, since an edited crop
+  // changes the scene's hash too, and this says what changed).
+  const CameraDesc& cam = scene.cameraDesc();
+  const ImageWindows held = imageWindows(spec, exr), wanted{cam.width, cam.height, pixelWindow(cam)};
+  if (held != wanted)
+    throw std::runtime_error(fmt::format("{}: cannot resume: it holds {} and this render {}; resume with the "
+                                         "crop and resolution it was rendered with",
+                                         name, describeWindows(held), describeWindows(wanted)));
   for (const auto& [key, value] : settings) {
     if (key == kInputsAttribute) {
       std::string change = describeInputChange(spec.get_string_attribute(key), value);
@@ -35,10 +44,6 @@ ResumedRender readRenderToResume(const std::filesystem::path& exr, const Scene& 
   for (int c = 0; c < spec.nchannels; ++c)
     if (spec.channelformat(c) != OIIO::TypeDesc::FLOAT)
       throw std::runtime_error(name + ": cannot resume a half-float image (render without --half)");
-  const CameraDesc& cam = scene.cameraDesc();
-  if (spec.width != cam.width || spec.height != cam.height)
-    throw std::runtime_error(fmt::format("{}: cannot resume: it is {}x{}, the render {}x{}", name, spec.width,
-                                         spec.height, cam.width, cam.height));
   std::vector<float> px(std::size_t(spec.width) * spec.height * spec.nchannels);
   if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, px.data()))
     throw std::runtime_error(name + ": cannot read: " + in->geterror());
@@ -65,12 +70,12 @@ ResumedRender readRenderToResume(const std::filesystem::path& exr, const Scene& 
   out.firstSample = std::uint32_t(first);
   out.seconds = headerNumber(spec, exr, "phosphor:seconds", "0");
 
-  const PixelWindow w = pixelWindow(cam);
+  const PixelWindow w = held.data;  // the file's pixels, rows from the window's top
   std::uint32_t fewest = ~0u;
   std::vector<double> means(source.size());
   for (int y = w.y0; y < w.y1; ++y)
     for (int x = w.x0; x < w.x1; ++x) {
-      const float* p = &px[(std::size_t(y) * spec.width + x) * spec.nchannels];
+      const float* p = &px[(std::size_t(y - w.y0) * spec.width + (x - w.x0)) * spec.nchannels];
       for (std::size_t c = 0; c < source.size(); ++c) means[c] = p[source[c]];
       std::uint32_t count = std::uint32_t(spp);
       if (countChannel >= 0) {

@@ -51,12 +51,15 @@ std::vector<float> previewPixels(const Film& film, const PreviewOptions& o) {
   requireNames(config, o, path);
   int cx = channel(film, "X"), cy = channel(film, "Y"), cz = channel(film, "Z");
 
-  std::size_t n = std::size_t(film.width()) * film.height();
+  // The pixels rendered (a crop's window), and so their exposure: a PNG has
+  // no display window to place them in (README "Output").
+  const PixelWindow w = film.window();
+  std::size_t n = w.pixels();
   std::vector<float> rgb(3 * n);
   double logSum = 0.0;
-  for (int y = 0; y < film.height(); ++y)
-    for (int x = 0; x < film.width(); ++x) {
-      std::size_t p = std::size_t(y) * film.width() + x;
+  for (int y = w.y0; y < w.y1; ++y)
+    for (int x = w.x0; x < w.x1; ++x) {
+      std::size_t p = std::size_t(y - w.y0) * w.width() + (x - w.x0);
       rgb[3 * p] = float(film.mean(x, y, cx));
       rgb[3 * p + 1] = float(film.mean(x, y, cy));
       rgb[3 * p + 2] = float(film.mean(x, y, cz));
@@ -81,7 +84,7 @@ std::vector<float> previewPixels(const Film& film, const PreviewOptions& o) {
   t->setView(o.view.c_str());
   try {
     OCIO::ConstCPUProcessorRcPtr cpu = config->getProcessor(t)->getDefaultCPUProcessor();
-    OCIO::PackedImageDesc image(rgb.data(), film.width(), film.height(), 3);
+    OCIO::PackedImageDesc image(rgb.data(), w.width(), w.height(), 3);
     cpu->apply(image);
   } catch (const OCIO::Exception& e) {
     throw std::runtime_error(path.string() + ": OpenColorIO cannot build the view: " + e.what());
@@ -91,7 +94,7 @@ std::vector<float> previewPixels(const Film& film, const PreviewOptions& o) {
 }
 
 void writePreviewPng(const std::filesystem::path& path, const Film& film, const PreviewOptions& o) {
-  writePng8(path, film.width(), film.height(), previewPixels(film, o));
+  writePng8(path, film.window().width(), film.window().height(), previewPixels(film, o));
 }
 
 }  // namespace phosphor

@@ -30,8 +30,9 @@ struct PreviewOptions {
 // a long render (std::runtime_error listing the valid names).
 void validatePreviewOptions(const PreviewOptions& options);
 
-// The film's display-referred values in [0, 1], interleaved RGB. The film
-// must have channels X, Y, Z.
+// The film's display-referred values in [0, 1], interleaved RGB, for the
+// pixels of its window (a crop's, else the whole image). The film must have
+// channels X, Y, Z.
 std::vector<float> previewPixels(const Film& film, const PreviewOptions& options);
 
 // Writes the preview PNG atomically (temporary file, then rename).

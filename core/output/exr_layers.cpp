@@ -43,6 +43,8 @@ ExrImage exrImageFromFilm(const Film& film, const ExrColorOptions& o) {
   ExrImage img;
   img.width = film.width();
   img.height = film.height();
+  const PixelWindow window = film.window();
+  if (!film.holdsWholeImage()) img.crop = window;
   std::vector<float> mean = film.meanImage();
   int cx = channel(film, "X"), cy = channel(film, "Y"), cz = channel(film, "Z");
   if (cx < 0 || cy < 0 || cz < 0) {
@@ -51,7 +53,7 @@ ExrImage exrImageFromFilm(const Film& film, const ExrColorOptions& o) {
     return img;
   }
   OCIO::ConstConfigRcPtr config = loadConfig(o);
-  std::size_t n = std::size_t(img.width) * img.height, nc = film.channelCount();
+  std::size_t n = window.pixels(), nc = film.channelCount();
   std::vector<float> rgb(3 * n);
   for (std::size_t p = 0; p < n; ++p) {
     rgb[3 * p] = mean[p * nc + cx];
@@ -62,7 +64,7 @@ ExrImage exrImageFromFilm(const Film& film, const ExrColorOptions& o) {
   // The scene-linear conversion is linear, so it applies to absolute values.
   OCIO::ConstCPUProcessorRcPtr toRgb =
       config->getProcessor("CIE-XYZ-D65", o.colorspace.c_str())->getDefaultCPUProcessor();
-  OCIO::PackedImageDesc desc(rgb.data(), img.width, img.height, 3);
+  OCIO::PackedImageDesc desc(rgb.data(), window.width(), window.height(), 3);
   toRgb->apply(desc);
 
   // Primaries and white of the output space, as OCIO sees them.
@@ -100,7 +102,10 @@ ExrImage exrImageFromFilm(const Film& film, const ExrColorOptions& o) {
     for (int c = 0; c < 3; ++c) px[c] = std::isfinite(rgb[3 * p + c]) ? rgb[3 * p + c] : 0.0f;
     for (int c = 0; c < 3; ++c) px[3 + c] = xyz[3 * p + c];
     for (std::size_t e = 0; e < extra.size(); ++e) px[6 + e] = mean[p * nc + extra[e]];
-    if (counts) px[out - 1] = float(film.count(int(p % std::size_t(film.width())), int(p / std::size_t(film.width()))));
+    if (counts) {
+      const std::size_t w = std::size_t(window.width());
+      px[out - 1] = float(film.count(window.x0 + int(p % w), window.y0 + int(p / w)));
+    }
   }
   img.metadata = {{"oiio:ColorSpace", o.colorspace}, {"phosphor:colorspace", o.colorspace},
                   {"phosphor:ocioConfig", ocioConfigPath(o.config).string()}};

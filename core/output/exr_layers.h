@@ -15,13 +15,17 @@
 #include <vector>
 
 #include "core/render/film.h"
+#include "core/render/pixel_window.h"
 
 namespace phosphor {
 
 struct ExrImage {
-  int width = 0, height = 0;
+  int width = 0, height = 0;         // the image (the EXR's display window)
+  std::optional<PixelWindow> crop;   // the pixels held (its data window), when not the whole image
   std::vector<std::string> channels;
-  std::vector<float> pixels;  // interleaved
+  std::vector<float> pixels;  // the data window's, rows from its top, interleaved channels
+
+  PixelWindow dataWindow() const { return crop.value_or(PixelWindow{0, 0, width, height}); }
   std::vector<std::pair<std::string, std::string>> metadata;  // oiio:ColorSpace and the like
   std::optional<std::vector<float>> chromaticities;           // 8 floats: R, G, B, white (x, y)
 };
@@ -35,6 +39,7 @@ struct ExrColorOptions {
 // name does not exist.
 void validateExrColorOptions(const ExrColorOptions& options);
 
+// The film's window (a crop) becomes the data window; the image, the display window.
 ExrImage exrImageFromFilm(const Film& film, const ExrColorOptions& options);
 
 // The per-pixel sample count, written only when the counts differ (an

@@ -13,10 +13,31 @@ void writeExr(const std::filesystem::path& path, const Film& film, const ImageMe
   ExrImage image;
   image.width = film.width();
   image.height = film.height();
+  if (!film.holdsWholeImage()) image.crop = film.window();
   image.channels = film.channels();
   image.pixels = film.meanImage();
   writeExr(path, image, metadata);
 }
+
+namespace {
+
+// The pixels held are the data window (a crop); the image is the display
+// window, as compositors read a crop. Both start at the image's top-left
+// pixel (0, 0).
+OIIO::ImageSpec windowedSpec(const ExrImage& image, OIIO::TypeDesc format) {
+  const PixelWindow data = image.dataWindow();
+  if (image.pixels.size() != data.pixels() * image.channels.size())
+    throw std::logic_error("the EXR's pixels do not fill its data window");
+  OIIO::ImageSpec spec(data.width(), data.height(), static_cast<int>(image.channels.size()), format);
+  spec.x = data.x0;
+  spec.y = data.y0;
+  spec.full_x = spec.full_y = 0;
+  spec.full_width = image.width;
+  spec.full_height = image.height;
+  return spec;
+}
+
+}  // namespace
 
 void validateExrStorage(const ExrStorage& storage) {
   for (const char* c : {"zip", "piz", "dwaa", "none"})
@@ -40,8 +61,7 @@ void writeExr(const std::filesystem::path& path, const ExrImage& image, const Im
         ++clamped;
       }
 
-  OIIO::ImageSpec spec(image.width, image.height, static_cast<int>(image.channels.size()),
-                       storage.half ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::FLOAT);
+  OIIO::ImageSpec spec = windowedSpec(image, storage.half ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::FLOAT);
   spec.channelnames = image.channels;
   spec.attribute("compression", storage.compression);
   for (const auto& [key, value] : metadata) spec.attribute(key, value);

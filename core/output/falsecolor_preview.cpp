@@ -160,8 +160,9 @@ LuminanceRange falseColorRange(const Film& film, const FalseColorOptions& o) {
   validateFalseColorOptions(o);
   int cy = luminanceChannel(film);
   std::vector<double> positive;
-  for (int y = 0; y < film.height(); ++y)
-    for (int x = 0; x < film.width(); ++x) {
+  const PixelWindow window = film.window();
+  for (int y = window.y0; y < window.y1; ++y)
+    for (int x = window.x0; x < window.x1; ++x) {
       double v = film.mean(x, y, cy) * o.luminanceScale;
       if (v > 0.0 && std::isfinite(v)) positive.push_back(v);
     }
@@ -191,11 +192,13 @@ LuminanceRange falseColorRange(const Film& film, const FalseColorOptions& o) {
 FalseColorImage falseColorImage(const Film& film, const FalseColorOptions& o) {
   LuminanceRange range = falseColorRange(film, o);
   int cy = luminanceChannel(film);
-  const int w = film.width(), h = film.height();
+  // The pixels rendered (a crop's window), as the colour preview shows them.
+  const PixelWindow window = film.window();
+  const int w = window.width(), h = window.height();
   std::vector<float> t(std::size_t(w) * h);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
-      double v = film.mean(x, y, cy) * o.luminanceScale;
+      double v = film.mean(window.x0 + x, window.y0 + y, cy) * o.luminanceScale;
       t[std::size_t(y) * w + x] = std::isfinite(v) ? scalePosition(v, range) : NAN;
     }
   OIIO::ImageBuf image = colourise(t, w, h, o.map);

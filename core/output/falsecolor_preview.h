@@ -8,7 +8,8 @@
 // "plasma"), sRGB-encoded as the published maps are (OpenImageIO holds
 // them linear), and the labels are drawn with OpenImageIO's render_text.
 // Luminance below the range takes the map's first colour, above it the last;
-// non-finite pixels are black, so they stand out.
+// non-finite pixels are black, so they stand out. The image is the film's
+// window (a crop's pixels, else the whole image), as the colour preview's.
 
 #include <filesystem>
 #include <optional>

@@ -1,17 +1,27 @@
 #include "film.h"
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace phosphor {
+namespace {
 
-Film::Film(int width, int height, std::vector<std::string> channels)
-    : width_(width), height_(height), channels_(std::move(channels)),
-      sums_(std::size_t(width) * height * channels_.size(), 0.0),
-      counts_(std::size_t(width) * height, 0u) {}
+// Checked before anything is allocated (the scene parser has refused such crops already).
+PixelWindow insideTheImage(int width, int height, PixelWindow w) {
+  if (w.x0 < 0 || w.y0 < 0 || w.x1 > width || w.y1 > height || w.x1 <= w.x0 || w.y1 <= w.y0)
+    throw std::logic_error("the film's window lies outside its image or is empty");
+  return w;
+}
+
+}  // namespace
+
+Film::Film(int width, int height, PixelWindow window, std::vector<std::string> channels)
+    : width_(width), height_(height), window_(insideTheImage(width, height, window)),
+      channels_(std::move(channels)), sums_(window_.pixels() * channels_.size(), 0.0), counts_(window_.pixels(), 0u) {}
 
 double Film::mean(int x, int y, std::size_t c) const {
   std::uint32_t n = count(x, y);
-  return n ? sums_[(std::size_t(y) * width_ + x) * channels_.size() + c] / n : 0.0;
+  return n ? sums_[index(x, y) * channels_.size() + c] / n : 0.0;
 }
 
 std::vector<float> Film::meanImage() const {

@@ -6,8 +6,10 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include <algorithm>
 #include <filesystem>
 
+#include "core/output/exr_layers.h"
 #include "core/output/exr_output.h"
 
 namespace phosphor {
@@ -63,6 +65,67 @@ TEST(ExrOutput, WritesChannelsAndMetadataAtomically) {
 
   // A directory that does not exist: an error naming the file, nothing written.
   EXPECT_THROW(writeExr(dir / "missing" / "x.exr", film, {}), std::runtime_error);
+  std::filesystem::remove_all(dir);
+}
+
+// A crop is the EXR's data window and the image its display window (what
+// compositors expect): every layer holds the crop's pixels only, at their
+// image coordinates, and the sample counts are the crop's (no count channel
+// when every pixel of the crop has the same count).
+TEST(ExrOutput, CropIsTheDataWindow) {
+  std::filesystem::path dir = std::filesystem::temp_directory_path() / "phosphor_exr_crop_test";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const PixelWindow crop{2, 1, 5, 3};
+  Film film(6, 4, crop, {"X", "Y", "Z", "melanopic"});
+  for (int y = crop.y0; y < crop.y1; ++y)
+    for (int x = crop.x0; x < crop.x1; ++x) {
+      double v[4] = {double(x), double(y), 1.0, 10.0 * x + y};
+      film.add(x, y, v);
+      film.add(x, y, v);
+    }
+  ExrImage image = exrImageFromFilm(film, ExrColorOptions{});
+  EXPECT_EQ(image.dataWindow(), crop);
+  const std::filesystem::path path = dir / "crop.exr";
+  writeExr(path, image, {});
+
+  auto in = OIIO::ImageInput::open(path.string());
+  ASSERT_TRUE(in);
+  const OIIO::ImageSpec& spec = in->spec();
+  EXPECT_EQ(spec.x, 2);
+  EXPECT_EQ(spec.y, 1);
+  EXPECT_EQ(spec.width, 3);
+  EXPECT_EQ(spec.height, 2);
+  EXPECT_EQ(spec.full_x, 0);
+  EXPECT_EQ(spec.full_y, 0);
+  EXPECT_EQ(spec.full_width, 6);
+  EXPECT_EQ(spec.full_height, 4);
+  // OpenEXR keeps channels sorted by name (after R, G, B, which OIIO puts first).
+  auto channel = [&](const char* name) {
+    auto it = std::find(spec.channelnames.begin(), spec.channelnames.end(), name);
+    EXPECT_NE(it, spec.channelnames.end()) << name;
+    return int(it - spec.channelnames.begin());
+  };
+  const int cx = channel("XYZ.X"), cy = channel("XYZ.Y"), cm = channel("melanopic");
+  EXPECT_EQ(spec.nchannels, 7);
+  std::vector<float> px(std::size_t(spec.width) * spec.height * spec.nchannels);
+  ASSERT_TRUE(in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, px.data()));
+  for (int y = crop.y0; y < crop.y1; ++y)
+    for (int x = crop.x0; x < crop.x1; ++x) {
+      const float* p = &px[(std::size_t(y - spec.y) * spec.width + (x - spec.x)) * spec.nchannels];
+      EXPECT_EQ(p[cx], float(x)) << x << ", " << y;
+      EXPECT_EQ(p[cy], float(y)) << x << ", " << y;
+      EXPECT_EQ(p[cm], float(10 * x + y)) << x << ", " << y;
+    }
+  in->close();
+
+  // One pixel with a sample more: the count channel, in the data window too.
+  double v[4] = {2.0, 1.0, 1.0, 21.0};
+  film.add(2, 1, v);
+  image = exrImageFromFilm(film, ExrColorOptions{});
+  ASSERT_EQ(image.channels.back(), kSampleCountChannel);
+  EXPECT_EQ(image.pixels[image.channels.size() - 1], 3.0f);  // pixel (2, 1), the window's first
+  EXPECT_EQ(image.pixels[2 * image.channels.size() - 1], 2.0f);
   std::filesystem::remove_all(dir);
 }
 

@@ -1,0 +1,73 @@
+#!/usr/bin/env bash
+# Crops through --resume and merge (a crop is the EXR's data window): a
+# cropped render continued from a shorter one, or from one cut by SIGINT
+# (per-pixel counts in the crop's window), equals the uninterrupted cropped
+# render with the same seed to float rounding; parts of a cropped render
+# merge to the unsplit one; the results keep the crop's windows (read by
+# oiiotool); a resume with another crop is refused naming the file.
+#   crop_resume_merge_test.sh PHOSPHOR DATA_DIR WORK_DIR
+set -euo pipefail
+phosphor=$(realpath "$1") data=$(realpath "$2") work=$3
+here=$(cd "$(dirname "$0")" && pwd)
+rm -rf "$work" && mkdir -p "$work" && cd "$work"
+fail() { echo "FAIL: $*"; exit 1; }
+# 160x120 pixels, the crop [37, 21, 141, 99]: 104x78, off the tile grid.
+python3 "$here/../render/crop_scenes.py" "$data" . 160 120 37 21 141 99
+common=(-q --seed 4)
+windows() {  # the crop's windows, as OpenImageIO reads them
+  oiiotool --info -v "$1" > "$1.info"
+  grep -q "$1 *: *104 x *78," "$1.info" && grep -q 'pixel data origin: x=37, y=21' "$1.info" &&
+    grep -q 'full/display size: 160 x 120' "$1.info" || { cat "$1.info"; fail "$1: not the crop's windows"; }
+}
+same() {
+  "$phosphor" compare "$1" "$2" --json | python3 -c '
+import json, sys
+m = json.load(sys.stdin)
+worst = max(c["relMSE"] for c in m["channels"].values())
+assert worst < 1e-12, f"relative MSE {worst}"
+print(f"'"$1"': worst channel relMSE {worst:.3g}")'
+}
+"$phosphor" render crop.json -o whole.exr --spp 120 "${common[@]}"
+windows whole.exr
+
+# A shorter render continued.
+"$phosphor" render crop.json -o short.exr --spp 30 "${common[@]}"
+"$phosphor" render crop.json -o short.exr --spp 120 --resume "${common[@]}"
+windows short.exr
+same short.exr whole.exr
+
+# Cut by SIGINT, longer each try until the render has written an image.
+interrupt() {
+  local delay=$1 out=$2; shift 2
+  for _ in 1 2 3 4 5; do
+    rm -f "$out"
+    "$phosphor" render "$@" -o "$out" &
+    local pid=$!
+    sleep "$delay"
+    kill -INT "$pid" 2> /dev/null || true
+    set +e; wait "$pid"; rc=$?; set -e
+    [[ -f $out ]] && return 0
+    delay=$(python3 -c "print($delay * 3)")
+  done
+  fail "no image after five interrupts"
+}
+interrupt 0.4 cut.exr crop.json --spp 120 "${common[@]}"
+[[ $rc -eq 130 ]] || echo "note: the render finished before the interrupt (rc $rc)"
+windows cut.exr
+"$phosphor" render crop.json -o cut.exr --spp 120 --resume "${common[@]}"
+same cut.exr whole.exr
+
+# Parts of the cropped render merged.
+"$phosphor" render crop.json -o part1.exr --spp 50 "${common[@]}"
+"$phosphor" render crop.json -o part2.exr --spp 70 --first-sample 50 "${common[@]}"
+"$phosphor" merge part2.exr part1.exr -o merged.exr -q
+windows merged.exr
+same merged.exr whole.exr
+
+# Another crop (here none) refused, naming the file.
+if "$phosphor" render whole.json -o short.exr --spp 200 --resume "${common[@]}" 2> other.log; then
+  fail "a resume without the crop was accepted"
+fi
+grep -q "short.exr: cannot resume: it holds the crop \[37, 21, 141, 99\] of a 160x120 image and this render the whole 160x120 image" other.log ||
+  { cat other.log; fail "the message"; }
+echo "crop_resume_merge_test: cropped renders resume and merge to the uninterrupted one"
