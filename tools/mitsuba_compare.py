@@ -59,6 +59,9 @@ def read_xyz(path):
         import OpenImageIO as oiio
         inp = oiio.ImageInput.open(str(path))
         spec = inp.spec()
+        # Mitsuba renders the whole image; a crop (Phosphor's data window) would not line up.
+        if (spec.x, spec.y, spec.width, spec.height) != (spec.full_x, spec.full_y, spec.full_width, spec.full_height):
+            sys.exit(f"mitsuba_compare: {path}: holds a crop of the image (its data window); render it whole")
         names = list(spec.channelnames)
         px = inp.read_image(0, 0, 0, spec.nchannels, "float")
         inp.close()

@@ -4,7 +4,8 @@
 # (per-pixel counts in the crop's window), equals the uninterrupted cropped
 # render with the same seed to float rounding; parts of a cropped render
 # merge to the unsplit one; the results keep the crop's windows (read by
-# oiiotool); a resume with another crop is refused naming the file.
+# oiiotool), and so does a batch's merge and its preview; a resume with
+# another crop is refused naming the file.
 #   crop_resume_merge_test.sh PHOSPHOR DATA_DIR WORK_DIR
 set -euo pipefail
 phosphor=$(realpath "$1") data=$(realpath "$2") work=$3
@@ -70,4 +71,14 @@ if "$phosphor" render whole.json -o short.exr --spp 200 --resume "${common[@]}" 
 fi
 grep -q "short.exr: cannot resume: it holds the crop \[37, 21, 141, 99\] of a 160x120 image and this render the whole 160x120 image" other.log ||
   { cat other.log; fail "the message"; }
+# A batch of parts: merged, then previewed from the merged EXR
+# (tools/preview_from_exr.cpp), which shows the crop's pixels.
+cat > split.json <<JSON
+{"scene": "$PWD/crop.json", "render": {"spp": 4}, "parts": 2,
+ "vary": [{"name": "seed", "key": "render.seed", "values": [4]}]}
+JSON
+"$phosphor" batch split.json --output batch -q 2> batch.log || { cat batch.log; fail "batch"; }
+cp batch/000_seed-4/image.exr batch.exr
+windows batch.exr
+oiiotool --info batch/000_seed-4/preview.png | grep -q '104 x *78' || fail "the batch's preview is not the crop's size"
 echo "crop_resume_merge_test: cropped renders resume and merge to the uninterrupted one"
