@@ -277,7 +277,7 @@ int runRender(const RenderCommandOptions& o) {
     meta.push_back({"phosphor:previewStops", float(shown->stops)});
   }
   if (!pngOnly) writeExr(files.stagingPath(o.output), exrImageFromFilm(out.film, exrColor), meta, storage);
-  if (shown) writePreviewPng(files.stagingPath(previewPath), *shown, out.film.width(), out.film.height());
+  if (shown) writePreviewPng(files.stagingPath(previewPath), *shown, out.film.window().width(), out.film.window().height());
   if (!o.falsecolor.empty()) {
     falsecolor.luminanceScale = 1.0 / desc.camera.exposure;
     std::string warning = writeFalseColorPng(files.stagingPath(o.falsecolor), out.film, falsecolor);
@@ -286,8 +286,12 @@ int runRender(const RenderCommandOptions& o) {
   files.commit();
 
   double rate = out.seconds > 0 ? out.paths / out.seconds : 0.0;
-  fmt::print(stderr, "phosphor: {}x{}, {} spp in {:.2f} s, {:.3f} Msamples/s, {:.3f} Mrays/s{}{} -> {}\n",
-             scene.camera().width(), scene.camera().height(), out.passes, out.seconds, rate * 1e-6,
+  const PixelWindow& crop = out.film.window();
+  fmt::print(stderr, "phosphor: {}x{}{}, {} spp in {:.2f} s, {:.3f} Msamples/s, {:.3f} Mrays/s{}{} -> {}\n",
+             scene.camera().width(), scene.camera().height(),
+             out.film.holdsWholeImage() ? ""
+                 : fmt::format(" (the crop [{}, {}, {}, {}])", crop.x0, crop.y0, crop.x1, crop.y1),
+             out.passes, out.seconds, rate * 1e-6,
              out.seconds > 0 ? out.rays / out.seconds * 1e-6 : 0.0,
              out.nonFinite ? fmt::format(", {} non-finite samples discarded", out.nonFinite) : "",
              out.interrupted ? ", interrupted" : "",

@@ -42,7 +42,7 @@ PreviewTransform previewTransform(const PreviewOptions& options);
 // stops (chosen, or automatic), and whether the display is sRGB (its
 // conversion from XYZ is OCIO's built-in sRGB one), so the PNG can say so.
 struct PreviewImage {
-  std::vector<float> rgb;  // display values in [0, 1], interleaved
+  std::vector<float> rgb;  // display values in [0, 1], interleaved, for the film's window
   PreviewTransform transform;
   double stops = 0.0;
   bool automatic = true;
@@ -50,8 +50,9 @@ struct PreviewImage {
 };
 PreviewImage renderPreview(const Film& film, const PreviewOptions& options);
 
-// The film's display-referred values in [0, 1], interleaved RGB. The film
-// must have channels X, Y, Z.
+// The film's display-referred values in [0, 1], interleaved RGB, for the
+// pixels of its window (a crop's, else the whole image). The film must have
+// channels X, Y, Z.
 std::vector<float> previewPixels(const Film& film, const PreviewOptions& options);
 
 // Writes the preview PNG atomically (temporary file, then rename), tagged

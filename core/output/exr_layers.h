@@ -16,13 +16,17 @@
 #include <vector>
 
 #include "core/render/film.h"
+#include "core/render/pixel_window.h"
 
 namespace phosphor {
 
 struct ExrImage {
-  int width = 0, height = 0;
+  int width = 0, height = 0;         // the image (the EXR's display window)
+  std::optional<PixelWindow> crop;   // the pixels held (its data window), when not the whole image
   std::vector<std::string> channels;
-  std::vector<float> pixels;  // interleaved
+  std::vector<float> pixels;  // the data window's, rows from its top, interleaved channels
+
+  PixelWindow dataWindow() const { return crop.value_or(PixelWindow{0, 0, width, height}); }
   std::vector<std::pair<std::string, std::string>> metadata;  // oiio:ColorSpace and the like
   std::optional<std::vector<float>> chromaticities;           // 8 floats: R, G, B, white (x, y)
   bool acesContainer = false;  // SMPTE ST 2065-4: half, uncompressed, acesImageContainerFlag
@@ -38,6 +42,7 @@ struct ExrColorOptions {
 // not linear.
 void validateExrColorOptions(const ExrColorOptions& options);
 
+// The film's window (a crop) becomes the data window; the image, the display window.
 ExrImage exrImageFromFilm(const Film& film, const ExrColorOptions& options);
 
 // The per-pixel sample count, written only when the counts differ (an
