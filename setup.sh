@@ -21,8 +21,11 @@ extra_packages=()
 with_mitsuba=0
 for arg in "$@"; do
   case "$arg" in
+    # -O1 and line tables only (-g1): what ASan needs for its reports,
+    # and a third less to compile than RelWithDebInfo's -O2 -g.
     --sanitize) build_dir=${BUILD_DIR:-build-asan}
-                cmake_args=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DPHOSPHOR_SANITIZE=ON) ;;
+                cmake_args=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG"
+                            -DPHOSPHOR_SANITIZE=ON) ;;
     --fuzz)     build_dir=${BUILD_DIR:-build-fuzz}
                 cmake_args=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ -DPHOSPHOR_FUZZ=ON)
                 build_target=phosphor_fuzzers
