@@ -1,5 +1,6 @@
 #include "batch_command.h"
 
+#include <CLI/CLI.hpp>
 #include <fmt/core.h>
 #include <fmt/format.h>
 

@@ -22,10 +22,15 @@
 // DIR/batch.sbatch (an array over the jobs, then the report) and, with
 // --submit, submits it with sbatch.
 
-#include <CLI/CLI.hpp>
 
 #include <optional>
 #include <string>
+
+// CLI11 is header-only and costs seconds per file: only the .cpp files that
+// declare options include it.
+namespace CLI {
+class App;
+}  // namespace CLI
 
 namespace phosphor {
 

@@ -6,10 +6,15 @@
 // Images of different size or different channels are an error naming both
 // files and what differs.
 
-#include <CLI/CLI.hpp>
 
 #include <optional>
 #include <string>
+
+// CLI11 is header-only and costs seconds per file: only the .cpp files that
+// declare options include it.
+namespace CLI {
+class App;
+}  // namespace CLI
 
 namespace phosphor {
 

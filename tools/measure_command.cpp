@@ -1,5 +1,6 @@
 #include "measure_command.h"
 
+#include <CLI/CLI.hpp>
 #include <fmt/core.h>
 #include <oneapi/tbb/global_control.h>
 

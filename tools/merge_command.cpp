@@ -1,5 +1,6 @@
 #include "merge_command.h"
 
+#include <CLI/CLI.hpp>
 #include <OpenImageIO/imageio.h>
 #include <fmt/core.h>
 #include <fmt/format.h>

@@ -9,10 +9,15 @@
 // overlapping sample ranges, different settings, or an interrupted render
 // (pixels with n or n + 1 samples) are errors naming the part.
 
-#include <CLI/CLI.hpp>
 
 #include <string>
 #include <vector>
+
+// CLI11 is header-only and costs seconds per file: only the .cpp files that
+// declare options include it.
+namespace CLI {
+class App;
+}  // namespace CLI
 
 namespace phosphor {
 

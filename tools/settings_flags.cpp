@@ -1,5 +1,6 @@
 #include "settings_flags.h"
 
+#include <CLI/CLI.hpp>
 #include <stdexcept>
 #include <string>
 

@@ -5,13 +5,18 @@
 // core/scene/setting_ranges.h and the names of core/scene/render_settings.h,
 // so a value the scene refuses the command line refuses, in the same words.
 
-#include <CLI/CLI.hpp>
 
 #include <cstdint>
 #include <optional>
 #include <string>
 
 #include "core/scene/render_settings.h"
+
+// CLI11 is header-only and costs seconds per file: only the .cpp files that
+// declare options include it.
+namespace CLI {
+class App;
+}  // namespace CLI
 
 namespace phosphor {
 

@@ -1,5 +1,6 @@
 #include "spectrum_commands.h"
 
+#include <CLI/CLI.hpp>
 #include <fmt/core.h>
 
 #include <filesystem>

@@ -2,9 +2,14 @@
 // `phosphor spectra` and `phosphor info`: what a lighting user asks of the
 // built-in data before rendering with it.
 
-#include <CLI/CLI.hpp>
 
 #include <string>
+
+// CLI11 is header-only and costs seconds per file: only the .cpp files that
+// declare options include it.
+namespace CLI {
+class App;
+}  // namespace CLI
 
 namespace phosphor {
 
