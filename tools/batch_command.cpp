@@ -40,10 +40,15 @@ void validateJobs(const BatchManifest& m, const std::vector<BatchJob>& jobs) {
   for (const BatchJob& job : jobs) {
     try {
       parseSceneText(job.scene.dump(2), job.name + "/scene.json", m.baseScene.parent_path(), builtinCatalog());
-      // Every part needs a sample (a part of none would be an empty render).
-      if (hasSensors(job) && sensorSppOf(m, job) < m.parts)
-        throw std::runtime_error(fmt::format("\"parts\": {} is more than its {} sensor samples", m.parts,
-                                             sensorSppOf(m, job)));
+      // Every part needs a sample (a part of none would be an empty render),
+      // and a sensor part whole batches (irradiance_measurement.h).
+      if (hasSensors(job)) {
+        const int spp = sensorSppOf(m, job);
+        checkSensorBatches(spp, kDefaultSensorBatches);
+        if (spp / kDefaultSensorBatches < m.parts)
+          throw std::runtime_error(fmt::format("\"parts\": {} is more than its {} sensor samples make in rounds of "
+                                               "{} (one sample per batch)", m.parts, spp, kDefaultSensorBatches));
+      }
     } catch (const std::exception& e) {
       std::vector<std::string> values;
       for (std::size_t k = 0; k < m.parameters.size(); ++k)
@@ -121,7 +126,9 @@ int renderSamples(const BatchManifest& m, const BatchJob& job, const JobPaths& p
     if (code != 0) return code;
   }
   if (hasSensors(job)) {
-    auto [first, count] = partRange(sensorSppOf(m, job), part, m.parts);
+    // In whole rounds of one sample per batch, so every part has each batch equally.
+    auto [firstRound, rounds] = partRange(sensorSppOf(m, job) / kDefaultSensorBatches, part, m.parts);
+    const int first = firstRound * kDefaultSensorBatches, count = rounds * kDefaultSensorBatches;
     MeasureCommandOptions s;
     s.scene = p.scene.string();
     s.sceneBaseDir = m.baseScene.parent_path().string();

@@ -65,6 +65,9 @@ CLI::App* addMeasureCommand(CLI::App& app, MeasureCommandOptions& o) {
   c->add_option("scene", o.scene, "Scene file with a \"sensors\" block")->required();
   c->add_option("-o,--output", o.output, "Results JSON (the CSV and grid PNGs go beside it)")->required();
   addSampleFlags(*c, o.samples, "Samples per sensor point (default: the scene's sensors.spp)");
+  c->add_option("--batches", o.batches,
+                "Independent randomisations the standard errors come from (default 16, at least 2); the samples "
+                "per point (and each --first-sample part's) must be a multiple of it, or measure refuses");
   addRenderSettingsFlags(*c, o.settings, SettingsFlagsFor::kSensors);
   c->add_flag("-q,--quiet", o.quiet, "No summary lines");
   return c;
@@ -75,6 +78,14 @@ void checkMeasureFlags(const MeasureCommandOptions& o) {
     throw std::runtime_error("-o must name a .json file (the CSV and grid images go beside it)");
   checkSampleFlags(o.samples);
   checkRenderSettingsFlags(o.settings);
+  if (o.batches < 2) throw std::runtime_error(fmt::format("--batches must be at least 2, found {}", o.batches));
+  if (o.samples.spp) {
+    try {
+      checkSensorBatches(*o.samples.spp, o.batches);
+    } catch (const std::runtime_error& e) {
+      throw std::runtime_error(fmt::format("--spp {}: {}", *o.samples.spp, e.what()));
+    }
+  }
 }
 
 int runMeasure(const MeasureCommandOptions& o) {
@@ -92,6 +103,11 @@ int runMeasure(const MeasureCommandOptions& o) {
   if (desc.sensors.empty()) throw std::runtime_error(o.scene + ": the scene has no \"sensors\" block");
   const std::uint32_t firstSample = o.samples.firstSample.value_or(0);
   requireSampleRange(firstSample, std::uint64_t(o.samples.spp.value_or(desc.sensors.spp)), "--first-sample with --spp");
+  try {
+    checkSensorBatches(o.samples.spp.value_or(desc.sensors.spp), o.batches);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(o.scene + ": sensors.spp: " + e.what() + ", or --spp");
+  }
   OutputFiles reports;
   std::vector<std::string> grids;
   for (const IrradianceGridDesc& g : desc.sensors.grids) grids.push_back(g.name);
@@ -104,12 +120,13 @@ int runMeasure(const MeasureCommandOptions& o) {
   if (o.samples.threads)
     limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, *o.samples.threads);
   IrradianceResults res =
-      measureSensors(scene, desc, catalog, withFlags(desc.render, o.settings), o.samples.spp.value_or(0), firstSample);
+      measureSensors(scene, desc, catalog, withFlags(desc.render, o.settings), o.samples.spp.value_or(0), firstSample,
+                     o.batches);
   res.inputs = hashSceneInputs(desc);
   writeIrradianceReports(reports, o.output, res, o.quiet);
   reports.commit();  // all or nothing: an earlier OUT.json stays until every report is written
-  fmt::print(stderr, "phosphor: {} sensor points, {} spp in {:.2f} s -> {}\n", res.readings.size(), res.spp,
-             res.seconds, o.output);
+  fmt::print(stderr, "phosphor: {} sensor points, {} spp in {} batches in {:.2f} s -> {}\n", res.readings.size(),
+             res.spp, res.batches, res.seconds, o.output);
   return 0;
 }
 

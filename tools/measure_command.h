@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/scene/scene_description.h"
+#include "integrators/irradiance/irradiance_measurement.h"
 #include "integrators/irradiance/irradiance_results.h"
 #include "output_paths.h"
 #include "settings_flags.h"
@@ -24,6 +25,7 @@ struct MeasureCommandOptions {
   std::string sceneBaseDir;  // relative paths in the scene resolve here (default: its folder)
   std::string outputRoot;    // when set, every output must lie under this folder (batch jobs)
   SampleFlags samples;           // --spp per point (default: the scene's sensors.spp), --first-sample, --threads
+  int batches = kDefaultSensorBatches;  // --batches: independent randomisations for the standard errors
   RenderSettingsFlags settings;  // the scene's render settings overridden (not --integrator: points are path traced)
   bool quiet = false;
 };

@@ -26,6 +26,15 @@ class PixelSampler {
     reversedIndex_ = reverseBits(index);
     pair_ = 0;
   }
+  // The same in one of several independent randomisations of the pixel's
+  // sequence: each `batch` has its own scrambling keys (and so its own
+  // shuffle), so the means of different batches are independent while each
+  // batch's samples stay stratified among themselves. Batches give honest
+  // standard errors for quasi-random samples (integrators/irradiance/).
+  void start(int x, int y, std::uint32_t index, std::uint32_t batch) {
+    start(x, y, index);
+    pixelKey_ = hash(pixelKey_ ^ hash(batch * 0x9e3779b9u + 0x2545f491u));
+  }
 
   // A 2D point in [0, 1)²; consumes one dimension pair.
   Vec2 next2D();

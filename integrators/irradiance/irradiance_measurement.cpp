@@ -47,10 +47,10 @@ SurfaceStart receiverAt(const Vec3& position, const Vec3& normal, const Material
 }
 
 struct MeasureThread : PathThread {
-  MeasureThread(const PathTracer& tracer, std::uint32_t seed, std::size_t channels)
-      : PathThread(tracer, seed), mean(channels), m2(channels) {}
+  MeasureThread(const PathTracer& tracer, std::uint32_t seed, std::size_t channels, int batches)
+      : PathThread(tracer, seed), sums(channels * std::size_t(batches)) {}
 
-  std::vector<double> mean, m2;  // Welford's running mean and squared deviations, per channel
+  std::vector<double> sums;  // per channel and batch, sums[c * batches + b]
 };
 
 std::vector<IrradianceReading> layOut(const IrradianceSensorsDesc& s, std::vector<IrradianceGrid>& grids) {
@@ -80,6 +80,17 @@ std::vector<IrradianceReading> layOut(const IrradianceSensorsDesc& s, std::vecto
 
 }  // namespace
 
+void checkSensorBatches(int spp, int batches) {
+  if (batches < 2)
+    throw std::runtime_error(fmt::format("--batches must be at least 2 (a standard error needs two), found {}", batches));
+  if (spp % batches == 0) return;
+  int lower = spp / batches * batches, upper = lower + batches;
+  throw std::runtime_error(fmt::format(
+      "{} samples per sensor point do not split into {} equal batches (the standard error's independent "
+      "randomisations): use a multiple of {} (such as {}{}), or other --batches",
+      spp, batches, batches, lower > 0 ? fmt::format("{} or ", lower) : "", upper));
+}
+
 IrradianceResults measureIrradiance(const Scene& scene, const SceneDescription& desc, const SpectrumCatalog& catalog,
                                     const IrradianceOptions& o) {
   const IrradianceSensorsDesc& sensors = desc.sensors;
@@ -101,6 +112,8 @@ IrradianceResults measureIrradiance(const Scene& scene, const SceneDescription& 
   }
   res.readings = layOut(sensors, res.grids);
   res.spp = o.sppOverride > 0 ? o.sppOverride : sensors.spp;
+  checkSensorBatches(res.spp, o.batches);
+  res.batches = o.batches;
   res.wavelengths = nameOf(o.wavelengths);
   res.firstSample = o.firstSample;
   res.seed = o.seed;
@@ -113,32 +126,30 @@ IrradianceResults measureIrradiance(const Scene& scene, const SceneDescription& 
   PathTracer tracer(scene, o.path);
   const Material receiver = whiteReceiver();
   const std::size_t channels = lighting.size();
-  tbb::enumerable_thread_specific<MeasureThread> threads([&] { return MeasureThread(tracer, o.seed, channels); });
+  const int batches = o.batches;
+  const double perBatch = double(res.spp / batches);
+  tbb::enumerable_thread_specific<MeasureThread> threads(
+      [&] { return MeasureThread(tracer, o.seed, channels, batches); });
   // No interrupt polling: a measurement writes no partial results.
   forEachItem(int(res.readings.size()), threads, [&](int i, MeasureThread& ts) {
     IrradianceReading& r = res.readings[std::size_t(i)];
-    std::vector<double>& mean = ts.mean;
-    std::vector<double>& m2 = ts.m2;
-    std::fill(mean.begin(), mean.end(), 0.0);
-    std::fill(m2.begin(), m2.end(), 0.0);
+    std::vector<double>& sums = ts.sums;
+    std::fill(sums.begin(), sums.end(), 0.0);
     const SurfaceStart receiverStart = receiverAt(r.position, r.normal, receiver);
-    for (int s = 0; s < res.spp; ++s) {
-      ts.sampler.start(i, kSensorRow, o.firstSample + static_cast<std::uint32_t>(s));
+    for (int j = 0; j < res.spp; ++j) {
+      const std::uint32_t s = o.firstSample + static_cast<std::uint32_t>(j);
+      const std::uint32_t batch = s % std::uint32_t(batches);
+      ts.sampler.start(i, kSensorRow, s / std::uint32_t(batches), batch);
       WavelengthSample lambda = wavelengths.sampleTuple(ts.sampler.next1D());
       LaneSpectrum l = tracer.trace(receiverStart, lambda, ts.sampler, ts.scratch, ts.stats);
       ts.weights->set(lighting, lambda, kPiD);  // E = π L_o of the white receiver
       ts.weights->apply(l, ts.values.data());
-      for (std::size_t c = 0; c < channels; ++c) {  // Welford
-        double d = ts.values[c] - mean[c];
-        mean[c] += d / double(s + 1);
-        m2[c] += d * (ts.values[c] - mean[c]);
-      }
+      for (std::size_t c = 0; c < channels; ++c) sums[c * std::size_t(batches) + batch] += ts.values[c];
     }
     r.samples = std::uint64_t(res.spp);
-    r.mean = mean;
-    r.standardError.resize(channels);
-    for (std::size_t c = 0; c < channels; ++c)
-      r.standardError[c] = res.spp > 1 ? std::sqrt(m2[c] / double(res.spp - 1) / double(res.spp)) : 0.0;
+    r.batchMeans.resize(sums.size());
+    for (std::size_t k = 0; k < sums.size(); ++k) r.batchMeans[k] = sums[k] / perBatch;
+    meanAndErrorFromBatches(r, batches);
   });
   res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return res;

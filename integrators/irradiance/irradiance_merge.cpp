@@ -28,6 +28,12 @@ IrradianceResults readIrradianceJson(const std::filesystem::path& path) {
       return v.get<std::int64_t>();
     };
     res.spp = int(count(j.at("spp"), "spp", 1, 2147483647));
+    if (!j.contains("batches"))
+      throw std::runtime_error("no \"batches\" recorded (an older Phosphor, whose standard errors used the i.i.d. "
+                               "formula and cannot be merged honestly): measure it again");
+    res.batches = int(count(j.at("batches"), "batches", 2, double(res.spp)));
+    if (res.spp % res.batches != 0)
+      throw std::runtime_error(fmt::format("spp {} is not a multiple of its {} batches", res.spp, res.batches));
     res.firstSample = std::uint32_t(count(j.at("firstSample"), "firstSample", 0, 4294967295.0));
     if (j.contains("settings"))
       for (const auto& [key, value] : j.at("settings").items()) res.settings.push_back({key, value.get<std::string>()});
@@ -56,6 +62,12 @@ IrradianceResults readIrradianceJson(const std::filesystem::path& path) {
         }
         reading.mean.push_back(v.at("mean"));
         reading.standardError.push_back(v.at("standardError"));
+        const auto& batchMeans = v.at("batchMeans");
+        if (!batchMeans.is_array() || batchMeans.size() != std::size_t(res.batches))
+          throw std::runtime_error(fmt::format("'{}' of reading {} has {} batch means, not {}", name,
+                                               res.readings.size(), batchMeans.is_array() ? batchMeans.size() : 0,
+                                               res.batches));
+        for (const auto& m : batchMeans) reading.batchMeans.push_back(m.get<double>());
       }
       if (reading.mean.size() != res.channels.size())
         throw std::runtime_error("readings have different channels");
@@ -99,6 +111,9 @@ IrradianceResults mergeIrradiance(const std::vector<IrradianceResults>& parts, c
     if (!change.empty()) throw std::runtime_error(names[p] + ": cannot merge: " + change);
     if (r.seed != out.seed || r.wavelengths != out.wavelengths)
       throw std::runtime_error(names[p] + ": seed or wavelength sampler differ from " + names[0] + "'s");
+    if (r.batches != out.batches)
+      throw std::runtime_error(fmt::format("{}: {} batches, but {} has {}: parts of one measurement share them",
+                                           names[p], r.batches, names[0], out.batches));
     if (r.settings != out.settings) {
       auto shown = [](const IrradianceResults& x) {
         std::string s;
@@ -136,17 +151,14 @@ IrradianceResults mergeIrradiance(const std::vector<IrradianceResults>& parts, c
     double n = 0.0;
     for (const IrradianceResults& r : parts) n += double(r.readings[i].samples);
     m.samples = std::uint64_t(n);
-    for (std::size_t c = 0; c < out.channels.size(); ++c) {
-      double mean = 0.0;
-      for (const IrradianceResults& r : parts) mean += double(r.readings[i].samples) * r.readings[i].mean[c] / n;
-      double m2 = 0.0;
-      for (const IrradianceResults& r : parts) {
-        double ni = double(r.readings[i].samples), se = r.readings[i].standardError[c], d = r.readings[i].mean[c] - mean;
-        m2 += se * se * ni * (ni - 1.0) + ni * d * d;
-      }
-      m.mean[c] = mean;
-      m.standardError[c] = n > 1.0 ? std::sqrt(m2 / (n - 1.0) / n) : 0.0;
+    // Every batch holds the same share of each part's samples, so the
+    // sample-count weights are the same for every batch.
+    std::fill(m.batchMeans.begin(), m.batchMeans.end(), 0.0);
+    for (const IrradianceResults& r : parts) {
+      const double weight = double(r.readings[i].samples) / n;
+      for (std::size_t k = 0; k < m.batchMeans.size(); ++k) m.batchMeans[k] += weight * r.readings[i].batchMeans[k];
     }
+    meanAndErrorFromBatches(m, out.batches);
   }
   return out;
 }

@@ -1,10 +1,13 @@
 #pragma once
 // Reading sensor results back (the JSON of irradiance_report.h, written
 // with 17 significant digits so that it round-trips) and merging the parts
-// of a measurement split by sample range: per point and channel, the
-// sample-count weighted mean, and the standard error from the pooled sum
-// of squares, Σ_i [SE_i² n_i (n_i − 1) + n_i (m_i − m)²], exactly what one
-// run over all the samples computes.
+// of a measurement split by sample range. A sample's batch depends only on
+// its index (irradiance_measurement.h), so each part holds spp_p / B
+// samples of every batch b: per point, channel and batch the merged batch
+// mean is the parts' batch means weighted by those counts, and the mean
+// and standard error follow from the merged batch means
+// (meanAndErrorFromBatches), exactly what one run over all the samples
+// computes.
 
 #include <filesystem>
 #include <vector>
@@ -16,8 +19,8 @@ namespace phosphor {
 // Throws std::runtime_error naming the file for anything unreadable.
 IrradianceResults readIrradianceJson(const std::filesystem::path& path);
 
-// Parts must have the same sensors, channels and seed, and disjoint sample
-// ranges; otherwise std::runtime_error naming the part.
+// Parts must have the same sensors, channels, seed and number of batches,
+// and disjoint sample ranges; otherwise std::runtime_error naming the part.
 IrradianceResults mergeIrradiance(const std::vector<IrradianceResults>& parts,
                                   const std::vector<std::string>& names);
 

@@ -72,9 +72,9 @@ void writeIrradianceCsv(const std::filesystem::path& path, const IrradianceResul
 
 void writeIrradianceJson(const std::filesystem::path& path, const IrradianceResults& res) {
   std::string t = "{\n";
-  t += fmt::format("  \"spp\": {},\n  \"firstSample\": {},\n  \"seed\": {},\n  \"seconds\": {:.3f},\n"
-                   "  \"wavelengths\": {},\n",
-                   res.spp, res.firstSample, res.seed, res.seconds, jsonString(res.wavelengths));
+  t += fmt::format("  \"spp\": {},\n  \"batches\": {},\n  \"firstSample\": {},\n  \"seed\": {},\n"
+                   "  \"seconds\": {:.3f},\n  \"wavelengths\": {},\n",
+                   res.spp, res.batches, res.firstSample, res.seed, res.seconds, jsonString(res.wavelengths));
   t += "  \"settings\": {";
   for (std::size_t i = 0; i < res.settings.size(); ++i)
     t += fmt::format("{}{}: {}", i ? ", " : "", jsonString(res.settings[i].first), jsonString(res.settings[i].second));
@@ -102,9 +102,14 @@ void writeIrradianceJson(const std::filesystem::path& path, const IrradianceResu
                      "\"normal\": [{:.6g}, {:.6g}, {:.6g}], \"samples\": {}, \"values\": {{",
                      jsonString(r.sensor), r.row, r.column, r.position.x, r.position.y, r.position.z, r.normal.x,
                      r.normal.y, r.normal.z, r.samples);
-    for (std::size_t c = 0; c < res.channels.size(); ++c)
-      t += fmt::format("{}{}: {{\"mean\": {:.17g}, \"standardError\": {:.17g}, \"units\": {}}}", c ? ", " : "",
-                       jsonString(res.channels[c]), r.mean[c], r.standardError[c], jsonString(res.units[c]));
+    for (std::size_t c = 0; c < res.channels.size(); ++c) {
+      t += fmt::format("{}{}: {{\"mean\": {:.17g}, \"standardError\": {:.17g}, \"units\": {}, \"batchMeans\": [",
+                       c ? ", " : "", jsonString(res.channels[c]), r.mean[c], r.standardError[c],
+                       jsonString(res.units[c]));
+      for (int b = 0; b < res.batches; ++b)
+        t += fmt::format("{}{:.17g}", b ? ", " : "", r.batchMeans[c * std::size_t(res.batches) + std::size_t(b)]);
+      t += "]}";
+    }
     for (int a = 0; a < 5; ++a)
       t += fmt::format(", {}: {{\"mean\": {:.9g}, \"standardError\": {:.9g}, \"units\": \"lx\"}}",
                        jsonString(std::string(kAlphaOpicChannels[a]) + "_edi"), res.edi(r, a), res.ediError(r, a));

@@ -6,6 +6,7 @@
 // illuminances follow from the α-opic irradiances (edi()).
 
 #include <array>
+#include <cmath>
 #include <string>
 #include <utility>
 #include <vector>
@@ -20,6 +21,10 @@ struct IrradianceReading {
   int row = 0, column = 0;  // within its grid; 0, 0 for a point
   Vec3 position{0.0f}, normal{0.0f};
   std::vector<double> mean, standardError;  // per channel
+  // The mean of each independent batch (integrators/irradiance/
+  // irradiance_measurement.h), batchMeans[c * batches + b] for channel c:
+  // what the standard error comes from, kept so that merge can pool parts.
+  std::vector<double> batchMeans;
   std::uint64_t samples = 0;
 };
 
@@ -37,6 +42,7 @@ struct IrradianceResults {
   std::vector<IrradianceReading> readings;
   std::vector<IrradianceGrid> grids;
   int spp = 0;
+  int batches = 0;  // independent randomisations; spp is a multiple of it
   std::uint32_t firstSample = 0, seed = 0;
   double seconds = 0.0;
   std::string wavelengths;
@@ -53,5 +59,25 @@ struct IrradianceResults {
     return r.standardError[alphaOpicChannel[alpha]] / daylightEfficacy[alpha];
   }
 };
+
+// A reading's mean and standard error from its `batches` batch means of
+// equal sample counts: the mean of the batch means (which is the mean of
+// all the samples) and their sample standard deviation over √batches. The
+// batch means are independent and identically distributed, so this is
+// honest however well each batch's own samples are stratified; it has
+// batches − 1 degrees of freedom (for 95 % use Student's t, 2.131 at 16).
+inline void meanAndErrorFromBatches(IrradianceReading& r, int batches) {
+  const std::size_t channels = r.batchMeans.size() / std::size_t(batches);
+  r.mean.assign(channels, 0.0);
+  r.standardError.assign(channels, 0.0);
+  for (std::size_t c = 0; c < channels; ++c) {
+    const double* m = &r.batchMeans[c * std::size_t(batches)];
+    double mean = 0.0, squares = 0.0;
+    for (int b = 0; b < batches; ++b) mean += m[b] / double(batches);
+    for (int b = 0; b < batches; ++b) squares += (m[b] - mean) * (m[b] - mean);
+    r.mean[c] = mean;
+    r.standardError[c] = batches > 1 ? std::sqrt(squares / double(batches - 1) / double(batches)) : 0.0;
+  }
+}
 
 }  // namespace phosphor

@@ -27,7 +27,7 @@ RenderOutcome renderScene(const Scene& scene, const RenderJob& job) {
 }
 
 IrradianceResults measureSensors(const Scene& scene, const SceneDescription& desc, const SpectrumCatalog& catalog,
-                                 const RenderSettings& settings, int spp, std::uint32_t firstSample) {
+                                 const RenderSettings& settings, int spp, std::uint32_t firstSample, int batches) {
   IrradianceOptions options;
   options.path = pathSettingsOf(settings);
   options.wavelengths = settings.wavelengths;
@@ -35,6 +35,7 @@ IrradianceResults measureSensors(const Scene& scene, const SceneDescription& des
   options.seed = settings.seed;
   options.sppOverride = spp;
   options.firstSample = firstSample;
+  options.batches = batches;
   return measureIrradiance(scene, desc, catalog, options);
 }
 

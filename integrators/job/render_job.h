@@ -9,7 +9,7 @@
 
 #include "core/render/scene.h"
 #include "core/scene/render_settings.h"
-#include "integrators/irradiance/irradiance_results.h"
+#include "integrators/irradiance/irradiance_measurement.h"
 #include "integrators/path/path_integrator.h"
 
 namespace phosphor {
@@ -33,8 +33,10 @@ RenderOutcome renderScene(const Scene& scene, const RenderJob& job);
 // dispersion, technique, seed, wavelength sampler and its ε. A sensor point
 // is path traced whatever settings.integrator says: path reuse shares
 // vertices between neighbouring pixels, and a point has none. `spp` 0
-// takes the scene's sensors.spp.
+// takes the scene's sensors.spp; `batches` are the independent
+// randomisations the standard errors come from (irradiance_measurement.h).
 IrradianceResults measureSensors(const Scene& scene, const SceneDescription& desc, const SpectrumCatalog& catalog,
-                                 const RenderSettings& settings, int spp = 0, std::uint32_t firstSample = 0);
+                                 const RenderSettings& settings, int spp = 0, std::uint32_t firstSample = 0,
+                                 int batches = kDefaultSensorBatches);
 
 }  // namespace phosphor

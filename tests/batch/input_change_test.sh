@@ -61,15 +61,15 @@ expect_error "p1.exr: cannot merge: .*/s.json differs" merge p0.exr p1.exr -o m.
 # Sensor results of two different scenes.
 cp "$data/scenes/office-desk.json" a.json
 sed 's/"flux_lm": 3600/"flux_lm": 2400/' a.json > b.json
-"$phosphor" measure a.json -o ma.json --spp 4 -q 2> /dev/null || fail "measure a"
-"$phosphor" measure b.json -o mb.json --spp 4 --first-sample 4 -q 2> /dev/null || fail "measure b"
+"$phosphor" measure a.json -o ma.json --spp 16 -q 2> /dev/null || fail "measure a"
+"$phosphor" measure b.json -o mb.json --spp 16 --first-sample 16 -q 2> /dev/null || fail "measure b"
 expect_error "mb.json: cannot merge: .*/a.json is read in ma.json but not in mb.json" merge ma.json mb.json -o m.json
 
 # Parts that differ in a setting or in what their channels mean, and a
 # merge whose outputs would replace a file the parts were rendered from.
-"$phosphor" measure a.json -o mc.json --spp 4 --first-sample 4 --max-depth 3 -q 2> /dev/null || fail "measure c"
+"$phosphor" measure a.json -o mc.json --spp 16 --first-sample 16 --max-depth 3 -q 2> /dev/null || fail "measure c"
 expect_error "mc.json: its settings \(maxDepth 3, .*\) differ from ma.json's \(maxDepth 8," merge ma.json mc.json -o m.json
-"$phosphor" measure a.json -o md.json --spp 4 --first-sample 4 -q 2> /dev/null || fail "measure d"
+"$phosphor" measure a.json -o md.json --spp 16 --first-sample 16 -q 2> /dev/null || fail "measure d"
 expect_error "-o a.json is a file the parts were rendered from" merge ma.json md.json -o a.json
 "$phosphor" render s.json -o q0.exr --spp 1 "${small[@]}" 2> /dev/null || fail "part q0"
 "$phosphor" render s.json -o q1.exr --spp 1 --first-sample 1 --colorspace 'Linear Rec.709 (sRGB)' "${small[@]}" \
@@ -79,7 +79,7 @@ expect_error "q1.exr: phosphor:colorspace is 'Linear Rec.709 \(sRGB\)' but q0.ex
 
 # A batch rerun after the base scene changed renders the job again.
 cat > batch.json << 'JSON'
-{"scene": "a.json", "render": {"spp": 1, "resolution": [12, 9]}, "sensors": {"spp": 4},
+{"scene": "a.json", "render": {"spp": 1, "resolution": [12, 9]}, "sensors": {"spp": 16},
  "vary": [{"name": "flux", "key": "shapes[7].emission.flux_lm", "values": [2400]}]}
 JSON
 "$phosphor" batch batch.json --output out -q 2> /dev/null || fail "batch"

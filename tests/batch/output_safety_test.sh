@@ -14,7 +14,7 @@ fail() { echo "output_safety_test: $*"; exit 1; }
 cat > manifest.json <<JSON
 {
   "scene": "$data/scenes/office-desk.json",
-  "sensors": {"spp": 4},
+  "sensors": {"spp": 16},
   "vary": [
     {"name": "../../../ESCAPED", "key": "shapes[7].emission.flux_lm", "values": [2400, 3600]},
     {"name": "/abs\npath", "key": "shapes[7].emission.spectrum", "values": ["LED-B3"]}

@@ -151,7 +151,7 @@ TEST(IrradianceSensors, SpectralBinsHoldTheSpectralIrradiance) {
 
 TEST(IrradianceSensors, ReportsAreWritten) {
   SceneDescription d = pointOverGrid(catalog().loadSpectrum("A"), 100.0, 1.5f);
-  d.sensors.spp = 8;
+  d.sensors.spp = 16;
   Scene scene(d, catalog());
   IrradianceResults res = measureIrradiance(scene, d, catalog(), IrradianceOptions{});
   testing_support::TempFolder dir;

@@ -71,7 +71,7 @@ TEST(CommandLineTest, MeasureHonoursEveryRenderSettingOfTheScene) {
     "shapes": [{"type": "rectangle", "width": 1, "height": 1,
                 "transform": [{"rotate": {"axis": [1, 0, 0], "angle": 90}}, {"translate": [0, 2, 0]}],
                 "emission": {"spectrum": "FL11", "luminance": 100}}],
-    "sensors": {"spp": 4, "points": [{"name": "p", "position": [0, 1, 0], "normal": [0, 1, 0]}]}})";
+    "sensors": {"spp": 16, "points": [{"name": "p", "position": [0, 1, 0], "normal": [0, 1, 0]}]}})";
   auto measured = [&](std::vector<std::string> flags) {
     const std::string out = (dir.path() / "out.json").string();
     std::vector<std::string> words{"measure", scene, "-o", out, "-q"};

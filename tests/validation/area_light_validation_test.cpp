@@ -197,8 +197,9 @@ void compareAroundTheLamp(const LampCase& c) {
   std::vector<Receiver> receivers = receiversAroundTheLamp();
   std::vector<Comparison> comparisons;
   // The receivers near the lamp (the first 13: the lamp fills much of
-  // their hemisphere, and area sampling of it is noisy there) get four
-  // times the samples of the others.
+  // their hemisphere, and area sampling of it is noisy there) get eight
+  // times the samples of the others (four resolved 1 % at the near corner
+  // from one stratified sequence per run, not from two batches).
   const std::size_t nearCount = 13;
   const bool isDisk = std::holds_alternative<DiskShape>(c.lamp.geometry);
   for (double scale : {1e-3, 1.0, 1e3})
@@ -208,7 +209,7 @@ void compareAroundTheLamp(const LampCase& c) {
       std::vector<double> reference;
       SceneDescription d = lampInABox(c, scale, luminance, group, reference);
       Scene scene(d, test::catalog());
-      std::vector<test::MeanEstimate> m = measureOverSeeds(scene, d, directOnly(near ? 4096 : 1024), kRuns);
+      std::vector<test::MeanEstimate> m = measureOverSeeds(scene, d, directOnly(near ? 8192 : 1024), kRuns);
       for (std::size_t i = 0; i < group.size(); ++i) {
         // Beside the lamp's rim, a few mm to cm below its plane, the lamp is
         // seen at grazing angles from close by and both techniques are

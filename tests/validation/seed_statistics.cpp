@@ -33,6 +33,7 @@ std::vector<std::vector<double>> runMeans(const Scene& scene, const SceneDescrip
                                           IrradianceOptions options, int runs) {
   std::vector<std::vector<double>> out;
   const std::uint32_t first = options.seed;
+  options.batches = kReplicateBatches;
   for (int r = 0; r < runs; ++r) {
     options.seed = first + static_cast<std::uint32_t>(r);
     IrradianceResults res = measureIrradiance(scene, desc, test::builtinCatalog(), options);

@@ -1,11 +1,11 @@
 #pragma once
-// Statistics of the validation tests. Phosphor's per-point standard errors
-// treat the quasi-random (Owen-scrambled Sobol) samples of one run as
-// independent, which overstates the error (issue 17), so a z-test with them
-// would be weak. Instead each scene is measured in R independent runs (the
-// seed changes every scramble, so the run means are independent and
-// identically distributed), and the standard error is the spread of the run
-// means over √R. The statistic (mean − reference)/SE then follows Student's
+// Statistics of the validation tests. Each scene is measured in R
+// independent runs (the seed changes every scramble, so the run means are
+// independent and identically distributed), and the standard error is the
+// spread of the run means over √R: the same idea as the batches behind a
+// single run's own standard errors (irradiance_measurement.h, checked by
+// sensor_error_coverage_test.cpp), kept here because R runs also average
+// away any one seed's luck. The statistic (mean − reference)/SE then follows Student's
 // t with R − 1 degrees of freedom; each test compares m readings at a
 // family-wise false-alarm rate of kFamilyAlpha (Bonferroni: α = kFamilyAlpha/m
 // per reading, two-sided), and states its threshold in standard errors.
@@ -35,7 +35,12 @@ inline constexpr double kResolvedRelativeError = 0.01;
 double studentTCritical(int dof, double alpha);
 
 // The photopic channel (lx) of every reading in each of `runs` runs with
-// seeds options.seed, options.seed + 1, …: result[reading][run].
+// seeds options.seed, options.seed + 1, …: result[reading][run]. The runs
+// are the replicates here, so each run takes kReplicateBatches batches
+// whatever options.batches says: the fewer a run's batches, the longer
+// each stratified sequence and the less noisy its mean (16 batches spread
+// up to 1.9 times more than 2 in sensor_error_coverage_test.cpp).
+inline constexpr int kReplicateBatches = 2;
 std::vector<std::vector<double>> runMeans(const Scene& scene, const SceneDescription& desc,
                                           IrradianceOptions options, int runs);
 
