@@ -17,6 +17,7 @@ add_executable(phosphor_unit_tests
   unit/exr_layers_test.cpp
   unit/exr_output_test.cpp
   unit/falsecolor_preview_test.cpp
+  unit/grid_overlay_test.cpp
   unit/fresnel_test.cpp
   unit/ior_test.cpp
   unit/material_test.cpp

@@ -9,6 +9,7 @@ add_library(phosphor_output STATIC
   exr_layers.cpp
   exr_output.cpp
   falsecolor_preview.cpp
+  grid_overlay.cpp
   png_output.cpp
   render_progress.cpp
   version.cpp

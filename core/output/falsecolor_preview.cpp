@@ -10,6 +10,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/output/grid_overlay.h"
 #include "core/output/png_output.h"
 #include "spectral/text.h"
 
@@ -79,10 +80,18 @@ OIIO::ImageBuf colourise(const std::vector<float>& t, int width, int height, con
   return rgb;
 }
 
+// The legend's levels (its ticks, and a grid's isolux contours): every
+// decade in the range and, when it spans at most two decades, also 2, 3
+// and 5 times each, so that a grid of one decade still shows contours.
 std::vector<double> tickValues(const LuminanceRange& r) {
+  const bool fine = std::log10(r.hi / r.lo) <= 2.0 + 1e-9;
   std::vector<double> ticks;
-  for (int k = int(std::ceil(std::log10(r.lo) - 1e-9)); k <= int(std::floor(std::log10(r.hi) + 1e-9)); ++k)
-    ticks.push_back(std::pow(10.0, k));
+  for (int k = int(std::floor(std::log10(r.lo) + 1e-9)); k <= int(std::floor(std::log10(r.hi) + 1e-9)); ++k)
+    for (double m : {1.0, 2.0, 3.0, 5.0}) {
+      if (m > 1.0 && !fine) break;
+      const double v = m * std::pow(10.0, k);
+      if (v >= r.lo * (1 - 1e-9) && v <= r.hi * (1 + 1e-9)) ticks.push_back(v);
+    }
   if (ticks.size() < 2) ticks = {r.lo, r.hi};
   return ticks;
 }
@@ -210,8 +219,13 @@ FalseColorImage falseColorImage(const Film& film, const FalseColorOptions& o) {
   const float background[3] = {0.12f, 0.12f, 0.12f};
   fillRect(canvas, 0, out.width, 0, out.height, background);
   OIIO::ImageBufAlgo::paste(canvas, 0, 0, 0, 0, image);
-  if (o.legend && !drawLegend(canvas, w, out.height, fontSize, range, o.map, o.units))
-    out.warning = "the legend's labels were not drawn: OpenImageIO found no font '" + std::string(kFont) +
+  if (o.grid && (o.grid->columns * o.grid->cellPixels != w || o.grid->rows * o.grid->cellPixels != h ||
+                 o.grid->values.size() != std::size_t(o.grid->rows) * o.grid->columns))
+    throw std::logic_error("a false-colour grid's cells do not tile its image");
+  bool labelled = !o.grid || drawGridOverlay(canvas, *o.grid, tickValues(range), kFont);
+  if (o.legend) labelled = drawLegend(canvas, w, out.height, fontSize, range, o.map, o.units) && labelled;
+  if (!labelled)
+    out.warning = "the labels were not drawn: OpenImageIO found no font '" + std::string(kFont) +
                   "' (install fonts-dejavu-core)";
   out.rgb.resize(std::size_t(out.width) * out.height * 3);
   canvas.get_pixels(OIIO::ROI(0, out.width, 0, out.height, 0, 1, 0, 3), OIIO::TypeDesc::FLOAT, out.rgb.data());

@@ -8,7 +8,8 @@
 // "plasma"), sRGB-encoded as the published maps are (OpenImageIO holds
 // them linear), and the labels are drawn with OpenImageIO's render_text.
 // Luminance below the range takes the map's first colour, above it the last;
-// non-finite pixels are black, so they stand out.
+// non-finite pixels are black, so they stand out. A sensor grid's map also
+// carries its cell values and isolux contours (FalseColorGrid).
 
 #include <filesystem>
 #include <optional>
@@ -19,12 +20,23 @@
 
 namespace phosphor {
 
+// A sensor grid shown as square cells of cellPixels (the film holds them
+// so), with its values, in the legend's unit, row-major as shown (the top
+// row first): core/output/grid_overlay.h prints them in the cells and
+// draws isolux contours at the legend's levels.
+struct FalseColorGrid {
+  int rows = 0, columns = 0, cellPixels = 0;
+  std::vector<double> values;
+  bool contours = true, labels = true;
+};
+
 struct FalseColorOptions {
   std::string map = "turbo";
   std::optional<double> minLuminance, maxLuminance;  // cd/m²; none: from the image
   double luminanceScale = 1.0;                       // film Y to cd/m² (1 / the camera's exposure)
   bool legend = true;
   std::string units = "cd/m^2";  // the legend's title (a sensor grid's is "lx")
+  std::optional<FalseColorGrid> grid;  // a sensor grid's cell values and contours over the map
 };
 
 struct LuminanceRange {

@@ -121,16 +121,24 @@ void writeIrradianceJson(const std::filesystem::path& path, const IrradianceResu
 
 void writeGridFalseColor(const std::filesystem::path& path, const IrradianceResults& res, const IrradianceGrid& grid,
                          int cell) {
+  // Cells big enough for their values, in an image of at most about 1600 px.
+  if (cell <= 0) cell = std::clamp(1600 / std::max(grid.rows, grid.columns), 8, 40);
   // Row 0 at the bottom, as a plan view of the grid reads.
+  FalseColorGrid shown;
+  shown.rows = grid.rows;
+  shown.columns = grid.columns;
+  shown.cellPixels = cell;
+  for (int y = 0; y < grid.rows; ++y)
+    for (int column = 0; column < grid.columns; ++column) {
+      int row = grid.rows - 1 - y;
+      shown.values.push_back(res.readings[grid.first + std::size_t(row) * grid.columns + column].mean[res.photopicChannel]);
+    }
   Film film(grid.columns * cell, grid.rows * cell, {"Y"});
   for (int y = 0; y < film.height(); ++y)
-    for (int x = 0; x < film.width(); ++x) {
-      int row = grid.rows - 1 - y / cell, column = x / cell;
-      double v = res.readings[grid.first + std::size_t(row) * grid.columns + column].mean[res.photopicChannel];
-      film.add(x, y, &v);
-    }
+    for (int x = 0; x < film.width(); ++x) film.add(x, y, &shown.values[std::size_t(y / cell) * grid.columns + x / cell]);
   FalseColorOptions o;
   o.units = "lx";
+  o.grid = shown;
   std::string warning = writeFalseColorPng(path, film, o);
   if (!warning.empty()) fmt::print(stderr, "phosphor: warning: {}: {}\n", path.string(), warning);
 }

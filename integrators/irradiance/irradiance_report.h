@@ -21,8 +21,10 @@ GridSummary summarizeGrid(const IrradianceResults& results, const IrradianceGrid
 void writeIrradianceCsv(const std::filesystem::path& path, const IrradianceResults& results);
 void writeIrradianceJson(const std::filesystem::path& path, const IrradianceResults& results);
 // The grid's illuminance in lx on the false-colour log scale with a legend
-// (core/output/falsecolor_preview.h), each point a square of cellPixels.
+// (core/output/falsecolor_preview.h), each point a square of cellPixels (0:
+// 40 px, fewer for grids of over 40 points a side) with its value printed
+// in it where it fits, and isolux contours at the legend's levels.
 void writeGridFalseColor(const std::filesystem::path& path, const IrradianceResults& results,
-                         const IrradianceGrid& grid, int cellPixels = 24);
+                         const IrradianceGrid& grid, int cellPixels = 0);
 
 }  // namespace phosphor
