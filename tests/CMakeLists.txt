@@ -19,6 +19,7 @@ add_executable(phosphor_unit_tests
   unit/exr_output_test.cpp
   unit/exr_rgb_space_test.cpp
   unit/falsecolor_preview_test.cpp
+  unit/grid_overlay_test.cpp
   unit/fresnel_test.cpp
   unit/ior_test.cpp
   unit/material_test.cpp
@@ -289,6 +290,7 @@ add_executable(phosphor_validation_tests
   validation/rough_dielectric_test.cpp
   validation/seed_statistics.cpp
   validation/seed_statistics_test.cpp
+  validation/sensor_error_coverage_test.cpp
   validation/spot_light_test.cpp
 )
 target_include_directories(phosphor_validation_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

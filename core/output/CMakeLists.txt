@@ -11,6 +11,7 @@ add_library(phosphor_output STATIC
   exr_layers.cpp
   exr_output.cpp
   falsecolor_preview.cpp
+  grid_overlay.cpp
   image_metadata.cpp
   ocio_roles.cpp
   png_output.cpp

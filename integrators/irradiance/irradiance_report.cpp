@@ -72,9 +72,9 @@ void writeIrradianceCsv(const std::filesystem::path& path, const IrradianceResul
 
 void writeIrradianceJson(const std::filesystem::path& path, const IrradianceResults& res) {
   std::string t = "{\n";
-  t += fmt::format("  \"spp\": {},\n  \"firstSample\": {},\n  \"seed\": {},\n  \"seconds\": {:.3f},\n"
-                   "  \"wavelengths\": {},\n",
-                   res.spp, res.firstSample, res.seed, res.seconds, jsonString(res.wavelengths));
+  t += fmt::format("  \"spp\": {},\n  \"batches\": {},\n  \"firstSample\": {},\n  \"seed\": {},\n"
+                   "  \"seconds\": {:.3f},\n  \"wavelengths\": {},\n",
+                   res.spp, res.batches, res.firstSample, res.seed, res.seconds, jsonString(res.wavelengths));
   t += "  \"settings\": {";
   for (std::size_t i = 0; i < res.settings.size(); ++i)
     t += fmt::format("{}{}: {}", i ? ", " : "", jsonString(res.settings[i].first), jsonString(res.settings[i].second));
@@ -102,9 +102,14 @@ void writeIrradianceJson(const std::filesystem::path& path, const IrradianceResu
                      "\"normal\": [{:.6g}, {:.6g}, {:.6g}], \"samples\": {}, \"values\": {{",
                      jsonString(r.sensor), r.row, r.column, r.position.x, r.position.y, r.position.z, r.normal.x,
                      r.normal.y, r.normal.z, r.samples);
-    for (std::size_t c = 0; c < res.channels.size(); ++c)
-      t += fmt::format("{}{}: {{\"mean\": {:.17g}, \"standardError\": {:.17g}, \"units\": {}}}", c ? ", " : "",
-                       jsonString(res.channels[c]), r.mean[c], r.standardError[c], jsonString(res.units[c]));
+    for (std::size_t c = 0; c < res.channels.size(); ++c) {
+      t += fmt::format("{}{}: {{\"mean\": {:.17g}, \"standardError\": {:.17g}, \"units\": {}, \"batchMeans\": [",
+                       c ? ", " : "", jsonString(res.channels[c]), r.mean[c], r.standardError[c],
+                       jsonString(res.units[c]));
+      for (int b = 0; b < res.batches; ++b)
+        t += fmt::format("{}{:.17g}", b ? ", " : "", r.batchMeans[c * std::size_t(res.batches) + std::size_t(b)]);
+      t += "]}";
+    }
     for (int a = 0; a < 5; ++a)
       t += fmt::format(", {}: {{\"mean\": {:.9g}, \"standardError\": {:.9g}, \"units\": \"lx\"}}",
                        jsonString(std::string(kAlphaOpicChannels[a]) + "_edi"), res.edi(r, a), res.ediError(r, a));
@@ -116,16 +121,24 @@ void writeIrradianceJson(const std::filesystem::path& path, const IrradianceResu
 
 void writeGridFalseColor(const std::filesystem::path& path, const IrradianceResults& res, const IrradianceGrid& grid,
                          int cell) {
+  // Cells big enough for their values, in an image of at most about 1600 px.
+  if (cell <= 0) cell = std::clamp(1600 / std::max(grid.rows, grid.columns), 8, 40);
   // Row 0 at the bottom, as a plan view of the grid reads.
+  FalseColorGrid shown;
+  shown.rows = grid.rows;
+  shown.columns = grid.columns;
+  shown.cellPixels = cell;
+  for (int y = 0; y < grid.rows; ++y)
+    for (int column = 0; column < grid.columns; ++column) {
+      int row = grid.rows - 1 - y;
+      shown.values.push_back(res.readings[grid.first + std::size_t(row) * grid.columns + column].mean[res.photopicChannel]);
+    }
   Film film(grid.columns * cell, grid.rows * cell, {"Y"});
   for (int y = 0; y < film.height(); ++y)
-    for (int x = 0; x < film.width(); ++x) {
-      int row = grid.rows - 1 - y / cell, column = x / cell;
-      double v = res.readings[grid.first + std::size_t(row) * grid.columns + column].mean[res.photopicChannel];
-      film.add(x, y, &v);
-    }
+    for (int x = 0; x < film.width(); ++x) film.add(x, y, &shown.values[std::size_t(y / cell) * grid.columns + x / cell]);
   FalseColorOptions o;
   o.units = "lx";
+  o.grid = shown;
   std::string warning = writeFalseColorPng(path, film, o);
   if (!warning.empty()) fmt::print(stderr, "phosphor: warning: {}: {}\n", path.string(), warning);
 }
