@@ -5,6 +5,7 @@
 #
 #   ./setup.sh              build into build/
 #   ./setup.sh --sanitize   build with AddressSanitizer + UBSan into build-asan/
+#                           (the binaries of the unit, render and slurm labels)
 #   ./setup.sh --fuzz       build the libFuzzer targets (clang, ASan + UBSan)
 #                           into build-fuzz/; tools/fuzz.sh runs them
 #   ./setup.sh --with-mitsuba  also install Mitsuba 3 into BUILD_DIR/mitsuba-venv
@@ -25,13 +26,14 @@ for arg in "$@"; do
     # and a third less to compile than RelWithDebInfo's -O2 -g.
     --sanitize) build_dir=${BUILD_DIR:-build-asan}
                 cmake_args=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG"
-                            -DPHOSPHOR_SANITIZE=ON) ;;
+                            -DPHOSPHOR_SANITIZE=ON)
+                build_target=phosphor_sanitizer_suite ;;
     --fuzz)     build_dir=${BUILD_DIR:-build-fuzz}
                 cmake_args=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ -DPHOSPHOR_FUZZ=ON)
                 build_target=phosphor_fuzzers
                 extra_packages=(clang libclang-rt-14-dev) ;;
     --with-mitsuba) with_mitsuba=1 ;;
-    -h|--help) sed -n '2,13p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,14p' "$0"; exit 0 ;;
     *) echo "setup.sh: unknown option '$arg' (see --help)" >&2; exit 2 ;;
   esac
 done

@@ -342,3 +342,9 @@ add_test(NAME cli.cropped_renders_resume_and_merge
           ${CMAKE_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/crop-resume-merge)
 set_tests_properties(cli.crop_is_the_data_window cli.cropped_renders_resume_and_merge PROPERTIES
   LABELS render SKIP_RETURN_CODE 77 TIMEOUT 300)
+
+# What the sanitizer run builds (setup.sh --sanitize): the binaries of the
+# unit, render and slurm labels, which it runs. Build `all` in build-asan to
+# run the stat and validation labels under the sanitizers too.
+add_custom_target(phosphor_sanitizer_suite DEPENDS phosphor phosphor_unit_tests phosphor_scene_tests
+  phosphor_cli_tests phosphor_render_tests phosphor_hot_path_tests)
