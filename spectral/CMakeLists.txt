@@ -1,6 +1,6 @@
 # phosphor_spectral: the bottom library. Spectrum tables and their exact
 # integrals, the CSV reader, wavelength distributions, sensors, colorimetry,
-# the built-in data catalogue, blackbodies and RGB upsampling for input colours;
+# the built-in data catalogue, luminaire photometry (IES, EULUMDAT: photometry/), blackbodies and RGB upsampling for input colours;
 # and what every layer above uses to touch files and print: inputs read with
 # checks, outputs written whole (atomic_file), the data folder and OCIO config
 # lookup, text helpers. Depends on nothing but the standard library.
@@ -11,6 +11,11 @@ add_library(phosphor_spectral STATIC
   colorimetry.cpp
   data_directory.cpp
   input_files.cpp
+  photometry/eulumdat_file.cpp
+  photometry/ies_file.cpp
+  photometry/numbered_lines.cpp
+  photometry/photometric_file.cpp
+  photometry/photometric_table.cpp
   piecewise_quadratic_distribution.cpp
   rgb_color_space.cpp
   rgb_upsampling.cpp
