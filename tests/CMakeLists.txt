@@ -49,6 +49,7 @@ add_executable(phosphor_scene_tests
   unit/hostile_input_test.cpp
   unit/irradiance_sensors_test.cpp
   unit/param_set_test.cpp
+  unit/photometry_files_test.cpp
   unit/photometry_test.cpp
   unit/rgb_upsampling_test.cpp
   unit/scene_error_test.cpp

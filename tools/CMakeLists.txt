@@ -17,6 +17,7 @@ add_library(phosphor_cli STATIC
   measure_command.cpp
   merge_command.cpp
   output_paths.cpp
+  photometry_info.cpp
   preview_from_exr.cpp
   render_command.cpp
   resume_render.cpp

@@ -9,6 +9,8 @@
 #include "spectral/input_error.h"
 #include "spectrum_commands.h"
 #include "merge_command.h"
+#include "photometry_info.h"
+#include "spectral/photometry/photometric_file.h"
 
 namespace phosphor {
 
@@ -81,6 +83,8 @@ void CommandLine::checkGivenFlags() const {
     checkRenderFlags(renderOptions_);
   }
   if (*measureCmd_) checkMeasureFlags(measureOptions_);
+  if (*infoCmd_ && infoCmd_->count("--observer") > 0 && isPhotometricFileName(spectrumOptions_.spectrum))
+    throw std::runtime_error("--observer is for spectra: a photometric file (.ies, .ldt) has no spectrum");
 }
 
 int CommandLine::run() const {
@@ -91,7 +95,11 @@ int CommandLine::run() const {
   if (*batchCmd_) return runBatch(batchOptions_);
   if (*mergeCmd_) return runMerge(mergeOptions_.parts, mergeOptions_.output, mergeOptions_.quiet);
   if (*spectraCmd_) return listSpectra(spectrumOptions_.kind);
-  if (*infoCmd_) return describeSpectrum(spectrumOptions_.spectrum, spectrumOptions_.observer);
+  if (*infoCmd_) {
+    // A luminaire's photometric file by its extension, else a spectrum.
+    if (isPhotometricFileName(spectrumOptions_.spectrum)) return describePhotometry(spectrumOptions_.spectrum);
+    return describeSpectrum(spectrumOptions_.spectrum, spectrumOptions_.observer);
+  }
   fmt::print("{}", app_.help());
   return 0;
 }

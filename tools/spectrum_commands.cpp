@@ -20,8 +20,8 @@ CLI::App* addSpectraCommand(CLI::App& app, SpectrumCommandOptions& o) {
 }
 
 CLI::App* addInfoCommand(CLI::App& app, SpectrumCommandOptions& o) {
-  CLI::App* c = app.add_subcommand("info", "Describe a spectrum: range, rows, XYZ, chromaticity");
-  c->add_option("spectrum", o.spectrum, "A built-in name (see 'spectra') or a CSV file")->required();
+  CLI::App* c = app.add_subcommand("info", "Describe a spectrum (range, rows, XYZ, chromaticity) or a luminaire's photometric file (.ies, .ldt: type, symmetry, flux, peak)");
+  c->add_option("spectrum", o.spectrum, "A built-in name (see 'spectra'), a CSV file, or an .ies/.ldt file")->required();
   c->add_option("--observer", o.observer, "Observer for the colorimetry")->capture_default_str();
   return c;
 }

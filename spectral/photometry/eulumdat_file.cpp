@@ -39,7 +39,7 @@ class EulumdatParser {
     long ng = whole("Ng (number of gamma angles)", 1, kMaxAngles);
     number("Dg (distance between gamma angles)");
     for (const char* name : {"report number", "luminaire name", "luminaire number", "file name", "date/user"}) text(name);
-    (void)ityp;
+    file_.keywords.emplace_back("Ityp", std::to_string(ityp));
     for (const char* name : {"luminaire length/diameter (mm)", "luminaire width (mm)", "luminaire height (mm)"})
       nonNegative(name);
     file_.openingLengthM = nonNegative("luminous area length/diameter (mm)") / 1000.0;
@@ -64,6 +64,7 @@ class EulumdatParser {
     text("colour rendering index");
     file_.inputWatts = nonNegative("wattage including ballast (W)");
     file_.lamps = int(lamps);
+    file_.horizontalAnglesInFile = std::size_t(mc), file_.verticalAnglesInFile = std::size_t(ng);
     if (lamps > 0) file_.ratedLumens = flux;
     for (int k = 1; k <= 10; ++k) number("direct ratio " + std::to_string(k) + " of 10");
 

@@ -160,6 +160,7 @@ class IesParser {
     file_.inputWatts = number("input watts");
     require(file_.inputWatts >= 0.0, "input watts must not be negative, found " + formatNumber(file_.inputWatts));
     file_.lamps = int(lamps);
+    file_.horizontalAnglesInFile = std::size_t(nh), file_.verticalAnglesInFile = std::size_t(nv);
     if (lumens > 0.0) file_.ratedLumens = double(lamps) * lumens;
 
     bool typeC = type_ == PhotometricType::C;

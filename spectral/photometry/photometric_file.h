@@ -29,6 +29,9 @@ struct PhotometricFile {
   // The luminous opening in metres as the file gives it (IES: negative
   // width/length mean a round opening; EULUMDAT: width 0 means round).
   double openingWidthM = 0.0, openingLengthM = 0.0, openingHeightM = 0.0;
+  // The angle counts the file states (before symmetry expansion); for
+  // EULUMDAT the horizontal count is Mc, the planes of the full circle.
+  std::size_t horizontalAnglesInFile = 0, verticalAnglesInFile = 0;
   PhotometricTable table;
 };
 
