@@ -43,7 +43,7 @@ int describePhotometry(const std::string& path) {
     fmt::print("ratio (LOR, flux / rated): {:.4f} ({:.2f} %)\n", flux / *file.ratedLumens,
                100.0 * flux / *file.ratedLumens);
   else
-    fmt::print("ratio (LOR): 1 by definition (absolute photometry)\n");
+    fmt::print("ratio (LOR): none (absolute photometry: the table is the luminaire's own output)\n");
   PhotometricTable::Peak p = t.peak();
   fmt::print("peak intensity: {:.6g} cd at {} {}, {} {}\n", p.candela, typeC ? "C" : "H", p.horizontalDeg,
              typeC ? "gamma" : "V", p.verticalDeg);

@@ -2,6 +2,7 @@
 // [KEYWORD] lines, TILT=, then whitespace- or comma-separated numbers that
 // may wrap lines freely: 10 header values, 3 more, the vertical angles, the
 // horizontal angles and the candela table, one horizontal plane at a time.
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -173,7 +174,7 @@ class IesParser {
       fail(line_, e.what());
     }
     std::vector<double> candela;
-    candela.reserve(std::size_t(nv * nh));
+    candela.reserve(std::min(std::size_t(nv * nh), tokens_.size() - next_));  // a header's claim is not trusted
     for (long h = 0; h < nh; ++h)
       for (long v = 0; v < nv; ++v) {
         std::string field = "candela value " + std::to_string(h * nv + v + 1) + " of " + std::to_string(nh * nv) +

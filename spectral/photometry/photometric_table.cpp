@@ -152,6 +152,7 @@ double PhotometricTable::intensityAt(double h, double v) const {
 
 double PhotometricTable::intensity(LocalDirection d) const {
   double length = std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
+  if (!(length > 0.0) || !std::isfinite(length)) return 0.0;  // no direction: no light, never NaN
   double x = d.x / length, y = d.y / length, z = d.z / length;
   auto asinDeg = [](double s) { return std::asin(std::clamp(s, -1.0, 1.0)) / kDeg; };
   switch (type) {

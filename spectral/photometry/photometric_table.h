@@ -1,6 +1,6 @@
 #pragma once
 // One in-memory form for luminaire photometry, read from IES LM-63 or
-// EULUMDAT files (ies_file.h, eulumdat_file.h): luminous intensity in
+// EULUMDAT files (photometric_file.h): luminous intensity in
 // candela over the file's angle grid, symmetry already expanded.
 //
 // Frames (the luminaire's local frame; z is its vertical axis, x its
@@ -58,8 +58,9 @@ struct PhotometricTable {
 
   double at(std::size_t h, std::size_t v) const { return candela[h * verticalDeg.size() + v]; }
 
-  // Luminous intensity (cd) towards `d` (need not be unit length, must not
-  // be zero), bilinear between the table's angles, zero outside them.
+  // Luminous intensity (cd) towards `d` (need not be unit length; a zero
+  // or non-finite `d` gives 0), bilinear between the table's angles, zero
+  // outside them.
   double intensity(LocalDirection d) const;
   // The same at the table's own angles (degrees).
   double intensityAt(double horizontalDeg, double verticalDeg) const;
