@@ -28,7 +28,8 @@ std::vector<NumberedLine> splitNumberedLines(std::string_view text) {
 }
 
 std::optional<double> parseFiniteNumber(std::string_view s, std::string& why) {
-  if (!s.empty() && s.front() == '+') s.remove_prefix(1);  // from_chars takes no '+'
+  // from_chars takes no '+'; a second sign after it is still an error.
+  if (s.size() > 1 && s.front() == '+' && s[1] != '-' && s[1] != '+') s.remove_prefix(1);
   double v = 0.0;
   auto r = std::from_chars(s.data(), s.data() + s.size(), v);
   if (r.ec == std::errc::result_out_of_range) {

@@ -253,6 +253,8 @@ TEST(Photometry, BadIesFilesNameTheLineAndField) {
   EXPECT_NE(errorOf(replaced("[TEST]", "TEST")).find("bad.ies:2: expected a [KEYWORD] line"), std::string::npos);
   EXPECT_NE(errorOf(replaced("1 1000 1 4 1 1", "1 1000 1 4 1 4")).find("bad.ies:5: photometric type must be"),
             std::string::npos);
+  EXPECT_EQ(errorOf(replaced("1 1000 1 4", "1 1000 +-1 4")), "bad.ies:5: candela multiplier: '+-1' is not a number");
+  EXPECT_EQ(errorOf(replaced("1 1000 1 4", "1 +1000 1 4")), "(no error)");
   s.horizontal = {0.0, 45.0};
   EXPECT_NE(errorOf(iesText(s)).find("the last type C horizontal angle must be 0, 90, 180 or 360"), std::string::npos);
 }
