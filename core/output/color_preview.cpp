@@ -9,9 +9,6 @@
 
 #include "core/output/ocio_roles.h"
 #include "core/output/png_output.h"
-#include "spectral/data_directory.h"
-#include "core/render/shared/ocio_files.h"
-#include "spectral/input_files.h"
 #include "spectral/text.h"
 
 namespace OCIO = OCIO_NAMESPACE;
@@ -19,17 +16,12 @@ namespace OCIO = OCIO_NAMESPACE;
 namespace phosphor {
 namespace {
 
-struct LoadedPreview {
-  std::filesystem::path path;
-  OCIO::ConstConfigRcPtr config;
-  std::string xyz;
+struct LoadedPreview : OutputConfig {
   PreviewTransform transform;
 };
 
 LoadedPreview loadPreview(const PreviewOptions& o) {
-  LoadedPreview l;
-  l.path = ocioConfigPath(o.config);
-  l.config = loadOcioConfig(l.path);
+  LoadedPreview l{loadOutputConfig(o.config), {}};
   const std::string& path = l.path.string();
   std::vector<std::string> displays;
   for (int i = 0; i < l.config->getNumDisplays(); ++i) displays.emplace_back(l.config->getDisplay(i));
@@ -42,7 +34,6 @@ LoadedPreview loadPreview(const PreviewOptions& o) {
   if (std::find(views.begin(), views.end(), view) == views.end())
     throw std::runtime_error(path + ": display '" + display + "' has no view '" + view + "' (views: " +
                              joinNames(views) + ")");
-  l.xyz = filmXyzSpace(l.config, l.path);
   l.transform = {display, view};
   return l;
 }

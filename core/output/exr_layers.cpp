@@ -6,11 +6,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "spectral/data_directory.h"
 #include "core/output/exr_rgb_space.h"
 #include "core/output/ocio_roles.h"
-#include "core/render/shared/ocio_files.h"
-#include "spectral/input_files.h"
 #include "spectral/text.h"
 
 namespace OCIO = OCIO_NAMESPACE;
@@ -18,18 +15,12 @@ namespace OCIO = OCIO_NAMESPACE;
 namespace phosphor {
 namespace {
 
-struct ExrColor {
-  std::filesystem::path path;
-  OCIO::ConstConfigRcPtr config;
-  std::string xyz;
+struct ExrColor : OutputConfig {
   ExrRgbSpace rgb;
 };
 
 ExrColor loadColor(const ExrColorOptions& o) {
-  ExrColor c;
-  c.path = ocioConfigPath(o.config);
-  c.config = loadOcioConfig(c.path);
-  c.xyz = filmXyzSpace(c.config, c.path);
+  ExrColor c{loadOutputConfig(o.config), {}};
   c.rgb = describeExrRgbSpace(c.config, c.path, o.colorspace ? *o.colorspace : sceneLinearSpace(c.config, c.path), c.xyz);
   return c;
 }

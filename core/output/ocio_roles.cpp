@@ -2,6 +2,9 @@
 
 #include <stdexcept>
 
+#include "core/render/shared/ocio_files.h"
+#include "spectral/data_directory.h"
+
 namespace OCIO = OCIO_NAMESPACE;
 
 namespace phosphor {
@@ -19,6 +22,14 @@ std::string spaceByRole(const OCIO::ConstConfigRcPtr& config, const std::filesys
 }
 
 }  // namespace
+
+OutputConfig loadOutputConfig(const std::optional<std::filesystem::path>& chosen) {
+  OutputConfig c;
+  c.path = ocioConfigPath(chosen);
+  c.config = loadOcioConfig(c.path);
+  c.xyz = filmXyzSpace(c.config, c.path);
+  return c;
+}
 
 std::string filmXyzSpace(const OCIO::ConstConfigRcPtr& config, const std::filesystem::path& path) {
   return spaceByRole(config, path, OCIO::ROLE_INTERCHANGE_DISPLAY, "CIE-XYZ-D65", "the CIE XYZ (D65) that the film holds");

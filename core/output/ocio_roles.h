@@ -11,9 +11,20 @@
 #include <OpenColorIO/OpenColorIO.h>
 
 #include <filesystem>
+#include <optional>
 #include <string>
 
 namespace phosphor {
+
+// A config as the outputs use it: where it is (--ocio-config, else $OCIO,
+// else Phosphor's; spectral/data_directory.h), the config loaded and
+// checked (ocio_files.h), and the space of the film's XYZ.
+struct OutputConfig {
+  std::filesystem::path path;
+  OCIO_NAMESPACE::ConstConfigRcPtr config;
+  std::string xyz;
+};
+OutputConfig loadOutputConfig(const std::optional<std::filesystem::path>& chosen);
 
 // Throw std::runtime_error naming the config and the role when neither the
 // role nor the fallback name is there.
