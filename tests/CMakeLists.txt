@@ -293,6 +293,7 @@ add_executable(phosphor_validation_tests
   validation/seed_statistics.cpp
   validation/seed_statistics_test.cpp
   validation/sensor_error_coverage_test.cpp
+  validation/luminaire_test.cpp
   validation/spot_light_test.cpp
 )
 target_include_directories(phosphor_validation_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -22,6 +22,8 @@ double powerFactor(const Light& light) {
           return (l.twoSided ? 2.0 : 1.0) * pi * l.area;
         } else if constexpr (std::is_same_v<L, PointLight>) {
           return 4.0 * pi;
+        } else if constexpr (std::is_same_v<L, LuminaireLight>) {
+          return l.tableFlux;  // Φ(λ) = intensity(λ) ∫ candela dω
         } else {
           // ∫ falloff dω = 2π ∫ f(cos θ) d cos θ; the smoothstep over
           // [cosCone, cosStart] integrates to half that interval.
@@ -130,9 +132,10 @@ std::optional<LightSample> LightSet::sample(const Vec3& p, double uLight, const 
     s.target = {q, n, interpolationError(v0, v1, v2), {a->mesh, static_cast<std::uint32_t>(t)}};
     return s;
   }
-  // Point and spot lights: a delta in position.
+  // Point, spot and luminaire lights: a delta in position.
   const auto* spot = std::get_if<SpotLight>(&light);
-  const Vec3 position = spot ? spot->position : std::get<PointLight>(light).position;
+  const auto* luminaire = std::get_if<LuminaireLight>(&light);
+  const Vec3 position = spot ? spot->position : luminaire ? luminaire->position : std::get<PointLight>(light).position;
   Vec3 d = position - p;
   float dist2 = glm::dot(d, d);
   if (!(dist2 > 0.0f)) return std::nullopt;
@@ -142,6 +145,7 @@ std::optional<LightSample> LightSet::sample(const Vec3& p, double uLight, const 
   s.pdfSolidAngle = 1.0;
   float scale = 1.0f / dist2;
   if (spot) scale *= spot->falloff(-glm::dot(spot->frame.n, s.wi));
+  if (luminaire) scale *= static_cast<float>(luminaire->candelaToward(-s.wi));
   if (!(scale > 0.0f)) return std::nullopt;
   s.emitted = double(scale) * powers.emission[l];
   s.target = {position, Vec3(0.0f), coordinateError(position), {}};

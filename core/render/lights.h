@@ -9,6 +9,7 @@
 // from them, are evaluated once per camera path (LanePowers), not per vertex.
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <variant>
 #include <vector>
@@ -17,6 +18,7 @@
 #include "core/render/shared/lane_spectrum.h"
 #include "core/render/surface_point.h"
 #include "core/render/triangle_mesh.h"
+#include "spectral/photometry/photometric_table.h"
 #include "spectral/spectrum_table.h"
 
 namespace phosphor {
@@ -43,7 +45,26 @@ struct SpotLight {
   float falloff(float cosTheta) const;
 };
 
-using Light = std::variant<AreaLight, PointLight, SpotLight>;
+// A measured luminaire (IES LM-63, EULUMDAT) as a point at its photometric
+// centre: I(λ, ω) = intensity(λ) · candela(ω), the file's table read in the
+// luminaire's frame. That is the far-field model; it holds where receivers
+// are at least five times the luminous opening's largest dimension away.
+struct LuminaireLight {
+  Vec3 position{0.0f};
+  // The luminaire's axes in the world: s = C0 (local +x), t = local +y,
+  // n = local +z, up (the nadir is −n).
+  Frame frame;
+  SpectrumTable intensity;  // W·sr⁻¹·nm⁻¹ per candela of the table
+  std::shared_ptr<const PhotometricTable> table;
+  double tableFlux = 0.0;  // ∫ candela dω over the sphere, lm
+  // The table's candela toward a world direction leaving the luminaire.
+  double candelaToward(const Vec3& direction) const {
+    Vec3 d = frame.toLocal(direction);
+    return table->intensity({d.x, d.y, d.z});
+  }
+};
+
+using Light = std::variant<AreaLight, PointLight, SpotLight, LuminaireLight>;
 
 // Φ_l(λ) / table(λ): the constant that turns a light's table into its power.
 double powerFactor(const Light& light);
@@ -61,7 +82,7 @@ struct LightSample {
   float distance = 0.0f;  // to the sampled point
   LaneSpectrum emitted;   // radiance (area) or intensity / d² (point, spot) per lane
   double pdfSolidAngle = 0.0;  // of the position sample given the light; 1 for delta lights
-  bool delta = false;          // point and spot lights: not reachable by BSDF sampling
+  bool delta = false;          // point, spot and luminaire lights: not reachable by BSDF sampling
   LaneSpectrum selection;      // P(light | λ_k) for every lane k
   SurfacePoint target;         // the sampled point, for the shadow ray (Scene::visible)
 };

@@ -21,6 +21,7 @@ double emissionScale(const EmissionDesc& e, double geometry, const SpectrumTable
   return e.unit == EmissionUnit::kLuminousFlux ? e.amount / (luminous * geometry) : e.amount / luminous;
 }
 
+
 namespace {
 
 const char* emissionKey(EmissionUnit u) {
@@ -28,18 +29,35 @@ const char* emissionKey(EmissionUnit u) {
     case EmissionUnit::kLuminousFlux: return "flux_lm";
     case EmissionUnit::kLuminance: return "luminance";
     case EmissionUnit::kLuminousIntensity: return "intensity_cd";
+    case EmissionUnit::kMultiplier: return "multiplier";
     default: return "scale";
   }
 }
 
 // The range check of core/scene/emission_value.h, with the light's geometry
 // (flux_lm depends on its area), before anything renders.
-SpectrumTable scaledEmission(const EmissionDesc& e, double scale, double powerFactor, SourceLocation where) {
+// `peakGain` is what the table is multiplied by at most (a luminaire's
+// peak candela).
+SpectrumTable scaledEmission(const EmissionDesc& e, double scale, double powerFactor, SourceLocation where,
+                             double peakGain = 1.0) {
   if (e.amountWhere.line > 0) where = e.amountWhere;
   SpectrumTable t = e.spectrum.scaled(scale);
-  std::string why = emissionRangeError(emissionKey(e.unit), e.amount, t.maxValue(), t.maxValue() * powerFactor);
+  std::string why = emissionRangeError(emissionKey(e.unit), e.amount, t.maxValue() * peakGain, t.maxValue() * powerFactor);
   if (!why.empty()) throw InputError(where.file, where.line, why);
   return t;
+}
+
+LuminaireLight makeLuminaire(const Vec3& position, const LuminaireAim& aim, const EmissionDesc& e,
+                             const SpectrumTable& photopic, const SourceLocation& where) {
+  LuminaireLight l;
+  l.position = position;
+  Vec3 up = -aim.nadir;
+  l.frame = {aim.c0, glm::cross(up, aim.c0), up};
+  l.table = e.photometry->table;
+  l.tableFlux = l.table->luminousFlux();
+  double scale = emissionScale(e, l.tableFlux, photopic);
+  l.intensity = scaledEmission(e, scale, l.tableFlux, where, l.table->peak().candela);
+  return l;
 }
 
 }  // namespace
@@ -77,6 +95,10 @@ Scene::Scene(const SceneDescription& desc, const SpectrumCatalog& catalog)
     }
   }
   for (const PointLightDesc& p : desc.pointLights) {
+    if (p.emission.photometry) {
+      lights.push_back(makeLuminaire(p.position, p.aim, p.emission, photopic, p.where));
+      continue;
+    }
     PointLight l{p.position, {}};
     double factor = powerFactor(Light{l});
     double scale = emissionScale(p.emission, factor, photopic);
@@ -84,6 +106,10 @@ Scene::Scene(const SceneDescription& desc, const SpectrumCatalog& catalog)
     lights.push_back(std::move(l));
   }
   for (const SpotLightDesc& s : desc.spotLights) {
+    if (s.emission.photometry) {
+      lights.push_back(makeLuminaire(s.position, s.aim, s.emission, photopic, s.where));
+      continue;
+    }
     SpotLight l;
     l.position = s.position;
     l.frame = Frame::fromNormal(glm::normalize(s.direction));

@@ -7,7 +7,11 @@
 //   {"spectrum": SPECTRUM, "scale": 1.0}            radiometric: the table times scale
 //   + "two_sided": false                            area lights only
 //
-// Exactly one of the four amounts. The renderer scales the SPD to meet it
+//   {"spectrum": SPECTRUM, "photometry": "downlight.ies"}   point and spot lights:
+//     + "flux_lm": 1200 or "multiplier": 0.8 (optional)     a measured luminaire
+//
+// Exactly one of the four amounts, or with "photometry" at most flux_lm or
+// multiplier (the file's candela times 1 by default). The renderer scales the SPD to meet it
 // (core/render/scene.h emissionScale); here, and only here, it is validated:
 // the amount positive, the spectrum not zero, the unit one the light can
 // have, and for photometric units a spectrum with luminous content

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <variant>
@@ -16,6 +17,7 @@
 #include "core/math.h"
 #include "core/scene/params/source_location.h"
 #include "core/scene/render_settings.h"
+#include "spectral/photometry/photometric_table.h"
 #include "spectral/sensor.h"
 #include "spectral/srgb_basis.h"
 #include "spectral/spectrum_table.h"
@@ -68,7 +70,16 @@ enum class EmissionUnit {
   kRadiometric,      // the table is radiance (area) or intensity (point/spot), W·sr⁻¹·(m⁻²)·nm⁻¹, times `amount`
   kLuminousFlux,     // lm, the total flux the light emits
   kLuminance,        // cd/m², area lights only
-  kLuminousIntensity // cd, point and spot lights (on the axis for spots)
+  kLuminousIntensity, // cd, point and spot lights (on the axis for spots)
+  kMultiplier        // a photometric file's candela times `amount`
+};
+
+// A measured luminaire (IES LM-63 or EULUMDAT) on a point or spot light:
+// the file's table gives the luminous intensity in each direction of the
+// luminaire's frame, the emission's spectrum only its spectral shape.
+struct PhotometryDesc {
+  std::filesystem::path file;  // absolute
+  std::shared_ptr<const PhotometricTable> table;  // in candela, symmetry expanded
 };
 
 struct EmissionDesc {
@@ -77,12 +88,22 @@ struct EmissionDesc {
   double amount = 1.0;     // the scale (radiometric) or the photometric value
   SourceLocation amountWhere;  // its key's line, for errors found when scaling
   bool twoSided = false;   // area lights: emit from both faces
+  std::optional<PhotometryDesc> photometry;  // point and spot lights
+};
+
+// Where a luminaire's frame (spectral/photometry/photometric_table.h) points
+// in the world: its nadir (local -z) and its C0 direction (local +x, made
+// perpendicular to the nadir). Local +y is then z cross x.
+struct LuminaireAim {
+  Vec3 nadir{0.0f, -1.0f, 0.0f};  // unit
+  Vec3 c0{1.0f, 0.0f, 0.0f};      // unit, perpendicular to nadir
 };
 
 struct PointLightDesc {
   SourceLocation where;
   Vec3 position{0.0f};
   EmissionDesc emission;
+  LuminaireAim aim;  // read with emission.photometry only
 };
 
 struct SpotLightDesc {
@@ -92,6 +113,7 @@ struct SpotLightDesc {
   float coneAngleDeg = 30.0f;     // half-angle where the intensity reaches 0
   float falloffStartDeg = 25.0f;  // half-angle where the smooth falloff begins
   EmissionDesc emission;
+  LuminaireAim aim;  // with emission.photometry: nadir = direction, no cone
 };
 
 // ---- Geometry ------------------------------------------------------------

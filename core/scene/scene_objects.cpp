@@ -145,13 +145,53 @@ ShapeDesc parseShape(const ParamSet& shape, const std::vector<MaterialDesc>& mat
   return s;
 }
 
+namespace {
+
+// A point light's or spot's axis: "look_at" a point or "direction".
+Vec3 lightAxis(const ParamSet& light, const Vec3& position, const std::string& aim, const char* what) {
+  ParamValue aimValue = light.require(aim);
+  Vec3 direction = aim == "look_at" ? aimValue.asVec3() - position : aimValue.asVec3();
+  if (glm::length(direction) == 0.0f)
+    aimValue.fail(aim == "look_at" ? std::string("the ") + what + " looks at its own position"
+                                   : std::string("key 'direction' must not be zero"));
+  return glm::normalize(direction);
+}
+
+// A luminaire's C0 direction, perpendicular to its nadir: "c0" as given,
+// else world +x (or +z for a luminaire aimed along x), either made
+// perpendicular to the nadir.
+LuminaireAim luminaireAim(const ParamSet& light, const Vec3& nadir) {
+  LuminaireAim aim;
+  aim.nadir = nadir;
+  std::optional<ParamValue> c0 = light.find("c0");
+  Vec3 wanted = c0 ? c0->asVec3() : std::abs(nadir.x) > 0.999f ? Vec3(0, 0, 1) : Vec3(1, 0, 0);
+  Vec3 across = wanted - glm::dot(wanted, nadir) * nadir;
+  if (!(glm::length(across) > 1e-4f * std::max(glm::length(wanted), 1e-30f)))
+    c0->fail("key 'c0' must not be zero or along the luminaire's nadir (its 'direction')");
+  aim.c0 = glm::normalize(across);
+  return aim;
+}
+
+}  // namespace
+
 void parseLight(const ParamSet& light, const SpectrumResolver& spectra, SceneDescription& scene) {
   std::string type = light.requireChoice("type", {"point", "spot"});
+  ParamValue emission = light.require("emission");
+  bool photometric = emission.isObject() && emission.asObject().has("photometry");
+  if (!photometric)
+    for (const char* key : {"c0", type == "point" ? "direction" : "", type == "point" ? "look_at" : ""})
+      if (std::optional<ParamValue> v = *key ? light.find(key) : std::nullopt)
+        v->fail(std::string("key '") + key + "' orients a measured luminaire; this light has no "
+                "\"photometry\" in its emission");
   if (type == "point") {
     PointLightDesc p;
     p.where = where(light);
     p.position = light.requireVec3("position");
-    p.emission = parseEmission(light.require("emission"), EmitterKind::kPoint, spectra);
+    p.emission = parseEmission(emission, EmitterKind::kPoint, spectra);
+    if (photometric) {
+      std::optional<std::string> aim = light.findOneOf({"look_at", "direction"});
+      p.aim = luminaireAim(light, aim ? lightAxis(light, p.position, *aim, "luminaire") : Vec3(0, -1, 0));
+    }
     light.finish();
     scene.pointLights.push_back(std::move(p));
     return;
@@ -159,18 +199,22 @@ void parseLight(const ParamSet& light, const SpectrumResolver& spectra, SceneDes
   SpotLightDesc s;
   s.where = where(light);
   s.position = light.requireVec3("position");
-  std::string aim = light.requireOneOf({"look_at", "direction"});
-  ParamValue aimValue = light.require(aim);
-  Vec3 direction = aim == "look_at" ? aimValue.asVec3() - s.position : aimValue.asVec3();
-  if (glm::length(direction) == 0.0f)
-    aimValue.fail(aim == "look_at" ? "the spot light looks at its own position"
-                                   : "key 'direction' must not be zero");
-  s.direction = glm::normalize(direction);
+  s.direction = lightAxis(light, s.position, light.requireOneOf({"look_at", "direction"}), "spot light");
+  s.emission = parseEmission(emission, EmitterKind::kSpot, spectra);
+  if (photometric) {
+    for (const char* key : {"cone_angle", "falloff_start"})
+      if (std::optional<ParamValue> v = light.find(key))
+        v->fail(std::string("key '") + key + "' does not go with a photometric file: the file's table is "
+                "the beam");
+    s.aim = luminaireAim(light, s.direction);
+    light.finish();
+    scene.spotLights.push_back(std::move(s));
+    return;
+  }
   double cone = getFloatIn(light, "cone_angle", 30.0, {0.0, 180.0, true, true});
   s.coneAngleDeg = static_cast<float>(cone);
   s.falloffStartDeg = static_cast<float>(
       getFloatIn(light, "falloff_start", std::min(25.0, cone), closedInterval(0.0, cone)));
-  s.emission = parseEmission(light.require("emission"), EmitterKind::kSpot, spectra);
   light.finish();
   scene.spotLights.push_back(std::move(s));
 }

@@ -149,6 +149,10 @@ std::vector<std::filesystem::path> inputFilesOf(const SceneDescription& scene, c
     if (const auto* mesh = std::get_if<MeshFileShape>(&s.geometry)) add(mesh->file);
   for (const MaterialDesc& m : scene.materials)
     if (const auto* d = std::get_if<DiffuseDesc>(&m.model); d && d->texture) add(d->texture->file);
+  for (const PointLightDesc& p : scene.pointLights)
+    if (p.emission.photometry) add(p.emission.photometry->file);
+  for (const SpotLightDesc& s : scene.spotLights)
+    if (s.emission.photometry) add(s.emission.photometry->file);
   return files;
 }
 
