@@ -3,8 +3,9 @@
 so their flux is known in closed form (no measured file's licence needed).
 
 The distribution, in cd per 1000 lamp lumens (cd/klm), type C:
-    I(C, gamma) = A cos^3(gamma) (1 + 0.1 cos 2C)   for gamma <= 90 degrees
-                = 0                                  above
+    I(C, gamma) = A cos^3(gamma) (1 + 0.2 sin^2(gamma) cos 2C)   for gamma <= 90 degrees
+                = 0                                                above
+(one value at the nadir, as a real luminaire has: the C-planes meet there)
 Over the sphere the cos 2C term integrates to zero and
     flux = A * 2 pi * integral_0^{pi/2} cos^3 g sin g dg = A pi / 2,
 so A = 850 * 2 / pi gives a light output ratio of exactly 0.85: a 2000 lm
@@ -19,14 +20,15 @@ import sys
 
 LAMP_LUMENS = 2000.0
 LOR = 0.85
-A = LOR * 1000.0 * 2.0 / math.pi  # cd/klm at nadir, C0
+A = LOR * 1000.0 * 2.0 / math.pi  # cd/klm at nadir
 DC, DG = 15.0, 2.5
 
 
 def cd_per_klm(c_deg, g_deg):
     if g_deg >= 90.0:
         return 0.0
-    return A * math.cos(math.radians(g_deg)) ** 3 * (1.0 + 0.1 * math.cos(math.radians(2.0 * c_deg)))
+    s = math.sin(math.radians(g_deg))
+    return A * math.cos(math.radians(g_deg)) ** 3 * (1.0 + 0.2 * s * s * math.cos(math.radians(2.0 * c_deg)))
 
 
 def fmt(v):

@@ -18,7 +18,9 @@ double powerFactor(const Light& light) {
       [&](const auto& l) -> double {
         using L = std::decay_t<decltype(l)>;
         if constexpr (std::is_same_v<L, AreaLight>) {
-          // A Lambertian emitter of radiance L over area A emits π A L per face.
+          // A Lambertian emitter of radiance L over area A emits π A L per
+          // face; a luminous opening emits its table's front half.
+          if (l.table) return l.frontFlux;
           return (l.twoSided ? 2.0 : 1.0) * pi * l.area;
         } else if constexpr (std::is_same_v<L, PointLight>) {
           return 4.0 * pi;
@@ -129,6 +131,7 @@ std::optional<LightSample> LightSet::sample(const Vec3& p, double uLight, const 
     if (c < 1e-7f) return std::nullopt;
     s.pdfSolidAngle = double(dist2) / (double(a->area) * c);
     s.emitted = powers.emission[l];
+    if (a->table) s.emitted = a->photometricFactor(-s.wi, c) * s.emitted;
     s.target = {q, n, interpolationError(v0, v1, v2), {a->mesh, static_cast<std::uint32_t>(t)}};
     return s;
   }
@@ -160,9 +163,11 @@ LaneSpectrum LightSet::pdfOfHit(int l, float distance, float cosAtLight, const L
   return safeDivide(powers.perLight[l], powers.total) * pdf;
 }
 
-LaneSpectrum LightSet::emittedRadiance(int l, float cosAtLight, const LanePowers& powers) const {
+LaneSpectrum LightSet::emittedRadiance(int l, float cosAtLight, const Vec3& direction,
+                                       const LanePowers& powers) const {
   const auto& a = std::get<AreaLight>(lights_[l]);
   if (cosAtLight <= 0.0f && !a.twoSided) return LaneSpectrum(0.0);
+  if (a.table) return a.photometricFactor(-direction, cosAtLight) * powers.emission[l];
   return powers.emission[l];
 }
 

@@ -29,6 +29,21 @@ struct AreaLight {
   bool twoSided = false;
   float area = 0.0f;
   std::vector<float> triangleCdf;  // cumulative area fraction per triangle, last = 1
+  // A measured luminaire's luminous opening (a planar shape), the near-
+  // field model: the radiance toward ω leaving the front face is
+  // radiance(λ) · candela(ω) / (area · cos θ), so that the whole opening
+  // has the file's intensity in every direction of the front half. Then
+  // `radiance` is per candela, and `frame` is the luminaire's (n = −nadir,
+  // the back of the opening). Null for a Lambertian emitter.
+  std::shared_ptr<const PhotometricTable> table;
+  Frame frame;
+  double frontFlux = 0.0;  // ∫ candela dω over the front half, lm
+  // The factor on `radiance` toward a world direction leaving the front
+  // face with cos θ = cosFront > 0.
+  double photometricFactor(const Vec3& direction, float cosFront) const {
+    Vec3 d = frame.toLocal(direction);
+    return table->intensity({d.x, d.y, d.z}) / (double(area) * cosFront);
+  }
 };
 
 struct PointLight {
@@ -117,9 +132,10 @@ class LightSet {
   // For a BSDF-sampled ray that hit area light `l` at distance d with
   // cos θ_l at the light: P(l | λ_k) · pdf_solid_angle, per lane.
   LaneSpectrum pdfOfHit(int l, float distance, float cosAtLight, const LanePowers& powers) const;
-  // Emitted radiance of area light l toward a ray arriving with cos θ_l
-  // (positive on the front face), at the wavelengths powers were evaluated at.
-  LaneSpectrum emittedRadiance(int l, float cosAtLight, const LanePowers& powers) const;
+  // Emitted radiance of area light l toward a ray of unit `direction`
+  // arriving with cos θ_l (positive on the front face), at the wavelengths
+  // powers were evaluated at.
+  LaneSpectrum emittedRadiance(int l, float cosAtLight, const Vec3& direction, const LanePowers& powers) const;
 
  private:
   std::vector<Light> lights_;

@@ -60,6 +60,47 @@ LuminaireLight makeLuminaire(const Vec3& position, const LuminaireAim& aim, cons
   return l;
 }
 
+// ∫ candela dω over the half of the sphere in front of the opening
+// (local z < 0): a midpoint rule in (cos, azimuth). It sets only how often
+// the light is chosen, never what it contributes, so 1e-3 is plenty.
+double frontFlux(const PhotometricTable& table) {
+  constexpr int kRings = 128, kSectors = 256;
+  double sum = 0.0;
+  for (int i = 0; i < kRings; ++i) {
+    double z = -(i + 0.5) / kRings, r = std::sqrt(1.0 - z * z);
+    for (int j = 0; j < kSectors; ++j) {
+      double phi = 2.0 * kPi * (j + 0.5) / kSectors;
+      sum += table.intensity({r * std::cos(phi), r * std::sin(phi), z});
+    }
+  }
+  return sum * 2.0 * kPi / (double(kRings) * kSectors);
+}
+
+// A luminous opening: the shape's front normal is the nadir, its object
+// x axis (made perpendicular) the C0 direction. The table is scaled as for
+// the point luminaire (flux_lm is the file's whole flux), so that the two
+// models have the same intensity; what the file sends behind the opening is
+// not emitted.
+void makeOpening(AreaLight& a, const TriangleMesh& mesh, const ShapeDesc& s, const SpectrumTable& photopic) {
+  const EmissionDesc& e = *s.emission;
+  const Vec3 &v0 = mesh.positions[mesh.indices[0]], &v1 = mesh.positions[mesh.indices[1]],
+             &v2 = mesh.positions[mesh.indices[2]];
+  Vec3 front = glm::normalize(glm::cross(v1 - v0, v2 - v0));  // the side that emits
+  Vec3 x = Vec3(s.toWorld * glm::vec4(1, 0, 0, 0));
+  x = glm::normalize(x - glm::dot(x, front) * front);
+  Vec3 up = -front;
+  a.frame = {x, glm::cross(up, x), up};
+  a.table = e.photometry->table;
+  a.frontFlux = frontFlux(*a.table);
+  double wholeFlux = a.table->luminousFlux();
+  if (!(a.frontFlux > 1e-6 * wholeFlux))
+    throw InputError(s.where.file, s.where.line,
+                     "the luminous opening emits nothing: its photometric file sends no light to the "
+                     "opening's front side (check the shape's orientation or flip_normals)");
+  double scale = emissionScale(e, wholeFlux, photopic);
+  a.radiance = scaledEmission(e, scale, a.frontFlux, s.where, a.table->peak().candela / a.area);
+}
+
 }  // namespace
 
 Scene::Scene(const SceneDescription& desc, const SpectrumCatalog& catalog)
@@ -88,9 +129,13 @@ Scene::Scene(const SceneDescription& desc, const SpectrumCatalog& catalog)
       for (std::size_t t = 0; t < meshes_.back().triangleCount(); ++t) a.area += meshes_.back().triangleArea(t);
       if (!(a.area > 0.0f))
         throw InputError(s.where.file, s.where.line, "emitting shape has zero area");
-      double factor = powerFactor(Light{a});
-      double scale = emissionScale(*s.emission, factor, photopic);
-      a.radiance = scaledEmission(*s.emission, scale, factor, s.where);
+      if (s.emission->photometry) {
+        makeOpening(a, meshes_.back(), s, photopic);
+      } else {
+        double factor = powerFactor(Light{a});
+        double scale = emissionScale(*s.emission, factor, photopic);
+        a.radiance = scaledEmission(*s.emission, scale, factor, s.where);
+      }
       lights.push_back(std::move(a));
     }
   }

@@ -63,9 +63,6 @@ EmissionDesc parseEmission(const ParamValue& value, EmitterKind kind,
     spectrum.fail(spectrum.label() + ": '" + e.spectrum.name() + "' is zero everywhere; a light must emit");
 
   std::optional<ParamValue> photometry = object.find("photometry");
-  if (photometry && kind == EmitterKind::kArea)
-    photometry->fail("key 'photometry' is for point and spot lights: a measured luminaire is placed as a "
-                     "light (\"lights\"), not on a shape");
   std::string unit;
   if (photometry) {
     for (const char* other : {"luminance", "intensity_cd", "scale"})
@@ -114,7 +111,11 @@ EmissionDesc parseEmission(const ParamValue& value, EmitterKind kind,
     if (!why.empty()) amount.fail(why);
   }
 
-  if (kind == EmitterKind::kArea) {
+  if (kind == EmitterKind::kArea && e.photometry) {
+    if (std::optional<ParamValue> twoSided = object.find("two_sided"))
+      twoSided->fail("key 'two_sided' does not go with 'photometry': a luminous opening emits the file's "
+                     "intensity from its front face");
+  } else if (kind == EmitterKind::kArea) {
     e.twoSided = object.getBool("two_sided", false);
   } else if (std::optional<ParamValue> twoSided = object.find("two_sided")) {
     twoSided->fail("key 'two_sided' is for area lights; point and spot lights have no sides");

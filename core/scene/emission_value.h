@@ -7,8 +7,9 @@
 //   {"spectrum": SPECTRUM, "scale": 1.0}            radiometric: the table times scale
 //   + "two_sided": false                            area lights only
 //
-//   {"spectrum": SPECTRUM, "photometry": "downlight.ies"}   point and spot lights:
-//     + "flux_lm": 1200 or "multiplier": 0.8 (optional)     a measured luminaire
+//   {"spectrum": SPECTRUM, "photometry": "downlight.ies"}   a measured luminaire: on
+//     + "flux_lm": 1200 or "multiplier": 0.8 (optional)     point and spot lights, or
+//                                                           a rectangle or disk (its opening)
 //
 // Exactly one of the four amounts, or with "photometry" at most flux_lm or
 // multiplier (the file's candela times 1 by default). The renderer scales the SPD to meet it

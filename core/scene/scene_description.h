@@ -88,7 +88,7 @@ struct EmissionDesc {
   double amount = 1.0;     // the scale (radiometric) or the photometric value
   SourceLocation amountWhere;  // its key's line, for errors found when scaling
   bool twoSided = false;   // area lights: emit from both faces
-  std::optional<PhotometryDesc> photometry;  // point and spot lights
+  std::optional<PhotometryDesc> photometry;  // point and spot lights, rectangles and disks
 };
 
 // Where a luminaire's frame (spectral/photometry/photometric_table.h) points

@@ -135,8 +135,11 @@ ShapeDesc parseShape(const ParamSet& shape, const std::vector<MaterialDesc>& mat
 
   if (std::optional<ParamValue> name = shape.find("material")) s.material = findMaterial(*name, materials);
   if (std::optional<ParamValue> t = shape.find("transform")) s.toWorld = parseTransform(*t);
-  if (std::optional<ParamValue> e = shape.find("emission"))
+  if (std::optional<ParamValue> e = shape.find("emission")) {
     s.emission = parseEmission(*e, EmitterKind::kArea, spectra);
+    if (s.emission->photometry && type != "rectangle" && type != "disk")
+      e->fail("a luminous opening (an emission with 'photometry') must be a rectangle or a disk, not a " + type);
+  }
   if (s.material < 0 && !s.emission)
     shape.fail(shape.context() + " has no \"material\" (a shape without one must have an "
                "\"emission\": a light that reflects nothing)");

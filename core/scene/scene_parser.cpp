@@ -145,8 +145,10 @@ std::vector<std::filesystem::path> inputFilesOf(const SceneDescription& scene, c
   auto add = [&files](const std::filesystem::path& f) {
     if (std::find(files.begin(), files.end(), f) == files.end()) files.push_back(f);
   };
-  for (const ShapeDesc& s : scene.shapes)
+  for (const ShapeDesc& s : scene.shapes) {
     if (const auto* mesh = std::get_if<MeshFileShape>(&s.geometry)) add(mesh->file);
+    if (s.emission && s.emission->photometry) add(s.emission->photometry->file);
+  }
   for (const MaterialDesc& m : scene.materials)
     if (const auto* d = std::get_if<DiffuseDesc>(&m.model); d && d->texture) add(d->texture->file);
   for (const PointLightDesc& p : scene.pointLights)

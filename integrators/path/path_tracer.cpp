@@ -89,7 +89,7 @@ LaneSpectrum PathTracer::trace(const PathStart& start, const WavelengthSample& l
     const bool lightSamplingCovers = !lastDelta && settings_.technique != Technique::kBsdf;
     if (hit->light >= 0 && (lastDelta || settings_.technique != Technique::kNee)) {
       float cosLight = -glm::dot(hit->geometricNormal, direction);
-      LaneSpectrum le = lights.emittedRadiance(hit->light, cosLight, powers);
+      LaneSpectrum le = lights.emittedRadiance(hit->light, cosLight, direction, powers);
       if (!le.isZero()) {
         LaneSpectrum denominator = pi;
         if (lightSamplingCovers)

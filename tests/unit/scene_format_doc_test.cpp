@@ -43,6 +43,9 @@ TEST(SceneFormatDoc, EveryJsonExampleParses) {
   dir.write("cmf.csv", "wavelength_nm,x_bar,y_bar,z_bar\n400,0.3,0.1,0.9\n700,0.1,0.2,0.0\n");
   dir.write("measured/gold_eta.csv", "wavelength_nm,value\n300,1.5\n500,0.8\n900,0.2\n");
   dir.write("measured/gold_k.csv", "wavelength_nm,value\n300,1.9\n500,2.0\n900,5.5\n");
+  for (const char* f : {"downlight.ies", "downlight.ldt"})
+    std::filesystem::copy_file(std::filesystem::path(PHOSPHOR_SOURCE_DATA_DIR) / "photometry" / f,
+                               std::filesystem::path(dir.path()) / f);
   SpectrumCatalog catalog = SpectrumCatalog::load(dataDirectory());
 
   std::vector<std::string> blocks =

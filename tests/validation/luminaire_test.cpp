@@ -16,6 +16,7 @@
 #include <cmath>
 #include <memory>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "core/render/shape_builder.h"
@@ -113,7 +114,9 @@ TEST(LuminaireIrradiance, IsotropicFileFollowsTheInverseSquareAndCosineLaws) {
     Scene scene(d, test::catalog());
     std::vector<double> ref = inverseSquare(d, DVec3(at), {{1, 0, 0}, {0, 0, -1}, {0, 1, 0}},
                                             [](double, double) { return 1000.0; });
-    if (scale == 1.0) EXPECT_NEAR(ref[0], 250.0, 1e-9);
+    if (scale == 1.0) {
+      EXPECT_NEAR(ref[0], 250.0, 1e-9);
+    }
     std::vector<test::MeanEstimate> m = measureOverSeeds(scene, d, directOnly(256, 100), 16);
     for (std::size_t i = 0; i < m.size(); ++i)
       comparisons.push_back({"isotropic 1000 cd, scale " + std::to_string(scale) + ", " + d.sensors.points[i].name,
@@ -250,6 +253,72 @@ TEST(LuminaireIrradiance, CosineFileIsTheFarFieldOfALambertianDisk) {
     if (i >= 2) EXPECT_LT(relative, 0.0101) << i;
     else EXPECT_GT(relative, 0.03) << i;
   }
+}
+
+
+// The near-field model (a luminous opening, core/render/lights.h
+// AreaLight::table): an emission with `photometry` on a rectangle or disk
+// has radiance I(ω) / (A cos θ).
+ShapeDesc opening(std::variant<RectangleShape, DiskShape> geometry, std::shared_ptr<const PhotometricTable> table) {
+  ShapeDesc s;
+  std::visit([&](auto g) { s.geometry = g; }, geometry);
+  s.toWorld = glm::rotate(Mat4(1.0f), 1.5707963f, Vec3(1, 0, 0));  // +z to −y: facing down, at the origin
+  s.emission = test::emission(SpectrumTable::constant(1.0, 300, 900, "flat"), EmissionUnit::kMultiplier, 1.0);
+  s.emission->photometry = PhotometryDesc{"test.ies", std::move(table)};
+  return s;
+}
+
+TEST(LuminaireIrradiance, NearFieldCosineFileOnADiskIsTheLambertianDisk) {
+  // I = I0 cos γ over an opening of area A is the radiance I0 / A
+  // everywhere: exactly a Lambertian disk, seen from anywhere.
+  const double r = 0.1, i0 = 500.0;
+  const double area = 0.5 * kDiskSegments * r * r * std::sin(2 * kPiD / kDiskSegments);
+  auto table = typeCTable(1.0, [&](double, double g) { return g <= 90 ? i0 * std::cos(g * kDeg) : 0.0; });
+  SceneDescription d = test::emptyScene(8, Vec3(0, 0, 5), Vec3(0, 0, 0), 30.0f);
+  d.shapes.push_back(opening(DiskShape{float(r)}, table));
+  const Vec3 at[] = {{0, -0.02f, 0}, {0, -0.2f, 0}, {0.15f, -0.05f, 0.02f}, {0.3f, -0.01f, 0}, {0, -2, 0}};
+  const Vec3 facing[] = {{0, 1, 0}, {0.3f, 1, 0}, {0, 1, 0}, {-1, 0.2f, 0}, {0, 1, 0}};
+  for (int i = 0; i < 5; ++i)
+    d.sensors.points.push_back({"receiver " + std::to_string(i), {}, at[i], glm::normalize(facing[i])});
+  Polygon polygon;
+  for (int i = 0; i < kDiskSegments; ++i) {
+    double phi = 2 * kPiD * i / kDiskSegments;
+    polygon.push_back({r * std::cos(phi), 0.0, r * std::sin(phi)});
+  }
+  Scene scene(d, test::catalog());
+  std::vector<test::MeanEstimate> m = measureOverSeeds(scene, d, directOnly(4096, 500), 16);
+  std::vector<Comparison> comparisons;
+  for (std::size_t i = 0; i < m.size(); ++i) {
+    const IrradiancePointDesc& s = d.sensors.points[i];
+    double e = oneSidedPolygonIrradiance(polygon, DVec3(0, -1, 0), DVec3(s.position),
+                                         glm::normalize(DVec3(s.normal)), i0 / area);
+    // The 1° table's bilinear cos γ is within 3.8e-5 of the cosine.
+    comparisons.push_back({"cosine opening, " + s.name, m[i], e, 1e-4});
+  }
+  expectAgreement(comparisons, true);
+}
+
+TEST(LuminaireIrradiance, NearFieldIsotropicRectangleGivesIntensityTimesSolidAngleOverArea) {
+  // Radiance I0 / (A cos θ): a receiver on the axis, parallel to the
+  // opening, gets E = (I0 / A) ∫ cos θ_r / d² dA = I0 Ω / A, Ω the solid
+  // angle of the rectangle, 4 atan(ab / (h √(a² + b² + h²))) for half-sides
+  // a, b at height h. Far away that is I0 / h², the point's law.
+  const double a = 0.3, b = 0.15, i0 = 1000.0;
+  SceneDescription d = test::emptyScene(8, Vec3(0, 0, 5), Vec3(0, 0, 0), 30.0f);
+  d.shapes.push_back(opening(RectangleShape{float(2 * a), float(2 * b)}, isotropicIes(i0)));
+  const double heights[] = {0.01, 0.1, 0.5, 3.0, 30.0};
+  std::vector<double> ref;
+  for (double h : heights) {
+    d.sensors.points.push_back({"h = " + std::to_string(h), {}, Vec3(0, float(-h), 0), Vec3(0, 1, 0)});
+    ref.push_back(i0 * 4 * std::atan(a * b / (h * std::sqrt(a * a + b * b + h * h))) / (4 * a * b));
+  }
+  EXPECT_NEAR(ref.back(), i0 / (30.0 * 30.0), 1e-4 * ref.back());
+  Scene scene(d, test::catalog());
+  std::vector<test::MeanEstimate> m = measureOverSeeds(scene, d, directOnly(4096, 600), 16);
+  std::vector<Comparison> comparisons;
+  for (std::size_t i = 0; i < m.size(); ++i)
+    comparisons.push_back({"isotropic opening, " + d.sensors.points[i].name, m[i], ref[i]});
+  expectAgreement(comparisons, true);
 }
 
 }  // namespace
