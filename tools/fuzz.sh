@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs the libFuzzer targets (tests/fuzz/) under AddressSanitizer + UBSan:
-# the spectrum CSV reader, the OBJ reader, the scene parser with its scene
+# the spectrum CSV reader, the IES and EULUMDAT readers, the OBJ reader, the scene parser with its scene
 # build, and the command line (parsed and checked, never run). Builds them
 # first (./setup.sh --fuzz, clang from Debian).
 #
@@ -31,7 +31,7 @@ while (($#)); do
     *) targets+=("$1"); shift ;;
   esac
 done
-all=(spectrum_csv_fuzzer obj_mesh_fuzzer scene_fuzzer command_line_fuzzer batch_manifest_fuzzer)
+all=(spectrum_csv_fuzzer photometry_fuzzer obj_mesh_fuzzer scene_fuzzer command_line_fuzzer batch_manifest_fuzzer)
 ((${#targets[@]})) || targets=("${all[@]}")
 for t in "${targets[@]}"; do
   [[ " ${all[*]} " == *" $t "* ]] || { echo "fuzz.sh: no target '$t' (have: ${all[*]})" >&2; exit 2; }
@@ -60,6 +60,7 @@ n=0
   n=$((n + 1))
   printf '%s' "$line" | tr ' ' '\0' > "$out/seeds/command_line_fuzzer/$n"
 done
+seed photometry_fuzzer $(find data/photometry tests/bad_inputs/photometry -type f -name '*.ies' -o -type f -name '*.ldt')
 seed obj_mesh_fuzzer $(find data tests/bad_inputs -type f -name '*.obj')
 seed scene_fuzzer data/scenes/*.json tests/bad_inputs/scene/*.json tests/bad_inputs/mesh/*.json \
   $(find tests/bad_inputs/hostile -type f -name "*.json")  # not its links to /dev/zero
@@ -76,6 +77,8 @@ mkdir -p "$out/dict"
 } > "$out/dict/spectrum_csv_fuzzer.dict"
 printf '"v "\n"vn "\n"vt "\n"f "\n"/"\n"//"\n"o "\n"g "\n"s 1"\n"mtllib x.mtl"\n"usemtl m"\n"-1"\n"1e38"\n' \
   > "$out/dict/obj_mesh_fuzzer.dict"
+printf '"IESNA:LM-63-2002"\n"IESNA91"\n"TILT=NONE"\n"TILT=INCLUDE"\n"[TEST]"\n"[MORE]"\n"\\x0d\\x0a"\n"-1"\n"360"\n"180"\n"90"\n"1e308"\n"nan"\n' \
+  > "$out/dict/photometry_fuzzer.dict"
 {
   grep -ohE '"[a-z_0-9]+"' data/scenes/*.json docs/scene-format.md | sort -u
   printf '"{"\n"}"\n"["\n"]"\n":"\n"null"\n"true"\n"-1e38"\n"1e-300"\n'

@@ -178,11 +178,8 @@ class EulumdatParser {
     for (long k = 0; k < count; ++k) {
       std::string field = what + " angle " + std::to_string(k + 1) + " of " + std::to_string(count);
       double a = number(field);
-      require(a >= lo && a <= hi, field + " is " + formatNumber(a) + ", outside [" + formatNumber(lo) + ", " +
-                                      formatNumber(hi) + "]");
-      if (!out.empty())
-        require(a > out.back(), field + " is " + formatNumber(a) + ", not greater than the one before (" +
-                                    formatNumber(out.back()) + "): angles must increase");
+      std::string why = nextAngleError(field, a, out, lo, hi, "");
+      require(why.empty(), why);
       out.push_back(a);
     }
     return out;

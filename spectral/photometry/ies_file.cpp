@@ -126,12 +126,8 @@ class IesParser {
     for (long k = 0; k < count; ++k) {
       std::string field = what + " angle " + std::to_string(k + 1) + " of " + std::to_string(count);
       double a = number(field);
-      require(a >= lo && a <= hi, field + " is " + formatNumber(a) + ", outside [" + formatNumber(lo) + ", " +
-                                      formatNumber(hi) + "] for type " + photometricTypeName(type_));
-      require(out.empty() || a > out.back(), field + " is " + formatNumber(a) +
-                                                 ", not greater than the one before (" +
-                                                 (out.empty() ? "" : formatNumber(out.back())) +
-                                                 "): angles must increase");
+      std::string why = nextAngleError(field, a, out, lo, hi, std::string(" for type ") + photometricTypeName(type_));
+      require(why.empty(), why);
       out.push_back(a);
     }
     return out;

@@ -1,5 +1,7 @@
 #include "numbered_lines.h"
 
+#include "spectral/text.h"
+
 #include <charconv>
 #include <cmath>
 #include <system_error>
@@ -45,6 +47,17 @@ std::optional<double> parseFiniteNumber(std::string_view s, std::string& why) {
     return std::nullopt;
   }
   return v;
+}
+
+std::string nextAngleError(const std::string& field, double a, const std::vector<double>& before, double lo,
+                           double hi, const std::string& rangeNote) {
+  if (!(a >= lo && a <= hi))
+    return field + " is " + formatNumber(a) + ", outside [" + formatNumber(lo) + ", " + formatNumber(hi) + "]" +
+           rangeNote;
+  if (!before.empty() && !(a > before.back()))
+    return field + " is " + formatNumber(a) + ", not greater than the one before (" + formatNumber(before.back()) +
+           "): angles must increase";
+  return "";
 }
 
 }  // namespace phosphor

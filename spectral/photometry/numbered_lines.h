@@ -24,4 +24,10 @@ std::string_view trimSpaces(std::string_view s);
 // ("is not a number", "is not finite", "is out of range").
 std::optional<double> parseFiniteNumber(std::string_view s, std::string& why);
 
+// Why angle `a`, read for `field`, cannot follow `before` (the list so
+// far) in an angle list within [lo, hi] that must increase; empty when it
+// can. `rangeNote` follows the range in the message (" for type C").
+std::string nextAngleError(const std::string& field, double a, const std::vector<double>& before, double lo,
+                           double hi, const std::string& rangeNote);
+
 }  // namespace phosphor

@@ -10,6 +10,7 @@ function(phosphor_fuzzer name)
 endfunction()
 
 phosphor_fuzzer(spectrum_csv_fuzzer phosphor_spectral)
+phosphor_fuzzer(photometry_fuzzer phosphor_spectral)
 phosphor_fuzzer(obj_mesh_fuzzer phosphor_core)
 phosphor_fuzzer(scene_fuzzer phosphor_core)
 phosphor_fuzzer(command_line_fuzzer phosphor_cli)
