@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/scene/ior_value.h"
@@ -222,6 +223,51 @@ TEST_F(SceneParser, ASensorListWithClashingChannelsIsAnError) {
     EXPECT_EQ(what.rfind("clash.json:2: ", 0), 0u) << what;
     EXPECT_NE(what.find("appears twice"), std::string::npos) << what;
   }
+}
+
+}  // namespace
+}  // namespace phosphor
+
+namespace phosphor {
+namespace {
+
+TEST(SceneParserLuminaires, PhotometryAimsAndAmounts) {
+  testing_support::TempFolder dir;
+  std::filesystem::copy_file(std::filesystem::path(PHOSPHOR_SOURCE_DATA_DIR) / "photometry" / "downlight.ies",
+                             std::filesystem::path(dir.path()) / "downlight.ies");
+  SceneDescription s = parseSceneText(R"({"camera": {}, "shapes": [
+      {"type": "disk", "radius": 0.075, "emission": {"spectrum": "LED-B3", "photometry": "downlight.ies"}}],
+    "lights": [
+      {"type": "point", "position": [0, 3, 0], "emission": {"spectrum": "LED-B3", "photometry": "downlight.ies"}},
+      {"type": "point", "position": [0, 3, 0], "look_at": [0, 3, 5], "c0": [1, 1, 0],
+       "emission": {"spectrum": "LED-B3", "photometry": "downlight.ies", "flux_lm": 900}},
+      {"type": "spot", "position": [0, 3, 0], "direction": [1, 0, 0],
+       "emission": {"spectrum": "LED-B3", "photometry": "downlight.ies", "multiplier": 0.5}}]})",
+                                      "lum.json", dir.path(), catalog());
+  ASSERT_EQ(s.pointLights.size(), 2u);
+  const PointLightDesc& hanging = s.pointLights[0];
+  ASSERT_TRUE(hanging.emission.photometry.has_value());
+  EXPECT_EQ(hanging.emission.unit, EmissionUnit::kMultiplier);
+  EXPECT_DOUBLE_EQ(hanging.emission.amount, 1.0);
+  EXPECT_EQ(hanging.aim.nadir, Vec3(0, -1, 0));
+  EXPECT_EQ(hanging.aim.c0, Vec3(1, 0, 0));
+  EXPECT_NEAR(hanging.emission.photometry->table->luminousFlux(), 1700.81, 0.01);
+  // look_at along +z; c0 (1, 1, 0) has no z part, so it is only normalised.
+  const PointLightDesc& aimed = s.pointLights[1];
+  EXPECT_EQ(aimed.emission.unit, EmissionUnit::kLuminousFlux);
+  EXPECT_EQ(aimed.aim.nadir, Vec3(0, 0, 1));
+  EXPECT_NEAR(aimed.aim.c0.x, std::sqrt(0.5f), 1e-6f);
+  EXPECT_NEAR(aimed.aim.c0.y, std::sqrt(0.5f), 1e-6f);
+  // A spot along +x: the default C0 (+x) is along the nadir, so +z.
+  ASSERT_EQ(s.spotLights.size(), 1u);
+  EXPECT_EQ(s.spotLights[0].emission.unit, EmissionUnit::kMultiplier);
+  EXPECT_DOUBLE_EQ(s.spotLights[0].emission.amount, 0.5);
+  EXPECT_EQ(s.spotLights[0].aim.c0, Vec3(0, 0, 1));
+  ASSERT_TRUE(s.shapes[0].emission->photometry.has_value());
+  // The file is an input of the scene (hashed for resume and merge).
+  EXPECT_EQ(std::count(s.inputFiles.begin(), s.inputFiles.end(),
+                       (std::filesystem::path(dir.path()) / "downlight.ies").lexically_normal()),
+            1);
 }
 
 }  // namespace
