@@ -10,6 +10,7 @@
 set -euo pipefail
 phosphor=$(realpath "$1") data=$(realpath "$2") work=$3
 here=$(cd "$(dirname "$0")" && pwd)
+source "$here/render_checks.sh"
 rm -rf "$work" && mkdir -p "$work" && cd "$work"
 fail() { echo "FAIL: $*"; exit 1; }
 # 160x120 pixels, the crop [37, 21, 141, 99]: 104x78, off the tile grid.
@@ -20,14 +21,6 @@ windows() {  # the crop's windows, as OpenImageIO reads them
   grep -q "$1 *: *104 x *78," "$1.info" && grep -q 'pixel data origin: x=37, y=21' "$1.info" &&
     grep -q 'full/display size: 160 x 120' "$1.info" || { cat "$1.info"; fail "$1: not the crop's windows"; }
 }
-same() {
-  "$phosphor" compare "$1" "$2" --json | python3 -c '
-import json, sys
-m = json.load(sys.stdin)
-worst = max(c["relMSE"] for c in m["channels"].values())
-assert worst < 1e-12, f"relative MSE {worst}"
-print(f"'"$1"': worst channel relMSE {worst:.3g}")'
-}
 "$phosphor" render crop.json -o whole.exr --spp 120 "${common[@]}"
 windows whole.exr
 
@@ -37,21 +30,6 @@ windows whole.exr
 windows short.exr
 same short.exr whole.exr
 
-# Cut by SIGINT, longer each try until the render has written an image.
-interrupt() {
-  local delay=$1 out=$2; shift 2
-  for _ in 1 2 3 4 5; do
-    rm -f "$out"
-    "$phosphor" render "$@" -o "$out" &
-    local pid=$!
-    sleep "$delay"
-    kill -INT "$pid" 2> /dev/null || true
-    set +e; wait "$pid"; rc=$?; set -e
-    [[ -f $out ]] && return 0
-    delay=$(python3 -c "print($delay * 3)")
-  done
-  fail "no image after five interrupts"
-}
 interrupt 0.4 cut.exr crop.json --spp 120 "${common[@]}"
 [[ $rc -eq 130 ]] || echo "note: the render finished before the interrupt (rc $rc)"
 windows cut.exr

@@ -6,38 +6,13 @@
 #   resume_render_test.sh PHOSPHOR SCENE WORK_DIR
 set -euo pipefail
 phosphor=$1 scene=$2 work=$3
+source "$(cd "$(dirname "$0")" && pwd)/render_checks.sh"
 rm -rf "$work" && mkdir -p "$work" && cd "$work"
 common=(--resolution 96 96 -q --seed 4)
-same() {
-  "$phosphor" compare "$1" "$2" --json | python3 -c '
-import json, sys
-m = json.load(sys.stdin)
-worst = max(c["relMSE"] for c in m["channels"].values())
-assert worst < 1e-12, f"relative MSE {worst}"
-print(f"'"$1"': worst channel relMSE {worst:.3g}")'
-}
 "$phosphor" render "$scene" -o whole.exr --spp 300 "${common[@]}"
 "$phosphor" render "$scene" -o short.exr --spp 70 "${common[@]}"
 "$phosphor" render "$scene" -o short.exr --spp 300 --resume "${common[@]}"
 same short.exr whole.exr
-
-# Interrupts a render after $1 seconds, longer each try until the render
-# has written an image: one cut before its first pass writes nothing (by
-# design), which on a slow machine (the sanitizer build) takes a while.
-interrupt() {
-  local delay=$1 out=$2; shift 2
-  for _ in 1 2 3 4 5; do
-    rm -f "$out"
-    "$phosphor" render "$@" -o "$out" &
-    local pid=$!
-    sleep "$delay"
-    kill -INT "$pid" 2> /dev/null || true
-    set +e; wait "$pid"; rc=$?; set -e
-    [[ -f $out ]] && return 0
-    delay=$(python3 -c "print($delay * 3)")
-  done
-  echo "no image after five interrupts"; exit 1
-}
 
 interrupt 0.6 cut.exr "$scene" --spp 300 "${common[@]}"
 if [[ $rc -eq 130 ]]; then
