@@ -15,21 +15,21 @@
 #include "core/render/film.h"
 #include "core/render/pixel_window.h"
 #include "core/render/scene.h"
+#include "integrators/light_group_channels.h"
 #include "integrators/render_outcome.h"
 #include "integrators/spectral_estimate.h"
 
 namespace phosphor {
 
-// An empty outcome whose film has one channel per sensor channel and holds
+// An empty outcome whose film has one channel per sensor channel (and the
+// light groups' blocks, integrators/light_group_channels.h) and holds
 // the camera's pixel window (the crop, else the whole image). Throws
 // when the sensor has more channels than the estimate can hold.
 inline RenderOutcome emptyOutcome(const Scene& scene) {
   if (scene.sensor().size() > kMaxSensorChannels)
     throw std::runtime_error("the sensor has more than " + std::to_string(kMaxSensorChannels) + " channels");
-  std::vector<std::string> channels;
-  for (const SensorChannel& c : scene.sensor().channels()) channels.push_back(c.name);
   const CameraDesc& cam = scene.cameraDesc();
-  return RenderOutcome{Film(cam.width, cam.height, pixelWindow(cam), channels)};
+  return RenderOutcome{Film(cam.width, cam.height, pixelWindow(cam), filmChannelsOf(scene))};
 }
 
 // The outcome a render starts from: empty, or a copy of the film it

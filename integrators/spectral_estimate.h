@@ -14,6 +14,7 @@
 // with lanes where p(λ_j) = 0 or s_c(λ_j) = 0 contributing exactly 0.
 
 #include <array>
+#include <vector>
 
 #include "core/render/shared/lane_spectrum.h"
 #include "spectral/sensor.h"
@@ -53,6 +54,13 @@ struct SensorLaneWeights {
   // Writes I_c for every channel into out[0 .. channels).
   void apply(const LaneSpectrum& radiance, double* out) const {
     for (std::size_t c = 0; c < channels; ++c) out[c] = (weight[c] * radiance).sum();
+  }
+
+  // Light groups (integrators/light_group_channels.h): I_c of group g's
+  // radiance into out[g · perGroup + c] for the first perGroup channels.
+  void applyGroups(const std::vector<LaneSpectrum>& groups, std::size_t perGroup, double* out) const {
+    for (std::size_t g = 0; g < groups.size(); ++g)
+      for (std::size_t c = 0; c < perGroup; ++c) out[g * perGroup + c] = (weight[c] * groups[g]).sum();
   }
 };
 

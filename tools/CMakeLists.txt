@@ -19,6 +19,7 @@ add_library(phosphor_cli STATIC
   output_paths.cpp
   photometry_info.cpp
   preview_from_exr.cpp
+  relight_command.cpp
   render_command.cpp
   resume_render.cpp
   settings_flags.cpp

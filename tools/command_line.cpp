@@ -28,6 +28,7 @@ CommandLine::CommandLine() {
   batchCmd_ = addBatchCommand(app_, batchOptions_);
   mergeCmd_ = addMergeCommand(app_, mergeOptions_);
   compareCmd_ = addCompareCommand(app_, compareOptions_);
+  relightCmd_ = addRelightCommand(app_, relightOptions_);
 
   // CLI11 reads "010" as octal 8, "0x10" as 16 and "0x1p2" as 4: numbers
   // on the command line are decimal, as in the scene file.
@@ -83,6 +84,7 @@ void CommandLine::checkGivenFlags() const {
     checkRenderFlags(renderOptions_);
   }
   if (*measureCmd_) checkMeasureFlags(measureOptions_);
+  if (*relightCmd_) checkRelightFlags(relightOptions_);
   if (*infoCmd_ && infoCmd_->count("--observer") > 0 && isPhotometricFileName(spectrumOptions_.spectrum))
     throw std::runtime_error("--observer is for spectra: a photometric file (.ies, .ldt) has no spectrum");
 }
@@ -91,6 +93,7 @@ int CommandLine::run() const {
   checkFlags();
   if (*renderCmd_) return runRender(renderOptions_);
   if (*compareCmd_) return runCompare(compareOptions_);
+  if (*relightCmd_) return runRelight(relightOptions_);
   if (*measureCmd_) return runMeasure(measureOptions_);
   if (*batchCmd_) return runBatch(batchOptions_);
   if (*mergeCmd_) return runMerge(mergeOptions_.parts, mergeOptions_.output, mergeOptions_.quiet);

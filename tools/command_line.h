@@ -13,6 +13,7 @@
 #include "compare_command.h"
 #include "measure_command.h"
 #include "merge_command.h"
+#include "relight_command.h"
 #include "render_command.h"
 #include "spectrum_commands.h"
 
@@ -45,13 +46,14 @@ class CommandLine {
   void checkGivenFlags() const;  // checkFlags before the messages are escaped
 
   CLI::App app_{"Phosphor: a spectral renderer for peaky light", "phosphor"};
-  CLI::App *spectraCmd_, *infoCmd_, *renderCmd_, *measureCmd_, *batchCmd_, *mergeCmd_, *compareCmd_;
+  CLI::App *spectraCmd_, *infoCmd_, *renderCmd_, *measureCmd_, *batchCmd_, *mergeCmd_, *compareCmd_, *relightCmd_;
   SpectrumCommandOptions spectrumOptions_;
   RenderCommandOptions renderOptions_;
   MeasureCommandOptions measureOptions_;
   BatchCommandOptions batchOptions_;
   MergeCommandOptions mergeOptions_;
   CompareOptions compareOptions_;
+  RelightOptions relightOptions_;
 };
 
 }  // namespace phosphor

@@ -47,18 +47,22 @@ void writeIrradianceReports(const OutputFiles& files, const std::string& output,
   for (const IrradianceGrid& g : res.grids)
     writeGridFalseColor(files.stagingPath(gridImage(output, g.name)), res, g);
   if (quiet) return;
-  for (const IrradianceGrid& g : res.grids) {
-    GridSummary e = summarizeGrid(res, g), m = summarizeGrid(res, g, 4);
-    fmt::print(stderr, "phosphor: grid '{}' ({}x{}): illuminance min {:.4g} avg {:.4g} max {:.4g} lx, U0 {:.3f}; "
-               "melanopic EDI avg {:.4g} lx\n", g.name, g.columns, g.rows, e.minimum, e.average, e.maximum,
-               e.uniformity, m.average);
+  // The combined light, then each light group's share (group < 0: combined).
+  for (int group = -1; group < int(res.groups.size()); ++group) {
+    const std::string of = group < 0 ? "" : " of light group '" + res.groups[std::size_t(group)] + "'";
+    for (const IrradianceGrid& g : res.grids) {
+      GridSummary e = summarizeGrid(res, g, -1, group), m = summarizeGrid(res, g, 4, group);
+      fmt::print(stderr, "phosphor: grid '{}' ({}x{}){}: illuminance min {:.4g} avg {:.4g} max {:.4g} lx, U0 {:.3f}; "
+                 "melanopic EDI avg {:.4g} lx\n", g.name, g.columns, g.rows, of, e.minimum, e.average, e.maximum,
+                 e.uniformity, m.average);
+    }
+    const std::size_t photopic = res.channelOf(std::size_t(res.photopicChannel), group);
+    for (const IrradianceReading& r : res.readings)
+      if (r.row == 0 && r.column == 0 && std::none_of(res.grids.begin(), res.grids.end(),
+                                                      [&](const IrradianceGrid& g) { return g.name == r.sensor; }))
+        fmt::print(stderr, "phosphor: point '{}'{}: {:.4g} ± {:.2g} lx, melanopic EDI {:.4g} ± {:.2g} lx\n", r.sensor,
+                   of, r.mean[photopic], r.standardError[photopic], res.edi(r, 4, group), res.ediError(r, 4, group));
   }
-  for (const IrradianceReading& r : res.readings)
-    if (r.row == 0 && r.column == 0 && std::none_of(res.grids.begin(), res.grids.end(),
-                                                    [&](const IrradianceGrid& g) { return g.name == r.sensor; }))
-      fmt::print(stderr, "phosphor: point '{}': {:.4g} ± {:.2g} lx, melanopic EDI {:.4g} ± {:.2g} lx\n", r.sensor,
-                 r.mean[res.photopicChannel], r.standardError[res.photopicChannel], res.edi(r, 4),
-                 res.ediError(r, 4));
 }
 
 CLI::App* addMeasureCommand(CLI::App& app, MeasureCommandOptions& o) {

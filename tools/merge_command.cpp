@@ -16,6 +16,7 @@
 #include "integrators/irradiance/irradiance_merge.h"
 #include "measure_command.h"
 #include "output_paths.h"
+#include "relight_command.h"
 
 namespace phosphor {
 namespace {
@@ -43,6 +44,8 @@ ExrPart readPart(const std::string& path) {
     throw std::runtime_error(path + ": cannot read the pixels: " + in->geterror());
   if (attribute(p.spec, "phosphor:interrupted") == "yes" || number(p, "phosphor:sppMin") != number(p, "phosphor:sppMax"))
     throw std::runtime_error(path + ": an interrupted render (pixels have n or n + 1 samples); render the part again");
+  if (!attribute(p.spec, kRelightWeightsAttribute).empty())
+    throw std::runtime_error(path + ": a relit image (phosphor relight changed its pixels); merge the renders, then relight");
   p.spp = number(p, "phosphor:spp");
   p.first = number(p, "phosphor:firstSample");
   requireSampleRange(p.first, p.spp, path);
@@ -79,7 +82,7 @@ void mergeImages(const std::vector<std::string>& paths, const std::string& outpu
     // (R, G, B in another colour space must not be averaged).
     for (const char* key : {"phosphor:scene", "phosphor:seed", "phosphor:integrator", "phosphor:wavelengths",
                             "phosphor:cmisEpsilon", "phosphor:maxDepth", "phosphor:dispersion", "phosphor:technique",
-                            "phosphor:reuseBlock", "phosphor:sensor", "phosphor:units", "phosphor:colorspace",
+                            "phosphor:reuseBlock", "phosphor:sensor", "phosphor:lightGroups", "phosphor:units", "phosphor:colorspace",
                             "phosphor:ocioConfig"})
       if (attribute(p.spec, key) != attribute(a.spec, key))
         throw std::runtime_error(fmt::format("{}: {} is '{}' but {} has '{}'", p.path, key, attribute(p.spec, key),

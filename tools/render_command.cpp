@@ -26,6 +26,7 @@
 #include "core/scene/setting_ranges.h"
 #include "core/output/version.h"
 #include "integrators/job/render_job.h"
+#include "integrators/light_group_channels.h"
 #include "spectral/text.h"
 #include "builtin_catalog.h"
 #include "command_limits.h"
@@ -34,6 +35,14 @@
 
 namespace phosphor {
 namespace {
+
+// The film's channels: the sensor's, and each light group's
+// (integrators/light_group_channels.h), for the memory check before the
+// scene is built.
+std::size_t filmChannelCount(const SceneDescription& desc) {
+  std::size_t groups = lightGroupNames(desc).size();
+  return desc.sensor.size() + (groups > 1 ? groups * groupedChannelCount(desc.sensor) : 0);
+}
 
 bool hasExtension(const std::string& path, const char* extension) {
   return lowercase(std::filesystem::path(path).extension().string()) == extension;
@@ -186,7 +195,7 @@ int runRender(const RenderCommandOptions& o) {
   checkRenderMemory(o.resolution.empty() ? fmt::format("{}:{}: camera resolution [{}, {}]", desc.camera.where.file,
                                                        desc.camera.where.line, desc.camera.width, desc.camera.height)
                                          : fmt::format("--resolution {} {}", desc.camera.width, desc.camera.height),
-                    desc.camera.width, desc.camera.height, desc.sensor.size());
+                    desc.camera.width, desc.camera.height, filmChannelCount(desc));
   Scene scene(desc, catalog);
   if (scene.droppedTriangles() > 0)
     fmt::print(stderr, "phosphor: warning: dropped {} degenerate triangles\n", scene.droppedTriangles());
@@ -210,6 +219,8 @@ int runRender(const RenderCommandOptions& o) {
       {"phosphor:seed", countValue(settings.seed)},
       {"phosphor:maxDepth", int(settings.maxDepth)},
       {"phosphor:sensor", scene.sensor().name()},
+      // The light groups (one name: no group layers), in the layers' order.
+      {"phosphor:lightGroups", joinNames(scene.lightGroups())},
       {kInputsAttribute, encodeInputHashes(inputs)},
       {kSceneHashAttribute, combinedInputHash(inputs)},
   };

@@ -12,6 +12,7 @@
 #include "core/render/sample_range.h"
 #include "core/scene/scene_inputs.h"
 #include "input_image.h"
+#include "relight_command.h"
 #include "integrators/render_passes.h"
 
 namespace phosphor {
@@ -41,6 +42,9 @@ ResumedRender readRenderToResume(const std::filesystem::path& exr, const Scene& 
       throw std::runtime_error(fmt::format("{}: cannot resume: {} is '{}' there and '{}' here", name, key,
                                            headerText(spec, key), metadataText(value)));
   }
+  if (!headerText(spec, kRelightWeightsAttribute).empty())
+    throw std::runtime_error(name + ": cannot resume a relit image (phosphor relight changed its pixels): resume "
+                             "the render it was made from, then relight again");
   if (spec.get_int_attribute("acesImageContainerFlag") == 1)
     throw std::runtime_error(name + ": cannot resume an ACES container (it holds R, G, B only: render to ACEScg to resume)");
   for (int c = 0; c < spec.nchannels; ++c)

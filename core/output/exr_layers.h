@@ -6,8 +6,12 @@
 //                chromaticities in the header;
 //   XYZ.X/Y/Z    absolute CIE XYZ (XYZ.Y is the luminance in cd/m²);
 //   then every extra sensor channel by name (melanopic, scotopic, ...);
-// for a sensor without X, Y, Z, its own channels by name. In ACES2065-1
-// the file is a SMPTE ST 2065-4 container, which allows R, G, B only.
+// for a sensor without X, Y, Z, its own channels by name. With two or more
+// light groups, each group's layers follow with its name in front:
+// group.<name>.R/G/B, group.<name>.XYZ.X/Y/Z, group.<name>.<extra> (the
+// film's group.<name>.<channel>, integrators/light_group_channels.h); they
+// add up to the beauty to float rounding. In ACES2065-1 the file is a
+// SMPTE ST 2065-4 container, which allows R, G, B only (no groups).
 
 #include <filesystem>
 #include <optional>
@@ -17,6 +21,7 @@
 
 #include "core/render/film.h"
 #include "core/render/pixel_window.h"
+#include "core/scene/scene_description.h"
 
 namespace phosphor {
 
@@ -44,6 +49,10 @@ void validateExrColorOptions(const ExrColorOptions& options);
 
 // The film's window (a crop) becomes the data window; the image, the display window.
 ExrImage exrImageFromFilm(const Film& film, const ExrColorOptions& options);
+
+// The light groups whose channels the film holds, in its order (none for
+// a render of one group).
+std::vector<std::string> lightGroupsOf(const Film& film);
 
 // The per-pixel sample count, written only when the counts differ (an
 // interrupted render).

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace phosphor {
 
@@ -36,8 +37,12 @@ double powerFactor(const Light& light) {
       light);
 }
 
-LightSet::LightSet(std::vector<Light> lights, const std::vector<TriangleMesh>& meshes)
-    : lights_(std::move(lights)), meshLight_(meshes.size(), -1), meshes_(&meshes) {
+LightSet::LightSet(std::vector<Light> lights, const std::vector<TriangleMesh>& meshes,
+                   std::vector<std::uint32_t> groups)
+    : lights_(std::move(lights)), meshLight_(meshes.size(), -1), meshes_(&meshes), group_(std::move(groups)) {
+  if (!group_.empty() && group_.size() != lights_.size())
+    throw std::logic_error("LightSet: one group per light");
+  for (std::uint32_t g : group_) groupCount_ = std::max<std::size_t>(groupCount_, std::size_t(g) + 1);
   for (std::size_t i = 0; i < lights_.size(); ++i) {
     if (auto* a = std::get_if<AreaLight>(&lights_[i])) {
       const TriangleMesh& m = meshes[a->mesh];
@@ -104,6 +109,7 @@ std::optional<LightSample> LightSet::sample(const Vec3& p, double uLight, const 
   while (l > 0 && powers.perLight[l][0] <= 0.0) --l;  // u at the very top
 
   LightSample s;
+  s.light = static_cast<std::uint32_t>(l);
   s.selection = safeDivide(powers.perLight[l], powers.total);
   const Light& light = lights_[l];
   if (const auto* a = std::get_if<AreaLight>(&light)) {

@@ -100,12 +100,15 @@ struct LightSample {
   bool delta = false;          // point, spot and luminaire lights: not reachable by BSDF sampling
   LaneSpectrum selection;      // P(light | λ_k) for every lane k
   SurfacePoint target;         // the sampled point, for the shadow ray (Scene::visible)
+  std::uint32_t light = 0;     // which light was chosen (its group: LightSet::groupOf)
 };
 
 class LightSet {
  public:
   LightSet() = default;
-  LightSet(std::vector<Light> lights, const std::vector<TriangleMesh>& meshes);
+  // groups: each light's light group (an index into Scene::lightGroups()),
+  // parallel to lights; empty puts every light in group 0.
+  LightSet(std::vector<Light> lights, const std::vector<TriangleMesh>& meshes, std::vector<std::uint32_t> groups = {});
 
   std::size_t size() const { return lights_.size(); }
   const Light& light(std::size_t i) const { return lights_[i]; }
@@ -113,6 +116,9 @@ class LightSet {
   int lightOfMesh(std::uint32_t mesh) const {
     return mesh < meshLight_.size() ? meshLight_[mesh] : -1;
   }
+  // Light l's group, and how many groups there are (at least 1).
+  std::uint32_t groupOf(std::size_t l) const { return group_.empty() ? 0 : group_[l]; }
+  std::size_t groupCount() const { return groupCount_; }
   // Φ_l(λ), W/nm.
   double power(std::size_t l, double lambda) const;
   // Φ_l(λ) = powerFactorOf(l) · emissionTable(l)(λ): the table (radiance or
@@ -141,6 +147,8 @@ class LightSet {
   std::vector<Light> lights_;
   std::vector<double> factor_;  // powerFactor per light
   std::vector<int> meshLight_;
+  std::vector<std::uint32_t> group_;  // per light; empty: all in group 0
+  std::size_t groupCount_ = 1;
   const std::vector<TriangleMesh>* meshes_ = nullptr;
 };
 

@@ -116,6 +116,12 @@ Scene::Scene(const SceneDescription& desc, const SpectrumCatalog& catalog)
   }
 
   std::vector<Light> lights;
+  std::vector<std::uint32_t> groups;  // parallel to lights
+  lightGroups_ = lightGroupNames(desc);
+  auto groupIndex = [&](const EmissionDesc& e) {
+    return static_cast<std::uint32_t>(std::find(lightGroups_.begin(), lightGroups_.end(), e.group) -
+                                      lightGroups_.begin());
+  };
   for (const ShapeDesc& s : desc.shapes) {
     BuiltShape built = buildShape(s);
     droppedTriangles_ += built.droppedTriangles;
@@ -137,6 +143,7 @@ Scene::Scene(const SceneDescription& desc, const SpectrumCatalog& catalog)
         a.radiance = scaledEmission(*s.emission, scale, factor, s.where);
       }
       lights.push_back(std::move(a));
+      groups.push_back(groupIndex(*s.emission));
     }
   }
   for (const PointLightDesc& p : desc.pointLights) {
@@ -149,6 +156,7 @@ Scene::Scene(const SceneDescription& desc, const SpectrumCatalog& catalog)
     double scale = emissionScale(p.emission, factor, photopic);
     l.intensity = scaledEmission(p.emission, scale, factor, p.where);
     lights.push_back(std::move(l));
+    groups.push_back(groupIndex(p.emission));
   }
   for (const SpotLightDesc& s : desc.spotLights) {
     if (s.emission.photometry) {
@@ -164,8 +172,11 @@ Scene::Scene(const SceneDescription& desc, const SpectrumCatalog& catalog)
     double scale = emissionScale(s.emission, factor, photopic);
     l.intensity = scaledEmission(s.emission, scale, factor, s.where);
     lights.push_back(std::move(l));
+    groups.push_back(groupIndex(s.emission));
   }
-  lights_ = LightSet(std::move(lights), meshes_);
+  // One group: no per-light groups at all, so the hot path has nothing to look up.
+  if (lightGroups_.size() == 1) groups.clear();
+  lights_ = LightSet(std::move(lights), meshes_, std::move(groups));
   embree_ = std::make_unique<EmbreeScene>(meshes_);
 }
 

@@ -54,6 +54,11 @@ class Scene {
   const Camera& camera() const { return camera_; }
   const Sensor& sensor() const { return sensor_; }
   const LightSet& lights() const { return lights_; }
+  // The light groups' names, index = LightSet::groupOf, in the order they
+  // first appear among the lights as built: emitting shapes in file order,
+  // then point lights, then spot lights. Lights without "group" are in
+  // "default". Always at least one name.
+  const std::vector<std::string>& lightGroups() const { return lightGroups_; }
   const std::vector<Material>& materials() const { return materials_; }
   const std::vector<TriangleMesh>& meshes() const { return meshes_; }
   const CameraDesc& cameraDesc() const { return cameraDesc_; }
@@ -65,6 +70,7 @@ class Scene {
   std::vector<int> meshMaterial_;
   std::vector<Material> materials_;
   LightSet lights_;
+  std::vector<std::string> lightGroups_;
   CameraDesc cameraDesc_;
   Camera camera_;
   Sensor sensor_;

@@ -1,5 +1,6 @@
 #include "core/scene/emission_value.h"
 
+#include <cctype>
 #include <cstdio>
 #include <system_error>
 
@@ -23,6 +24,20 @@ std::string emissionRangeError(const std::string& key, double amount, double pea
 }
 
 namespace {
+// A name as a one-line message can show it: control bytes as \xNN.
+std::string shownName(const std::string& name) {
+  std::string out;
+  for (char c : name) {
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02x", static_cast<unsigned char>(c));
+      out += hex;
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
 
 // The "photometry" key: an IES or EULUMDAT file, read strictly (its own
 // errors name the file and line; a missing one is blamed on the key).
@@ -47,6 +62,13 @@ PhotometryDesc readPhotometry(const ParamValue& file, const SpectrumResolver& sp
 }
 
 }  // namespace
+
+bool isLightGroupName(const std::string& name) {
+  if (name.empty() || name.size() > 32) return false;
+  for (char c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-') return false;
+  return true;
+}
 
 EmissionDesc parseEmission(const ParamValue& value, EmitterKind kind,
                            const SpectrumResolver& spectra) {
@@ -119,6 +141,13 @@ EmissionDesc parseEmission(const ParamValue& value, EmitterKind kind,
     e.twoSided = object.getBool("two_sided", false);
   } else if (std::optional<ParamValue> twoSided = object.find("two_sided")) {
     twoSided->fail("key 'two_sided' is for area lights; point and spot lights have no sides");
+  }
+  if (std::optional<ParamValue> group = object.find("group")) {
+    if (!group->isString()) group->failKind("a light group name (a string)");
+    e.group = group->asString();
+    if (!isLightGroupName(e.group))
+      group->fail(group->label() + ": '" + shownName(e.group) +
+                  "' is not a light group name: 1 to 32 letters, digits, '_' or '-' (it names EXR channels)");
   }
   object.finish();
   return e;

@@ -6,6 +6,7 @@
 //   {"spectrum": SPECTRUM, "intensity_cd": 100}     point and spot lights only
 //   {"spectrum": SPECTRUM, "scale": 1.0}            radiometric: the table times scale
 //   + "two_sided": false                            area lights only
+//   + "group": "desk"                               the light group (README "Light groups")
 //
 //   {"spectrum": SPECTRUM, "photometry": "downlight.ies"}   a measured luminaire: on
 //     + "flux_lm": 1200 or "multiplier": 0.8 (optional)     point and spot lights, or
@@ -25,6 +26,10 @@
 namespace phosphor {
 
 enum class EmitterKind { kArea, kPoint, kSpot };
+
+// A light group name: 1 to 32 of [A-Za-z0-9_-], so that it can stand in
+// EXR channel names (group.<name>.R) and command-line weights (name=0.5).
+bool isLightGroupName(const std::string& name);
 
 EmissionDesc parseEmission(const ParamValue& value, EmitterKind kind,
                            const SpectrumResolver& spectra);

@@ -82,6 +82,11 @@ struct PhotometryDesc {
   std::shared_ptr<const PhotometricTable> table;  // in candela, symmetry expanded
 };
 
+inline constexpr const char* kDefaultLightGroup = "default";
+// A light group's film channels and EXR layers start with this, its name
+// and a dot ("group.desk.X", "group.desk.R").
+inline constexpr const char* kLightGroupPrefix = "group.";
+
 struct EmissionDesc {
   SpectrumTable spectrum;  // the SPD's shape
   EmissionUnit unit = EmissionUnit::kRadiometric;
@@ -89,6 +94,9 @@ struct EmissionDesc {
   SourceLocation amountWhere;  // its key's line, for errors found when scaling
   bool twoSided = false;   // area lights: emit from both faces
   std::optional<PhotometryDesc> photometry;  // point and spot lights, rectangles and disks
+  // The light group (README "Light groups"): 1-32 of [A-Za-z0-9_-], since
+  // it becomes part of EXR channel names; kDefaultLightGroup when not given.
+  std::string group = kDefaultLightGroup;
 };
 
 // Where a luminaire's frame (spectral/photometry/photometric_table.h) points
@@ -164,5 +172,25 @@ struct SceneDescription {
   // core/scene/scene_inputs.h hashes.
   std::vector<std::filesystem::path> inputFiles;
 };
+
+// The scene's light group names in first-appearance order among the
+// lights as the render core builds them (emitting shapes in file order,
+// then point lights, then spot lights): the index of a name is its group's
+// (core/render/scene.h, Scene::lightGroups). "default" alone when no light
+// names one, or there are no lights.
+inline std::vector<std::string> lightGroupNames(const SceneDescription& desc) {
+  std::vector<std::string> names;
+  auto add = [&](const EmissionDesc& e) {
+    for (const std::string& n : names)
+      if (n == e.group) return;
+    names.push_back(e.group);
+  };
+  for (const ShapeDesc& s : desc.shapes)
+    if (s.emission) add(*s.emission);
+  for (const PointLightDesc& p : desc.pointLights) add(p.emission);
+  for (const SpotLightDesc& s : desc.spotLights) add(s.emission);
+  if (names.empty()) names.push_back(kDefaultLightGroup);
+  return names;
+}
 
 }  // namespace phosphor

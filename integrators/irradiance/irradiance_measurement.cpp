@@ -11,6 +11,7 @@
 
 #include "core/render/shared/sampling.h"
 #include "core/render/surface_point.h"
+#include "integrators/light_group_channels.h"
 #include "integrators/path/path_thread.h"
 #include "integrators/path/path_tracer.h"
 #include "integrators/tile_loop.h"
@@ -110,6 +111,16 @@ IrradianceResults measureIrradiance(const Scene& scene, const SceneDescription& 
     res.channels.push_back(c.name == "photopic" ? "illuminance" : c.name);
     res.units.push_back(c.name == "photopic" ? "lx" : bin ? "W/m^2/nm" : "W/m^2");
   }
+  // Each light group repeats every channel (light_group_channels.h).
+  if (groupBlockCount(scene) > 0) {
+    res.groups = scene.lightGroups();
+    const std::size_t combined = res.channels.size();
+    for (const std::string& g : res.groups)
+      for (std::size_t c = 0; c < combined; ++c) {
+        res.channels.push_back(groupChannelName(g, res.channels[c]));
+        res.units.push_back(res.units[c]);
+      }
+  }
   res.readings = layOut(sensors, res.grids);
   res.spp = o.sppOverride > 0 ? o.sppOverride : sensors.spp;
   checkSensorBatches(res.spp, o.batches);
@@ -125,7 +136,7 @@ IrradianceResults measureIrradiance(const Scene& scene, const SceneDescription& 
   WavelengthDistribution wavelengths = makeWavelengthSampler(o.wavelengths, lighting, scene.lights(), o.cmisEpsilon);
   PathTracer tracer(scene, o.path);
   const Material receiver = whiteReceiver();
-  const std::size_t channels = lighting.size();
+  const std::size_t perGroup = lighting.size(), channels = res.channels.size();
   const int batches = o.batches;
   const double perBatch = double(res.spp / batches);
   tbb::enumerable_thread_specific<MeasureThread> threads(
@@ -144,6 +155,8 @@ IrradianceResults measureIrradiance(const Scene& scene, const SceneDescription& 
       LaneSpectrum l = tracer.trace(receiverStart, lambda, ts.sampler, ts.scratch, ts.stats);
       ts.weights->set(lighting, lambda, kPiD);  // E = π L_o of the white receiver
       ts.weights->apply(l, ts.values.data());
+      if (!ts.scratch.groupRadiance.empty())
+        ts.weights->applyGroups(ts.scratch.groupRadiance, perGroup, ts.values.data() + perGroup);
       for (std::size_t c = 0; c < channels; ++c) sums[c * std::size_t(batches) + batch] += ts.values[c];
     }
     r.samples = std::uint64_t(res.spp);

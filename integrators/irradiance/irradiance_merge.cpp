@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "core/render/sample_range.h"
+#include "core/scene/scene_description.h"
 #include "spectral/alpha_opic.h"
 #include "spectral/input_files.h"
 
@@ -40,6 +41,9 @@ IrradianceResults readIrradianceJson(const std::filesystem::path& path) {
     res.seed = j.at("seed");
     res.seconds = j.at("seconds");
     res.wavelengths = j.at("wavelengths");
+    if (j.contains("groups"))
+      for (const auto& g : j.at("groups")) res.groups.push_back(g.get<std::string>());
+    if (res.groups.size() == 1) throw std::runtime_error("\"groups\" lists one light group: with one there are none");
     if (j.contains("inputs"))
       for (const auto& f : j.at("inputs")) res.inputs.push_back({f.at("file"), f.at("fnv1a64")});
     for (int a = 0; a < 5; ++a) res.daylightEfficacy[a] = j.at("alphaOpicDaylightEfficacy_W_per_lm").at(kAlphaOpicChannels[a]);
@@ -90,6 +94,14 @@ IrradianceResults readIrradianceJson(const std::filesystem::path& path) {
     if (it == res.channels.end()) throw std::runtime_error(path.string() + ": no channel '" + name + "'");
     return int(it - res.channels.begin());
   };
+  // The group channels repeat the combined ones, in order (irradiance_results.h).
+  if (res.channels.size() % (1 + res.groups.size()) != 0)
+    throw std::runtime_error(path.string() + ": its channels do not split into its light groups");
+  for (std::size_t g = 0; g < res.groups.size(); ++g)
+    for (std::size_t c = 0; c < res.combinedChannels(); ++c)
+      if (res.channels[res.channelOf(c, int(g))] != kLightGroupPrefix + res.groups[g] + "." + res.channels[c])
+        throw std::runtime_error(path.string() + ": channel " + res.channels[res.channelOf(c, int(g))] + " is not " +
+                                 kLightGroupPrefix + res.groups[g] + "." + res.channels[c]);
   res.photopicChannel = index("illuminance");
   for (int a = 0; a < 5; ++a) res.alphaOpicChannel[a] = index(kAlphaOpicChannels[a]);
   return res;
@@ -101,7 +113,7 @@ IrradianceResults mergeIrradiance(const std::vector<IrradianceResults>& parts, c
   std::vector<std::pair<std::uint64_t, std::uint64_t>> ranges;
   for (std::size_t p = 0; p < parts.size(); ++p) {
     const IrradianceResults& r = parts[p];
-    if (r.channels != out.channels || r.readings.size() != out.readings.size())
+    if (r.channels != out.channels || r.groups != out.groups || r.readings.size() != out.readings.size())
       throw std::runtime_error(names[p] + ": its sensors or channels differ from " + names[0] + "'s");
     // Parts of one measurement read the same scene and files, byte for byte.
     std::string change =

@@ -8,14 +8,15 @@
 #include <limits>
 
 #include "core/output/falsecolor_preview.h"
+#include "core/scene/scene_description.h"
 #include "spectral/alpha_opic.h"
 #include "spectral/atomic_file.h"
 
 namespace phosphor {
 namespace {
 
-double valueOf(const IrradianceResults& res, const IrradianceReading& r, int alpha) {
-  return alpha < 0 ? r.mean[res.photopicChannel] : res.edi(r, alpha);
+double valueOf(const IrradianceResults& res, const IrradianceReading& r, int alpha, int group) {
+  return alpha < 0 ? res.illuminance(r, group) : res.edi(r, alpha, group);
 }
 
 std::string jsonString(const std::string& s) {
@@ -31,6 +32,9 @@ std::string jsonString(const std::string& s) {
   return out + "\"";
 }
 
+// "group.<name>.", which starts a group's channel names.
+std::string groupName(const std::string& group) { return kLightGroupPrefix + group + "."; }
+
 std::string summaryJson(const GridSummary& g) {
   return fmt::format("{{\"min\": {:.9g}, \"average\": {:.9g}, \"max\": {:.9g}, \"U0\": {:.9g}}}", g.minimum,
                      g.average, g.maximum, g.uniformity);
@@ -38,13 +42,13 @@ std::string summaryJson(const GridSummary& g) {
 
 }  // namespace
 
-GridSummary summarizeGrid(const IrradianceResults& res, const IrradianceGrid& grid, int alpha) {
+GridSummary summarizeGrid(const IrradianceResults& res, const IrradianceGrid& grid, int alpha, int group) {
   GridSummary s;
   s.minimum = std::numeric_limits<double>::infinity();
   s.maximum = -s.minimum;
   std::size_t n = std::size_t(grid.rows) * grid.columns;
   for (std::size_t i = grid.first; i < grid.first + n; ++i) {
-    double v = valueOf(res, res.readings[i], alpha);
+    double v = valueOf(res, res.readings[i], alpha, group);
     s.minimum = std::min(s.minimum, v);
     s.maximum = std::max(s.maximum, v);
     s.average += v / double(n);
@@ -58,6 +62,9 @@ void writeIrradianceCsv(const std::filesystem::path& path, const IrradianceResul
   for (std::size_t c = 0; c < res.channels.size(); ++c)
     text += fmt::format(",{0} ({1}),{0} standard error", res.channels[c], res.units[c]);
   for (const char* a : kAlphaOpicChannels) text += fmt::format(",{0} EDI (lx),{0} EDI standard error", a);
+  for (const std::string& g : res.groups)
+    for (const char* a : kAlphaOpicChannels)
+      text += fmt::format(",group.{0}.{1} EDI (lx),group.{0}.{1} EDI standard error", g, a);
   text += "\n";
   for (const IrradianceReading& r : res.readings) {
     text += fmt::format("{},{},{},{:.9g},{:.9g},{:.9g},{:.6g},{:.6g},{:.6g},{}", r.sensor, r.row, r.column,
@@ -65,6 +72,8 @@ void writeIrradianceCsv(const std::filesystem::path& path, const IrradianceResul
     for (std::size_t c = 0; c < res.channels.size(); ++c)
       text += fmt::format(",{:.9g},{:.9g}", r.mean[c], r.standardError[c]);
     for (int a = 0; a < 5; ++a) text += fmt::format(",{:.9g},{:.9g}", res.edi(r, a), res.ediError(r, a));
+    for (int g = 0; g < int(res.groups.size()); ++g)
+      for (int a = 0; a < 5; ++a) text += fmt::format(",{:.9g},{:.9g}", res.edi(r, a, g), res.ediError(r, a, g));
     text += "\n";
   }
   writeTextAtomically(path, text);
@@ -75,6 +84,11 @@ void writeIrradianceJson(const std::filesystem::path& path, const IrradianceResu
   t += fmt::format("  \"spp\": {},\n  \"batches\": {},\n  \"firstSample\": {},\n  \"seed\": {},\n"
                    "  \"seconds\": {:.3f},\n  \"wavelengths\": {},\n",
                    res.spp, res.batches, res.firstSample, res.seed, res.seconds, jsonString(res.wavelengths));
+  if (!res.groups.empty()) {
+    t += "  \"groups\": [";
+    for (std::size_t g = 0; g < res.groups.size(); ++g) t += fmt::format("{}{}", g ? ", " : "", jsonString(res.groups[g]));
+    t += "],\n";
+  }
   t += "  \"settings\": {";
   for (std::size_t i = 0; i < res.settings.size(); ++i)
     t += fmt::format("{}{}: {}", i ? ", " : "", jsonString(res.settings[i].first), jsonString(res.settings[i].second));
@@ -90,10 +104,16 @@ void writeIrradianceJson(const std::filesystem::path& path, const IrradianceResu
   t += "},\n  \"grids\": [\n";
   for (std::size_t g = 0; g < res.grids.size(); ++g) {
     const IrradianceGrid& grid = res.grids[g];
+    std::string groups;
+    for (std::size_t k = 0; k < res.groups.size(); ++k)
+      groups += fmt::format("{}{}: {{\"illuminance_lx\": {}, \"melanopic_edi_lx\": {}}}", k ? ", " : "",
+                            jsonString(res.groups[k]), summaryJson(summarizeGrid(res, grid, -1, int(k))),
+                            summaryJson(summarizeGrid(res, grid, 4, int(k))));
     t += fmt::format("    {{\"name\": {}, \"rows\": {}, \"columns\": {}, \"illuminance_lx\": {}, "
-                     "\"melanopic_edi_lx\": {}}}{}\n",
+                     "\"melanopic_edi_lx\": {}{}}}{}\n",
                      jsonString(grid.name), grid.rows, grid.columns, summaryJson(summarizeGrid(res, grid)),
-                     summaryJson(summarizeGrid(res, grid, 4)), g + 1 < res.grids.size() ? "," : "");
+                     summaryJson(summarizeGrid(res, grid, 4)),
+                     groups.empty() ? "" : ", \"groups\": {" + groups + "}", g + 1 < res.grids.size() ? "," : "");
   }
   t += "  ],\n  \"readings\": [\n";
   for (std::size_t i = 0; i < res.readings.size(); ++i) {
@@ -110,9 +130,12 @@ void writeIrradianceJson(const std::filesystem::path& path, const IrradianceResu
         t += fmt::format("{}{:.17g}", b ? ", " : "", r.batchMeans[c * std::size_t(res.batches) + std::size_t(b)]);
       t += "]}";
     }
-    for (int a = 0; a < 5; ++a)
-      t += fmt::format(", {}: {{\"mean\": {:.9g}, \"standardError\": {:.9g}, \"units\": \"lx\"}}",
-                       jsonString(std::string(kAlphaOpicChannels[a]) + "_edi"), res.edi(r, a), res.ediError(r, a));
+    // The EDIs, derived (readIrradianceJson skips "_edi" names): combined, then per group.
+    for (int g = -1; g < int(res.groups.size()); ++g)
+      for (int a = 0; a < 5; ++a)
+        t += fmt::format(", {}: {{\"mean\": {:.9g}, \"standardError\": {:.9g}, \"units\": \"lx\"}}",
+                         jsonString((g < 0 ? "" : groupName(res.groups[std::size_t(g)])) + kAlphaOpicChannels[a] + "_edi"),
+                         res.edi(r, a, g), res.ediError(r, a, g));
     t += fmt::format("}}}}{}\n", i + 1 < res.readings.size() ? "," : "");
   }
   t += "  ]\n}\n";

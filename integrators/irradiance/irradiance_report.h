@@ -15,8 +15,10 @@ struct GridSummary {
   double minimum = 0, average = 0, maximum = 0, uniformity = 0;  // U0 = min / avg (0 when avg is 0)
 };
 
-// Over the grid's readings of illuminance (alpha < 0) or of α-opic EDI.
-GridSummary summarizeGrid(const IrradianceResults& results, const IrradianceGrid& grid, int alpha = -1);
+// Over the grid's readings of illuminance (alpha < 0) or of α-opic EDI, of
+// the combined light (group < 0) or of one light group.
+GridSummary summarizeGrid(const IrradianceResults& results, const IrradianceGrid& grid, int alpha = -1,
+                          int group = -1);
 
 void writeIrradianceCsv(const std::filesystem::path& path, const IrradianceResults& results);
 void writeIrradianceJson(const std::filesystem::path& path, const IrradianceResults& results);

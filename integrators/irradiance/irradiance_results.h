@@ -35,7 +35,13 @@ struct IrradianceGrid {
 };
 
 struct IrradianceResults {
+  // With two or more light groups (README "Light groups"), `channels` holds
+  // the combined channels first, then the same channels once per group, in
+  // `groups` order, named "group.<name>.<channel>"; every reading's mean,
+  // standardError and batchMeans follow the same order. One group: no
+  // group channels, and `groups` is empty.
   std::vector<std::string> channels, units;
+  std::vector<std::string> groups;
   std::array<double, 5> daylightEfficacy{};  // K_α,v^D65 in W/lm, kAlphaOpicChannels order
   std::array<int, 5> alphaOpicChannel{};     // index of each α-opic channel in `channels`
   int photopicChannel = 0;
@@ -51,12 +57,24 @@ struct IrradianceResults {
   std::vector<std::pair<std::string, std::string>> settings;
   InputHashes inputs;  // the scene and the files it read (core/scene/scene_inputs.h)
 
-  // α-opic equivalent daylight (D65) illuminance in lx, and its standard error.
-  double edi(const IrradianceReading& r, int alpha) const {
-    return r.mean[alphaOpicChannel[alpha]] / daylightEfficacy[alpha];
+  // The channels of the combined value (and of each group).
+  std::size_t combinedChannels() const { return channels.size() / (1 + groups.size()); }
+  // Index of combined channel c in group g's block (g < 0: the combined value).
+  std::size_t channelOf(std::size_t c, int group = -1) const {
+    return group < 0 ? c : c + combinedChannels() * std::size_t(1 + group);
   }
-  double ediError(const IrradianceReading& r, int alpha) const {
-    return r.standardError[alphaOpicChannel[alpha]] / daylightEfficacy[alpha];
+  // Illuminance in lx, of the combined light or of group g.
+  double illuminance(const IrradianceReading& r, int group = -1) const {
+    return r.mean[channelOf(std::size_t(photopicChannel), group)];
+  }
+
+  // α-opic equivalent daylight (D65) illuminance in lx, and its standard
+  // error, of the combined light or of group g.
+  double edi(const IrradianceReading& r, int alpha, int group = -1) const {
+    return r.mean[channelOf(std::size_t(alphaOpicChannel[alpha]), group)] / daylightEfficacy[alpha];
+  }
+  double ediError(const IrradianceReading& r, int alpha, int group = -1) const {
+    return r.standardError[channelOf(std::size_t(alphaOpicChannel[alpha]), group)] / daylightEfficacy[alpha];
   }
 };
 

@@ -2,6 +2,7 @@
 
 #include <oneapi/tbb/enumerable_thread_specific.h>
 
+#include "integrators/light_group_channels.h"
 #include "integrators/path/path_thread.h"
 #include "integrators/path/path_tracer.h"
 #include "integrators/render_passes.h"
@@ -16,6 +17,7 @@ RenderOutcome renderPathTraced(const Scene& scene, const WavelengthDistribution&
   Film& film = outcome.film;
   PathTracer tracer(scene, options.path);
   tbb::enumerable_thread_specific<PathThread> threads([&] { return PathThread(tracer, options.seed); });
+  const std::size_t sensorChannels = scene.sensor().size(), perGroup = groupedChannelCount(scene.sensor());
 
   runPasses(options.budget, options.showProgress, window.pixels(), outcome, [&](int pass) {
     const auto sample = static_cast<std::uint32_t>(options.budget.firstSample + std::uint32_t(pass));
@@ -32,6 +34,8 @@ RenderOutcome renderPathTraced(const Scene& scene, const WavelengthDistribution&
           LaneSpectrum r = tracer.trace(ray, lambda, sampler, ts.scratch, ts.stats);
           ts.weights->set(scene.sensor(), lambda, options.exposure);
           ts.weights->apply(r, ts.values.data());
+          if (!ts.scratch.groupRadiance.empty())
+            ts.weights->applyGroups(ts.scratch.groupRadiance, perGroup, ts.values.data() + sensorChannels);
           film.add(x, y, ts.values.data());
         }
     });

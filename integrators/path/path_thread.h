@@ -7,6 +7,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <vector>
 
 #include "core/render/sampler.h"
 #include "integrators/path/path_tracer.h"
@@ -15,13 +16,17 @@
 namespace phosphor {
 
 struct PathThread {
-  PathThread(const PathTracer& tracer, std::uint32_t seed) : scratch(tracer.makeScratch()), sampler(seed) {}
+  PathThread(const PathTracer& tracer, std::uint32_t seed)
+      : scratch(tracer.makeScratch()), sampler(seed),
+        values(kMaxSensorChannels * (1 + scratch.groupRadiance.size())) {}
 
   PathScratch scratch;
   PathStats stats;     // summed by collectStats (render_passes.h)
   PixelSampler sampler;  // start() sets all of its state but the seed
   std::unique_ptr<SensorLaneWeights> weights = std::make_unique<SensorLaneWeights>();  // 16 KB: off the stack
-  std::array<double, kMaxSensorChannels> values;  // one sample's channel values, for the film
+  // One sample's channel values, for the film: the sensor's, then each
+  // light group's (integrators/light_group_channels.h).
+  std::vector<double> values;
 };
 
 }  // namespace phosphor

@@ -59,6 +59,13 @@ LaneSpectrum PathTracer::trace(const PathStart& start, const WavelengthSample& l
 
   LaneSpectrum beta(1.0), pi(1.0), piBefore(0.0), radiance(0.0);
   LaneSpectrum* sink = &radiance;  // where contributions go: the pixel, or the reuse suffix
+  std::vector<LaneSpectrum>& groups = scratch.groupRadiance;  // empty with one light group
+  for (LaneSpectrum& g : groups) g = LaneSpectrum(0.0);
+  // Every term goes to the sink, and a pixel's also to its light's group.
+  auto contribute = [&](std::size_t light, const LaneSpectrum& term) {
+    *sink += term;
+    if (!groups.empty() && sink == &radiance) groups[lights.groupOf(light)] += term;
+  };
   // The prefix's beta and pi, which a reuse suffix leaves out of its own.
   LaneSpectrum prefixBeta(1.0), prefixPi(1.0);
   bool lastDelta = true;  // the camera vertex: no light-sampling technique competes
@@ -95,7 +102,7 @@ LaneSpectrum PathTracer::trace(const PathStart& start, const WavelengthSample& l
         if (lightSamplingCovers)
           denominator += piBefore * lights.pdfOfHit(hit->light, hit->distance, cosLight, powers);
         double sum = denominator.sum();
-        if (sum > 0.0) *sink += beta * le * (1.0 / sum);
+        if (sum > 0.0) contribute(std::size_t(hit->light), beta * le * (1.0 / sum));
       }
     }
     const Material* scatters = depth == 0 && surface ? surface->material
@@ -165,7 +172,7 @@ LaneSpectrum PathTracer::trace(const PathStart& start, const WavelengthSample& l
         LaneSpectrum pTechniques = ls->selection * ls->pdfSolidAngle;
         if (!ls->delta && settings_.technique == Technique::kMis) pTechniques += material.pdf(sp, wo, wi, lambda);
         double sum = (pi * pTechniques).sum();
-        if (sum > 0.0) *sink += beta * scattering.fLight * ls->emitted * (1.0 / sum);
+        if (sum > 0.0) contribute(ls->light, beta * scattering.fLight * ls->emitted * (1.0 / sum));
       }
     }
 
@@ -205,6 +212,7 @@ LaneSpectrum PathTracer::trace(const PathStart& start, const WavelengthSample& l
   }
   if (!radiance.isFinite()) {
     ++stats.nonFinite;
+    for (LaneSpectrum& g : groups) g = LaneSpectrum(0.0);
     return LaneSpectrum(0.0);
   }
   return radiance;

@@ -20,6 +20,7 @@
 
 #include <cstdint>
 #include <variant>
+#include <vector>
 
 #include "core/render/camera.h"
 #include "core/render/shared/lane_spectrum.h"
@@ -34,6 +35,10 @@ namespace phosphor {
 // Per-thread scratch, allocated once.
 struct PathScratch {
   LanePowers powers;
+  // With two or more light groups, R_j of the last path per group (the
+  // terms whose light is in group g); empty with one group, which then
+  // costs nothing.
+  std::vector<LaneSpectrum> groupRadiance;
 };
 
 struct PathStats {
@@ -58,7 +63,10 @@ class PathTracer {
  public:
   PathTracer(const Scene& scene, const PathSettings& settings);
 
-  PathScratch makeScratch() const { return {scene_.lights().makeScratch()}; }
+  PathScratch makeScratch() const {
+    const LightSet& lights = scene_.lights();
+    return {lights.makeScratch(), std::vector<LaneSpectrum>(lights.groupCount() > 1 ? lights.groupCount() : 0)};
+  }
 
   // Returns R_j per lane for one path (never NaN or Inf: a non-finite
   // estimate is counted in stats and returned as zero). From a surface

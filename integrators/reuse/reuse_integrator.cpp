@@ -35,6 +35,14 @@ RenderOutcome renderWithReuse(const Scene& scene, const WavelengthDistribution& 
   const int b = reuse.block;
   if (b < 1 || b * b > kMaxReuseBlockPixels)
     throw std::runtime_error("the reuse block must be 1 to 8 pixels wide, got " + std::to_string(b));
+  // The suffixes it shares between pixels mix every light's contributions.
+  if (scene.lightGroups().size() > 1) {
+    std::string names;
+    for (const std::string& g : scene.lightGroups()) names += (names.empty() ? "" : ", ") + g;
+    throw std::runtime_error("render.integrator 'reuse' does not split light groups, and the scene has " +
+                             std::to_string(scene.lightGroups().size()) + " (" + names +
+                             "): render with the integrator 'path', or put the lights in one group");
+  }
   if (options.path.russianRouletteDepth < 2)
     throw std::logic_error("reuse needs the first bounce free of Russian roulette");
   const PixelWindow window = pixelWindow(scene.cameraDesc());

@@ -1,0 +1,206 @@
+#include "relight_command.h"
+
+#include <CLI/CLI.hpp>
+#include <OpenImageIO/imageio.h>
+#include <fmt/core.h>
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <stdexcept>
+
+#include "core/output/color_preview.h"
+#include "core/output/image_metadata.h"
+#include "core/render/film.h"
+#include "core/scene/emission_value.h"
+#include "core/scene/scene_description.h"
+#include "command_limits.h"
+#include "input_image.h"
+#include "output_paths.h"
+#include "spectral/text.h"
+
+namespace phosphor {
+namespace {
+
+namespace fs = std::filesystem;
+
+bool hasExtension(const std::string& path, const char* extension) {
+  return lowercase(fs::path(path).extension().string()) == extension;
+}
+
+// The groups an image holds: its phosphor:lightGroups, each with layers.
+std::vector<std::string> groupsOf(const OIIO::ImageSpec& spec, const std::string& path) {
+  std::vector<std::string> groups;
+  std::string list = headerText(spec, "phosphor:lightGroups");
+  for (std::size_t at = 0; at < list.size();) {
+    std::size_t comma = list.find(", ", at);
+    groups.push_back(list.substr(at, comma == std::string::npos ? std::string::npos : comma - at));
+    at = comma == std::string::npos ? list.size() : comma + 2;
+  }
+  auto hasLayers = [&](const std::string& g) {
+    const std::string prefix = kLightGroupPrefix + g + ".";
+    return std::any_of(spec.channelnames.begin(), spec.channelnames.end(),
+                       [&](const std::string& c) { return c.rfind(prefix, 0) == 0; });
+  };
+  if (groups.size() < 2 || !std::all_of(groups.begin(), groups.end(), hasLayers))
+    throw std::runtime_error(path + ": no light group layers (group.<name>.R, ...) to relight: render a scene "
+                             "whose lights name two or more groups (\"group\" in their emission)");
+  return groups;
+}
+
+}  // namespace
+
+std::vector<GroupWeight> parseGroupWeights(const std::vector<std::string>& values) {
+  std::vector<GroupWeight> out;
+  for (const std::string& v : values) {
+    std::size_t eq = v.find('=');
+    if (eq == std::string::npos)
+      throw std::runtime_error("--group " + v + ": expected NAME=WEIGHT, for example desk=0.5");
+    GroupWeight w{v.substr(0, eq), 0.0};
+    const std::string number = v.substr(eq + 1);
+    if (!isLightGroupName(w.group))
+      throw std::runtime_error("--group " + v + ": '" + w.group +
+                               "' is not a light group name (1 to 32 letters, digits, '_' or '-')");
+    // Decimal, as every number on the command line (command_limits.h).
+    bool decimal = isDecimalNumber(number, false);
+    if (decimal) w.weight = std::strtod(number.c_str(), nullptr);
+    if (!decimal || !std::isfinite(w.weight) || w.weight < 0.0)
+      throw std::runtime_error("--group " + v + ": the weight must be a finite number of at least 0, found '" +
+                               number + "'");
+    for (const GroupWeight& o : out)
+      if (o.group == w.group) throw std::runtime_error("--group " + v + ": group '" + w.group + "' is given twice");
+    out.push_back(w);
+  }
+  return out;
+}
+
+CLI::App* addRelightCommand(CLI::App& app, RelightOptions& o) {
+  CLI::App* c = app.add_subcommand("relight", "Recombine a render's light groups with weights (switching, dimming)");
+  c->add_option("image", o.image, "A render (.exr) of a scene with two or more light groups")->required();
+  c->add_option("--group", o.groups, "NAME=WEIGHT, once per group to change (others weigh 1), e.g. desk=0.5");
+  c->add_option("-o,--output", o.output, "The relit EXR")->required();
+  c->add_option("--preview", o.preview, "Also write a display-referred PNG of it through OpenColorIO");
+  c->add_flag("-q,--quiet", o.quiet, "No summary line");
+  return c;
+}
+
+void checkRelightFlags(const RelightOptions& o) {
+  parseGroupWeights(o.groups);
+  if (!hasExtension(o.image, ".exr")) throw std::runtime_error(o.image + ": relight reads an .exr render");
+  if (!hasExtension(o.output, ".exr")) throw std::runtime_error("-o " + o.output + ": name an .exr image");
+  if (!o.preview.empty() && !hasExtension(o.preview, ".png"))
+    throw std::runtime_error("--preview " + o.preview + ": name a .png image");
+}
+
+int runRelight(const RelightOptions& o) {
+  checkRelightFlags(o);
+  const std::vector<GroupWeight> given = parseGroupWeights(o.groups);
+  OutputFiles files;
+  files.add("-o", o.output);
+  if (!o.preview.empty()) files.add("--preview", o.preview);
+  files.protect("the image to relight", o.image);
+  if (!o.outputRoot.empty()) files.confineTo(o.outputRoot);
+  files.check();
+
+  auto in = openInputImage(o.image);
+  const OIIO::ImageSpec& spec = in->spec();
+  if (!headerText(spec, kRelightWeightsAttribute).empty())
+    throw std::runtime_error(o.image + ": already relit (" + headerText(spec, kRelightWeightsAttribute) +
+                             "): relight the render it was made from");
+  const std::vector<std::string> groups = groupsOf(spec, o.image);
+  std::vector<double> weight(groups.size(), 1.0);
+  for (const GroupWeight& w : given) {
+    auto it = std::find(groups.begin(), groups.end(), w.group);
+    if (it == groups.end())
+      throw std::runtime_error(fmt::format("--group {}={}: {} has no light group '{}' (its groups: {})", w.group,
+                                           formatNumber(w.weight), o.image, w.group, joinNames(groups)));
+    weight[std::size_t(it - groups.begin())] = w.weight;
+  }
+  const std::size_t nc = std::size_t(spec.nchannels), n = std::size_t(spec.width) * std::size_t(spec.height);
+  std::vector<float> px(n * nc);
+  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, px.data()))
+    throw std::runtime_error(o.image + ": cannot read the pixels: " + in->geterror());
+
+  // Each output channel: its source channels and their weights.
+  struct Recipe {
+    std::string name;
+    std::vector<std::pair<int, double>> terms;
+  };
+  std::vector<Recipe> recipes;
+  std::vector<std::string> dropped;
+  auto indexOf = [&](const std::string& name) {
+    auto it = std::find(spec.channelnames.begin(), spec.channelnames.end(), name);
+    return it == spec.channelnames.end() ? -1 : int(it - spec.channelnames.begin());
+  };
+  for (const std::string& c : spec.channelnames) {
+    if (c.rfind(kLightGroupPrefix, 0) == 0) {
+      std::size_t dot = c.find('.', std::string(kLightGroupPrefix).size());
+      std::string g = c.substr(std::string(kLightGroupPrefix).size(), dot - std::string(kLightGroupPrefix).size());
+      auto it = std::find(groups.begin(), groups.end(), g);
+      if (it == groups.end()) throw std::runtime_error(o.image + ": channel " + c + " of no group in phosphor:lightGroups");
+      recipes.push_back({c, {{indexOf(c), weight[std::size_t(it - groups.begin())]}}});
+      continue;
+    }
+    Recipe r{c, {}};
+    for (std::size_t g = 0; g < groups.size(); ++g) {
+      int source = indexOf(kLightGroupPrefix + groups[g] + "." + c);
+      if (source < 0) break;
+      r.terms.push_back({source, weight[g]});
+    }
+    if (r.terms.size() == groups.size()) recipes.push_back(r);
+    else dropped.push_back(c);
+  }
+
+  std::vector<float> out(n * recipes.size());
+  for (std::size_t p = 0; p < n; ++p)
+    for (std::size_t k = 0; k < recipes.size(); ++k) {
+      double sum = 0.0;
+      for (const auto& [source, w] : recipes[k].terms) sum += w * double(px[p * nc + std::size_t(source)]);
+      out[p * recipes.size() + k] = float(sum);
+    }
+
+  OIIO::ImageSpec outSpec = spec;
+  outSpec.nchannels = int(recipes.size());
+  outSpec.channelnames.clear();
+  for (const Recipe& r : recipes) outSpec.channelnames.push_back(r.name);
+  outSpec.channelformats.clear();
+  outSpec.alpha_channel = outSpec.z_channel = -1;
+  std::vector<std::string> shown;
+  for (std::size_t g = 0; g < groups.size(); ++g) shown.push_back(groups[g] + "=" + formatNumber(weight[g]));
+  outSpec.attribute(kRelightWeightsAttribute, joinNames(shown));
+  outSpec.attribute("phosphor:relitFrom", fs::path(o.image).filename().string());
+
+  auto writer = OIIO::ImageOutput::create("openexr");
+  fs::path staging = files.stagingPath(o.output);
+  if (!writer || !writer->open(staging.string(), outSpec) || !writer->write_image(OIIO::TypeDesc::FLOAT, out.data()) ||
+      !writer->close())
+    throw std::runtime_error(o.output + ": cannot write: " + (writer ? writer->geterror() : OIIO::geterror()));
+
+  if (!o.preview.empty()) {
+    int xyz[3];
+    for (int k = 0; k < 3; ++k) {
+      auto it = std::find(outSpec.channelnames.begin(), outSpec.channelnames.end(), std::string("XYZ.") + "XYZ"[k]);
+      if (it == outSpec.channelnames.end()) throw std::runtime_error(o.image + ": no XYZ layers to preview");
+      xyz[k] = int(it - outSpec.channelnames.begin());
+    }
+    const ImageWindows windows = imageWindows(spec, o.image);
+    Film film(windows.width, windows.height, windows.data, {"X", "Y", "Z"});
+    for (int y = 0; y < spec.height; ++y)
+      for (int x = 0; x < spec.width; ++x) {
+        const float* p = &out[(std::size_t(y) * std::size_t(spec.width) + std::size_t(x)) * recipes.size()];
+        double v[3] = {p[xyz[0]], p[xyz[1]], p[xyz[2]]};
+        film.add(windows.data.x0 + x, windows.data.y0 + y, v);
+      }
+    writePreviewPng(files.stagingPath(o.preview), film, PreviewOptions{});
+  }
+  files.commit();
+  if (!o.quiet)
+    fmt::print(stderr, "phosphor: relit {} with {}{} -> {}\n", o.image, joinNames(shown),
+               dropped.empty() ? "" : fmt::format(" (left out {} channels no group splits)", dropped.size()),
+               o.preview.empty() ? o.output : o.output + " and " + o.preview);
+  return 0;
+}
+
+}  // namespace phosphor

@@ -1,0 +1,46 @@
+#pragma once
+// `phosphor relight IMAGE.exr --group desk=0.5 --group window=0 -o OUT.exr
+// [--preview OUT.png]`: a render's light groups (README "Light groups")
+// recombined with weights, so that switching and dimming need no new
+// render. Each beauty channel that every group has (R, G, B, XYZ.X/Y/Z,
+// the extra sensor channels) becomes Σ_g w_g · group.<g>.<channel>, each
+// group layer is kept scaled by its weight, and unlisted groups weigh 1.
+// Channels no group splits (spectral bins, the sample count) are left out,
+// since the weights cannot be applied to them. The header is kept, with
+// the weights in phosphor:relightWeights; resume and merge refuse a relit
+// image.
+
+#include <string>
+#include <vector>
+
+namespace CLI {
+class App;
+}  // namespace CLI
+
+namespace phosphor {
+
+inline constexpr const char* kRelightWeightsAttribute = "phosphor:relightWeights";
+
+struct RelightOptions {
+  std::string image, output, preview;
+  std::vector<std::string> groups;  // NAME=WEIGHT
+  bool quiet = false;
+  std::string outputRoot;  // batch: every output must lie under it
+};
+
+struct GroupWeight {
+  std::string group;
+  double weight = 1.0;
+};
+
+// `--group` values as group names and weights: throws std::runtime_error
+// for a malformed value (no '=', a name that is no light group name, a
+// weight that is not a finite number ≥ 0) or a group given twice.
+std::vector<GroupWeight> parseGroupWeights(const std::vector<std::string>& values);
+
+CLI::App* addRelightCommand(CLI::App& app, RelightOptions& options);
+// What needs no file: the --group values and the outputs' extensions.
+void checkRelightFlags(const RelightOptions& options);
+int runRelight(const RelightOptions& options);
+
+}  // namespace phosphor
