@@ -92,6 +92,7 @@ gtest_discover_tests(phosphor_stat_tests PROPERTIES LABELS stat DISCOVERY_TIMEOU
 add_executable(phosphor_render_tests
   render/closed_form_render_test.cpp
   render/irradiance_test.cpp
+  render/light_groups_test.cpp
   render/render_passes_test.cpp
   render/reuse_test.cpp
   render/spectral_exr_test.cpp
@@ -323,6 +324,14 @@ add_test(NAME cli.openexr_tools_read_the_colour
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/openexr_tools_test.sh $<TARGET_FILE:phosphor>
           ${CMAKE_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/openexr-tools)
 set_tests_properties(cli.openexr_tools_read_the_colour PROPERTIES LABELS render SKIP_RETURN_CODE 77 TIMEOUT 120)
+
+# Light groups end to end (README "Light groups"): the group layers add up
+# to the beauty and survive merge and resume, relight weights them, and
+# measure's groups add up, read back with oiiotool and exrheader.
+add_test(NAME cli.light_groups_add_up_and_relight
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/light_groups_cli_test.sh $<TARGET_FILE:phosphor>
+          ${CMAKE_SOURCE_DIR}/data/scenes/office-groups.json ${CMAKE_CURRENT_BINARY_DIR}/light-groups)
+set_tests_properties(cli.light_groups_add_up_and_relight PROPERTIES LABELS render SKIP_RETURN_CODE 77 TIMEOUT 120)
 
 # The ACES pipeline's own tools read Phosphor's files (issue 17, items 3
 # and 4): the OpenColorIO project's CG and studio configs found by roles

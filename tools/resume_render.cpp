@@ -23,6 +23,9 @@ ResumedRender readRenderToResume(const std::filesystem::path& exr, const Scene& 
   if (!std::filesystem::exists(exr)) throw std::runtime_error(name + ": no such image to resume");
   auto in = openInputImage(exr);
   const OIIO::ImageSpec& spec = in->spec();
+  if (!headerText(spec, kRelightWeightsAttribute).empty())
+    throw std::runtime_error(name + ": cannot resume a relit image (phosphor relight changed its pixels): resume "
+                             "the render it was made from, then relight again");
   // The pixels first: a crop is the file's data window, and a resume
   // continues those pixels only (before the settings, since an edited crop
   // changes the scene's hash too, and this says what changed).
@@ -42,9 +45,6 @@ ResumedRender readRenderToResume(const std::filesystem::path& exr, const Scene& 
       throw std::runtime_error(fmt::format("{}: cannot resume: {} is '{}' there and '{}' here", name, key,
                                            headerText(spec, key), metadataText(value)));
   }
-  if (!headerText(spec, kRelightWeightsAttribute).empty())
-    throw std::runtime_error(name + ": cannot resume a relit image (phosphor relight changed its pixels): resume "
-                             "the render it was made from, then relight again");
   if (spec.get_int_attribute("acesImageContainerFlag") == 1)
     throw std::runtime_error(name + ": cannot resume an ACES container (it holds R, G, B only: render to ACEScg to resume)");
   for (int c = 0; c < spec.nchannels; ++c)

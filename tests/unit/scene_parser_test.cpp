@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/scene/emission_value.h"
 #include "core/scene/ior_value.h"
 #include "core/scene/scene_parser.h"
 #include "spectral/data_directory.h"
@@ -268,6 +269,47 @@ TEST(SceneParserLuminaires, PhotometryAimsAndAmounts) {
   EXPECT_EQ(std::count(s.inputFiles.begin(), s.inputFiles.end(),
                        (std::filesystem::path(dir.path()) / "downlight.ies").lexically_normal()),
             1);
+}
+
+// Light groups (README "Light groups"): the name each emission gives, the
+// default for the rest, and the scene's names in the order the render core
+// builds its lights (shapes, then point lights, then spot lights).
+TEST_F(SceneParser, LightGroupsInTheOrderTheLightsAreBuilt) {
+  SceneDescription s = parseSceneText(
+      R"({"camera": {},
+          "lights": [{"type": "spot", "position": [0, 1, 0], "direction": [0, -1, 0], "emission": {"spectrum": "D65", "scale": 1, "group": "reading-lamp"}},
+                     {"type": "point", "position": [0, 2, 0], "emission": {"spectrum": "D65", "scale": 1, "group": "desk_2"}},
+                     {"type": "point", "position": [0, 3, 0], "emission": {"spectrum": "D65", "scale": 1}}],
+          "shapes": [{"type": "sphere", "emission": {"spectrum": "D65", "scale": 1, "group": "window"}},
+                     {"type": "sphere", "emission": {"spectrum": "D65", "scale": 1, "group": "desk_2"}}]})",
+      "groups.json", dir_.path(), catalog());
+  EXPECT_EQ(s.shapes[0].emission->group, "window");
+  EXPECT_EQ(s.pointLights[1].emission.group, kDefaultLightGroup);
+  EXPECT_EQ(lightGroupNames(s), (std::vector<std::string>{"window", "desk_2", "default", "reading-lamp"}));
+  SceneDescription none = parseSceneText(R"({"camera": {}, "shapes": [{"type": "sphere"}]})", "dark.json",
+                                         dir_.path(), catalog());
+  EXPECT_EQ(lightGroupNames(none), (std::vector<std::string>{"default"}));
+}
+
+TEST_F(SceneParser, ALightGroupNameMustNameChannels) {
+  auto errorOf = [&](const std::string& group) -> std::string {
+    try {
+      parseSceneText(R"({"camera": {}, "shapes": [{"type": "sphere", "emission": {"spectrum": "D65", "scale": 1,
+                         "group": )" + group + "}}]}",
+                     "bad-group.json", dir_.path(), catalog());
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "accepted";
+  };
+  for (const char* bad : {R"("desk.left")", R"("")", R"("a b")", R"("lamp/1")", R"("ümlaut")",
+                          R"("abcdefghijklmnopqrstuvwxyz0123456")"})
+    EXPECT_NE(errorOf(bad).find("bad-group.json:2: key 'group': "), std::string::npos) << bad << ": " << errorOf(bad);
+  EXPECT_NE(errorOf("3").find("key 'group' must be a light group name (a string), found the number 3"), std::string::npos)
+      << errorOf("3");
+  EXPECT_EQ(errorOf(R"("abcdefghijklmnopqrstuvwxyz012345")"), "accepted");  // 32 characters
+  EXPECT_TRUE(isLightGroupName("Desk-2_b"));
+  EXPECT_FALSE(isLightGroupName("desk.2"));
 }
 
 }  // namespace

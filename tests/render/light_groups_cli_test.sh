@@ -1,0 +1,95 @@
+#!/usr/bin/env bash
+# Light groups through the real CLI, read back with OpenImageIO's oiiotool
+# and OpenEXR's exrheader rather than with Phosphor:
+#   - the group layers add up to the beauty (R, G, B, XYZ) to float rounding;
+#   - relight with weight 0 leaves exactly the other group, 0.5 halves a
+#     group, and the header records the weights and keeps the groups;
+#   - merge of parts and resume restore the group layers (equal to the
+#     unsplit render to float rounding);
+#   - measure's per-group values add up to the combined ones.
+#   light_groups_cli_test.sh PHOSPHOR SCENE WORK_DIR
+set -euo pipefail
+phosphor=$1 scene=$2 work=$3
+for tool in oiiotool exrheader; do
+  command -v $tool > /dev/null || { echo "SKIPPED: no $tool"; exit 77; }
+done
+rm -rf "$work" && mkdir -p "$work" && cd "$work"
+fail() { echo "FAILED: $*"; exit 1; }
+beauty="R,G,B,XYZ.X,XYZ.Y,XYZ.Z"
+layers() { echo "group.$1.R,group.$1.G,group.$1.B,group.$1.XYZ.X,group.$1.XYZ.Y,group.$1.XYZ.Z"; }
+# The largest of the per-channel maxima oiiotool prints for the image on top.
+largest() { oiiotool "$@" --printstats | awk '/Stats Max:/ { m = 0; for (i = 3; i <= NF - 1; ++i) if ($i > m) m = $i; print m }'; }
+# within WHAT TOL A... = B...: the oiiotool images A and B (six channels)
+# differ by at most TOL × the largest value of B.
+within() {
+  local what=$1 tol=$2; shift 2
+  local a=() b=() diff ref
+  while [ "$1" != "=" ]; do a+=("$1"); shift; done
+  shift
+  b=("$@")
+  diff=$(largest "${a[@]}" "${b[@]}" --absdiff)
+  ref=$(largest "${b[@]}")
+  awk -v d="$diff" -v r="$ref" -v t="$tol" 'BEGIN { exit !(d <= t * r && r > 0) }' ||
+    fail "$what: largest difference $diff against a largest value $ref (tolerance $tol)"
+  echo "$what: largest difference $diff, largest value $ref"
+}
+
+common=(--resolution 48 36 -q --seed 5)
+"$phosphor" render "$scene" -o whole.exr --spp 6 "${common[@]}"
+exrheader whole.exr | grep -q 'phosphor:lightGroups (type string): "ceiling, desk"' || fail "no group names in the header"
+for layer in $(layers ceiling | tr , ' ') $(layers desk | tr , ' '); do
+  exrheader whole.exr | grep -q "^ *$layer, 32-bit floating-point" || fail "no float layer $layer"
+done
+
+# 1. The groups add up to the beauty, to float rounding.
+within "ceiling + desk = beauty" 1e-5 \
+  whole.exr --ch "$(layers ceiling)" --chnames $beauty whole.exr --ch "$(layers desk)" --chnames $beauty --add \
+  = whole.exr --ch $beauty
+
+# 2. relight: desk=0 is the ceiling's layers exactly; desk=0.5 halves the desk.
+"$phosphor" relight whole.exr --group desk=0 -o off.exr --preview off.png -q
+oiiotool off.exr --ch $beauty whole.exr --ch "$(layers ceiling)" --chnames $beauty --fail 0 --failpercent 0 --diff \
+  > off.diff || { cat off.diff; fail "desk=0 differs from the ceiling's layers"; }
+"$phosphor" relight whole.exr --group desk=0.5 --group ceiling=1 -o dim.exr -q
+exrheader dim.exr | grep -q 'phosphor:relightWeights (type string): "ceiling=1, desk=0.5"' || fail "weights not recorded"
+exrheader dim.exr | grep -q 'phosphor:lightGroups (type string): "ceiling, desk"' || fail "group names not kept"
+within "relit desk layer = 0.5 desk" 1e-6 \
+  dim.exr --ch "$(layers desk)" --chnames $beauty = whole.exr --ch "$(layers desk)" --chnames $beauty --mulc 0.5
+within "relit beauty = ceiling + 0.5 desk" 1e-5 \
+  dim.exr --ch $beauty \
+  = whole.exr --ch "$(layers ceiling)" --chnames $beauty whole.exr --ch "$(layers desk)" --chnames $beauty --mulc 0.5 --add
+oiiotool --info off.png | grep -q '48 x *36' || fail "relight preview size"
+
+# 3. Merge and resume keep the group layers.
+"$phosphor" render "$scene" -o part1.exr --spp 2 "${common[@]}"
+"$phosphor" render "$scene" -o part2.exr --spp 4 --first-sample 2 "${common[@]}"
+"$phosphor" merge part1.exr part2.exr -o merged.exr -q
+cp part1.exr resumed.exr
+"$phosphor" render "$scene" -o resumed.exr --spp 6 --resume "${common[@]}"
+for image in merged resumed; do
+  for group in ceiling desk; do
+    within "$image: group $group" 1e-5 $image.exr --ch "$(layers $group)" --chnames $beauty \
+      = whole.exr --ch "$(layers $group)" --chnames $beauty
+  done
+done
+
+# 4. measure: each group's value per reading, summed, is the combined one.
+"$phosphor" measure "$scene" -o sensors.json --spp 32 -q 2> /dev/null
+python3 - sensors.json <<'PY'
+import json, sys
+r = json.load(open(sys.argv[1]))
+assert r["groups"] == ["ceiling", "desk"], r["groups"]
+worst = 0.0
+for reading in r["readings"]:
+    v = reading["values"]
+    for name in ("illuminance", "melanopic", "melanopic_edi"):
+        parts = sum(v[f"group.{g}.{name}"]["mean"] for g in r["groups"])
+        worst = max(worst, abs(parts - v[name]["mean"]) / max(abs(v[name]["mean"]), 1e-300))
+        assert v[f"group.desk.{name}"]["standardError"] > 0
+assert worst < 1e-7, worst  # the EDIs are written to 9 digits
+for grid in r["grids"]:
+    parts = sum(grid["groups"][g]["illuminance_lx"]["average"] for g in r["groups"])
+    assert abs(parts - grid["illuminance_lx"]["average"]) < 1e-6 * grid["illuminance_lx"]["average"], grid
+print(f"sensors: groups add up to the combined values, worst relative difference {worst:.3g}")
+PY
+echo "light groups: all checks passed"
