@@ -330,7 +330,7 @@ set_tests_properties(cli.openexr_tools_read_the_colour PROPERTIES LABELS render 
 # measure's groups add up, read back with oiiotool and exrheader.
 add_test(NAME cli.light_groups_add_up_and_relight
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/light_groups_cli_test.sh $<TARGET_FILE:phosphor>
-          ${CMAKE_SOURCE_DIR}/data/scenes/office-groups.json ${CMAKE_CURRENT_BINARY_DIR}/light-groups)
+          ${CMAKE_SOURCE_DIR}/data/scenes/office-downlights.json ${CMAKE_CURRENT_BINARY_DIR}/light-groups)
 set_tests_properties(cli.light_groups_add_up_and_relight PROPERTIES LABELS render SKIP_RETURN_CODE 77 TIMEOUT 120)
 
 # The ACES pipeline's own tools read Phosphor's files (issue 17, items 3

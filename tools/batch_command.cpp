@@ -4,6 +4,7 @@
 #include <fmt/core.h>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -35,12 +36,29 @@ int sensorSppOf(const BatchManifest& m, const BatchJob& job) {
   return job.scene["sensors"].value("spp", IrradianceSensorsDesc{}.spp);
 }
 
+// The manifest's lighting states weigh groups that the job's scene has.
+void checkLightingStates(const BatchManifest& m, const std::vector<std::string>& groups) {
+  for (const LightingState& state : m.lighting) {
+    if (groups.size() < 2)
+      throw std::runtime_error(fmt::format("lighting state '{}' (line {}) recombines light groups, and the scene "
+                                           "has one ({}): give its lights a \"group\"",
+                                           state.name, state.line, groups.front()));
+    for (const auto& [group, weight] : state.weights)
+      if (std::find(groups.begin(), groups.end(), group) == groups.end())
+        throw std::runtime_error(fmt::format("lighting state '{}' (line {}): the scene has no light group '{}' "
+                                             "(its groups: {})",
+                                             state.name, state.line, group, fmt::join(groups, ", ")));
+  }
+}
+
 // Parses every job's scene before anything renders, so a bad value (a
 // missing SPD file, a value of the wrong kind) fails in seconds.
 void validateJobs(const BatchManifest& m, const std::vector<BatchJob>& jobs) {
   for (const BatchJob& job : jobs) {
     try {
-      parseSceneText(job.scene.dump(2), job.name + "/scene.json", m.baseScene.parent_path(), builtinCatalog());
+      SceneDescription desc =
+          parseSceneText(job.scene.dump(2), job.name + "/scene.json", m.baseScene.parent_path(), builtinCatalog());
+      checkLightingStates(m, lightGroupNames(desc));
       // Every part needs a sample (a part of none would be an empty render),
       // and a sensor part whole batches (irradiance_measurement.h).
       if (hasSensors(job)) {

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <tuple>
 
+#include "core/scene/emission_value.h"
 #include "core/scene/params/param_range.h"
 #include "core/scene/params/param_set.h"
 #include "spectral/input_error.h"
@@ -185,6 +186,35 @@ BatchManifest readBatchManifest(const std::filesystem::path& path) {
     vary.fail(fmt::format("the sweep has {:.4g} jobs (every combination of the values), more than {}; split it "
                           "into several manifests",
                           jobs, kMaxBatchJobs));
+  if (std::optional<ParamValue> lighting = root.find("lighting")) {
+    if (!m.base.contains("sensors"))
+      lighting->fail("key 'lighting' recombines the sensors' light groups, and the base scene has no sensors");
+    for (std::size_t i = 0; i < lighting->size(); ++i) {
+      ParamSet entry = lighting->at(i).asObject();
+      LightingState state;
+      ParamValue name = entry.require("name");
+      state.name = name.asString();
+      state.line = name.line();
+      if (state.name.empty() || state.name.size() > 64)
+        name.fail("a lighting state's name must be 1 to 64 characters, found " + std::to_string(state.name.size()));
+      for (const LightingState& other : m.lighting)
+        if (other.name == state.name)
+          name.fail("lighting state '" + state.name + "' is already named on line " + std::to_string(other.line));
+      ParamSet weights = entry.requireObject("weights");
+      if (weights.keys().empty())
+        entry.require("weights").fail("lighting state '" + state.name + "' weighs no group (every group is at 1 "
+                                      "in the report's \"all\" row already)");
+      for (const std::string& group : weights.keys()) {
+        ParamValue w = weights.require(group);
+        if (!isLightGroupName(group))
+          w.fail("'" + group + "' is not a light group name (1 to 32 letters, digits, '_' or '-')");
+        state.weights.push_back({group, numberIn(w, kNonNegative)});
+      }
+      weights.finish();
+      entry.finish();
+      m.lighting.push_back(std::move(state));
+    }
+  }
   if (m.renderSpp > 0 && m.parts > m.renderSpp)
     root.require("parts").fail(fmt::format("\"parts\": {} is more than the {} samples per pixel of \"render\"",
                                            m.parts, m.renderSpp));

@@ -10,6 +10,10 @@
 //       {"name": "lamp", "key": "shapes[7].emission.spectrum",
 //        "values": ["LED-B3", "FL11", "lamps/my-lamp.csv"]},
 //       {"name": "flux", "key": "shapes[7].emission.flux_lm", "values": [2400, 3600]}
+//     ],
+//     "lighting": [                                 // needs two or more light groups
+//       {"name": "daylight only", "weights": {"downlights": 0}},
+//       {"name": "downlights 50 %", "weights": {"downlights": 0.5}}
 //     ]
 //   }
 //
@@ -45,6 +49,16 @@ struct BatchJob {
   nlohmann::json scene;                 // the base scene with this job's values
 };
 
+// A lighting state the report recombines from each job's light groups
+// (README "Light groups"): sensor values are linear in each group's light,
+// so Σ_g w_g · value_g is the reading with group g dimmed to w_g, without a
+// new render. Groups not named weigh 1.
+struct LightingState {
+  std::string name;  // as the report shows it
+  std::vector<std::pair<std::string, double>> weights;  // group, weight ≥ 0
+  int line = 0;      // its entry in the manifest, for errors found per job
+};
+
 struct BatchManifest {
   std::filesystem::path file, baseScene;
   nlohmann::json base;
@@ -53,6 +67,7 @@ struct BatchManifest {
   int width = 0, height = 0;  // 0: the scene's resolution
   int sensorSpp = 0;  // 0: the scene's sensors.spp
   int parts = 1;      // each job split by sample range into this many parts
+  std::vector<LightingState> lighting;  // the report's extra states; may be empty
 
   std::vector<BatchJob> jobs() const;
 };

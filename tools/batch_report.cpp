@@ -4,9 +4,11 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <limits>
 #include <string>
 
 #include "batch_jobs.h"
+#include "core/scene/scene_description.h"
 #include "spectral/atomic_file.h"
 
 namespace phosphor {
@@ -26,51 +28,117 @@ std::string htmlEscape(const std::string& s) {
   return out;
 }
 
+// A lighting state of one job's sensors: no weights is every light as
+// rendered (the combined values), else Σ_g w_g · group g's values.
+struct JobLighting {
+  std::string name;
+  std::vector<std::pair<std::string, double>> weights;  // every group of the job, empty for "all on"
+};
+
+// The job's lighting rows: all on; with two or more groups each group
+// alone; then the manifest's states (groups they do not name weigh 1).
+std::vector<JobLighting> lightingRows(const BatchManifest& m, const nlohmann::json& sensors) {
+  std::vector<JobLighting> rows = {{"all on", {}}};
+  std::vector<std::string> groups;
+  if (sensors.contains("groups"))
+    for (const auto& g : sensors["groups"]) groups.push_back(g.get<std::string>());
+  if (groups.size() < 2) return rows;
+  for (const std::string& alone : groups) {
+    JobLighting row{"only " + alone, {}};
+    for (const std::string& g : groups) row.weights.push_back({g, g == alone ? 1.0 : 0.0});
+    rows.push_back(row);
+  }
+  for (const LightingState& state : m.lighting) {
+    JobLighting row{state.name, {}};
+    for (const std::string& g : groups) {
+      double w = 1.0;
+      for (const auto& [named, weight] : state.weights)
+        if (named == g) w = weight;
+      row.weights.push_back({g, w});
+    }
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+// A reading's value of `quantity` ("illuminance", "melanopic_edi") under a
+// lighting state.
+double valueUnder(const nlohmann::json& reading, const std::string& quantity, const JobLighting& lighting) {
+  const nlohmann::json& values = reading["values"];
+  if (lighting.weights.empty()) return values[quantity]["mean"].get<double>();
+  double sum = 0.0;
+  for (const auto& [group, weight] : lighting.weights)
+    sum += weight * values[std::string(kLightGroupPrefix) + group + "." + quantity]["mean"].get<double>();
+  return sum;
+}
+
 }  // namespace
 
-// One row per job: its parameters, then per grid the illuminance summary
-// and the average melanopic EDI, and per point its illuminance and
-// melanopic EDI, read back from the job's sensors.json.
+// Rows per job and lighting state: its parameters, the state, then per
+// grid the illuminance summary (min, average, max, U0 = min/average) and
+// the average melanopic EDI, and per point its illuminance and melanopic
+// EDI, from the readings of the job's sensors.json (irradiance_report.h
+// writes the same summary for "all on").
 void writeReport(const BatchManifest& m, const std::vector<BatchJob>& jobs, const fs::path& out) {
   std::vector<std::string> header = {"job"};
   for (const BatchParameter& p : m.parameters) header.push_back(p.name);
+  header.push_back("lighting");
   std::vector<std::vector<std::string>> rows;
   bool headerDone = false;
   int missing = 0;
+  auto number = [](double v) { return fmt::format("{:.6g}", v); };
   for (const BatchJob& job : jobs) {
     JobPaths p = pathsOf(out, job);
     if (!isComplete(m, job, p, true)) {
       ++missing;
       continue;
     }
-    std::vector<std::string> row = {job.name};
-    row.insert(row.end(), job.valueLabels.begin(), job.valueLabels.end());
-    if (hasSensors(job)) {
-      nlohmann::json s = readJson(p.sensors);
+    std::vector<std::string> first = {job.name};
+    first.insert(first.end(), job.valueLabels.begin(), job.valueLabels.end());
+    if (!hasSensors(job)) {
+      first.push_back("all on");
+      rows.push_back(first);
+      continue;
+    }
+    nlohmann::json s = readJson(p.sensors);
+    for (const JobLighting& lighting : lightingRows(m, s)) {
+      std::vector<std::string> row = first;
+      row.push_back(lighting.name);
       for (const auto& g : s["grids"]) {
-        std::string n = g["name"];
-        const auto& e = g["illuminance_lx"];
-        for (const char* k : {"min", "average", "max", "U0"}) row.push_back(fmt::format("{:.6g}", e[k].get<double>()));
-        row.push_back(fmt::format("{:.6g}", g["melanopic_edi_lx"]["average"].get<double>()));
+        const std::string n = g["name"];
+        double lo = std::numeric_limits<double>::infinity(), hi = -lo, sum = 0.0, edi = 0.0;
+        std::size_t count = 0;
+        for (const auto& r : s["readings"]) {
+          if (r["sensor"] != n) continue;
+          double e = valueUnder(r, "illuminance", lighting);
+          lo = std::min(lo, e);
+          hi = std::max(hi, e);
+          sum += e;
+          edi += valueUnder(r, "melanopic_edi", lighting);
+          ++count;
+        }
+        double average = count ? sum / double(count) : 0.0;
+        for (double v : {lo, average, hi, average > 0.0 ? lo / average : 0.0}) row.push_back(number(v));
+        row.push_back(number(count ? edi / double(count) : 0.0));
         if (!headerDone)
           for (const char* k : {"E min (lx)", "E avg (lx)", "E max (lx)", "U0", "mEDI avg (lx)"})
             header.push_back(n + " " + k);
       }
       for (const auto& r : s["readings"]) {
-        std::string n = r["sensor"];
+        const std::string n = r["sensor"];
         bool inGrid = false;
         for (const auto& g : s["grids"]) inGrid = inGrid || g["name"] == n;
         if (inGrid) continue;
-        row.push_back(fmt::format("{:.6g}", r["values"]["illuminance"]["mean"].get<double>()));
-        row.push_back(fmt::format("{:.6g}", r["values"]["melanopic_edi"]["mean"].get<double>()));
+        row.push_back(number(valueUnder(r, "illuminance", lighting)));
+        row.push_back(number(valueUnder(r, "melanopic_edi", lighting)));
         if (!headerDone) {
           header.push_back(n + " E (lx)");
           header.push_back(n + " mEDI (lx)");
         }
       }
+      headerDone = true;
+      rows.push_back(row);
     }
-    headerDone = true;
-    rows.push_back(row);
   }
 
   std::string csv = fmt::format("{}\n", fmt::join(header, ","));

@@ -82,6 +82,11 @@ CLI::App* addRelightCommand(CLI::App& app, RelightOptions& o) {
   c->add_option("--group", o.groups, "NAME=WEIGHT, once per group to change (others weigh 1), e.g. desk=0.5");
   c->add_option("-o,--output", o.output, "The relit EXR")->required();
   c->add_option("--preview", o.preview, "Also write a display-referred PNG of it through OpenColorIO");
+  c->add_option("--ocio-config", o.ocioConfig, "OpenColorIO config of the preview (default: $OCIO, else Phosphor's)");
+  c->add_option("--display", o.display, "OCIO display of the preview (default: the config's default display)");
+  c->add_option("--view", o.view, "OCIO view of the preview (default: the display's default view)");
+  c->add_option("--exposure", o.exposure,
+                "Preview exposure in stops (default: automatic, which evens out dimming: fix it to compare states)");
   c->add_flag("-q,--quiet", o.quiet, "No summary line");
   return c;
 }
@@ -92,7 +97,24 @@ void checkRelightFlags(const RelightOptions& o) {
   if (!hasExtension(o.output, ".exr")) throw std::runtime_error("-o " + o.output + ": name an .exr image");
   if (!o.preview.empty() && !hasExtension(o.preview, ".png"))
     throw std::runtime_error("--preview " + o.preview + ": name a .png image");
+  if (o.preview.empty() && (o.ocioConfig || o.display || o.view || o.exposure))
+    throw std::runtime_error("--ocio-config, --display, --view and --exposure are for the preview: give --preview too");
+  if (o.exposure && !std::isfinite(*o.exposure))
+    throw std::runtime_error("--exposure must be a finite number of stops");
 }
+
+namespace {
+
+PreviewOptions previewOptionsOf(const RelightOptions& o) {
+  PreviewOptions preview;
+  if (o.ocioConfig) preview.config = *o.ocioConfig;
+  preview.display = o.display;
+  preview.view = o.view;
+  preview.stops = o.exposure;
+  return preview;
+}
+
+}  // namespace
 
 int runRelight(const RelightOptions& o) {
   checkRelightFlags(o);
@@ -101,8 +123,11 @@ int runRelight(const RelightOptions& o) {
   files.add("-o", o.output);
   if (!o.preview.empty()) files.add("--preview", o.preview);
   files.protect("the image to relight", o.image);
+  if (o.ocioConfig) files.protect("the OCIO config", *o.ocioConfig);
+  else if (const char* env = std::getenv("OCIO"); env && !o.preview.empty()) files.protect("the OCIO config ($OCIO)", env);
   if (!o.outputRoot.empty()) files.confineTo(o.outputRoot);
   files.check();
+  if (!o.preview.empty()) validatePreviewOptions(previewOptionsOf(o));
 
   auto in = openInputImage(o.image);
   const OIIO::ImageSpec& spec = in->spec();
@@ -193,7 +218,7 @@ int runRelight(const RelightOptions& o) {
         double v[3] = {p[xyz[0]], p[xyz[1]], p[xyz[2]]};
         film.add(windows.data.x0 + x, windows.data.y0 + y, v);
       }
-    writePreviewPng(files.stagingPath(o.preview), film, PreviewOptions{});
+    writePreviewPng(files.stagingPath(o.preview), film, previewOptionsOf(o));
   }
   files.commit();
   if (!o.quiet)

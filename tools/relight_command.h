@@ -1,6 +1,6 @@
 #pragma once
 // `phosphor relight IMAGE.exr --group desk=0.5 --group window=0 -o OUT.exr
-// [--preview OUT.png]`: a render's light groups (README "Light groups")
+// [--preview OUT.png [--exposure STOPS --display D --view V]]`: a render's light groups (README "Light groups")
 // recombined with weights, so that switching and dimming need no new
 // render. Each beauty channel that every group has (R, G, B, XYZ.X/Y/Z,
 // the extra sensor channels) becomes Σ_g w_g · group.<g>.<channel>, each
@@ -10,6 +10,7 @@
 // the weights in phosphor:relightWeights; resume and merge refuse a relit
 // image.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,10 @@ inline constexpr const char* kRelightWeightsAttribute = "phosphor:relightWeights
 struct RelightOptions {
   std::string image, output, preview;
   std::vector<std::string> groups;  // NAME=WEIGHT
+  // The preview's colour, as render's: give --exposure to compare relit
+  // previews, since the automatic one brings every state to one brightness.
+  std::optional<std::string> ocioConfig, display, view;
+  std::optional<double> exposure;
   bool quiet = false;
   std::string outputRoot;  // batch: every output must lie under it
 };

@@ -118,9 +118,11 @@ Scene::Scene(const SceneDescription& desc, const SpectrumCatalog& catalog)
   std::vector<Light> lights;
   std::vector<std::uint32_t> groups;  // parallel to lights
   lightGroups_ = lightGroupNames(desc);
-  auto groupIndex = [&](const EmissionDesc& e) {
-    return static_cast<std::uint32_t>(std::find(lightGroups_.begin(), lightGroups_.end(), e.group) -
-                                      lightGroups_.begin());
+  // Every light with its group, in one place so the two lists stay parallel.
+  auto addLight = [&](Light light, const EmissionDesc& e) {
+    lights.push_back(std::move(light));
+    groups.push_back(static_cast<std::uint32_t>(std::find(lightGroups_.begin(), lightGroups_.end(), e.group) -
+                                                lightGroups_.begin()));
   };
   for (const ShapeDesc& s : desc.shapes) {
     BuiltShape built = buildShape(s);
@@ -142,25 +144,23 @@ Scene::Scene(const SceneDescription& desc, const SpectrumCatalog& catalog)
         double scale = emissionScale(*s.emission, factor, photopic);
         a.radiance = scaledEmission(*s.emission, scale, factor, s.where);
       }
-      lights.push_back(std::move(a));
-      groups.push_back(groupIndex(*s.emission));
+      addLight(std::move(a), *s.emission);
     }
   }
   for (const PointLightDesc& p : desc.pointLights) {
     if (p.emission.photometry) {
-      lights.push_back(makeLuminaire(p.position, p.aim, p.emission, photopic, p.where));
+      addLight(makeLuminaire(p.position, p.aim, p.emission, photopic, p.where), p.emission);
       continue;
     }
     PointLight l{p.position, {}};
     double factor = powerFactor(Light{l});
     double scale = emissionScale(p.emission, factor, photopic);
     l.intensity = scaledEmission(p.emission, scale, factor, p.where);
-    lights.push_back(std::move(l));
-    groups.push_back(groupIndex(p.emission));
+    addLight(std::move(l), p.emission);
   }
   for (const SpotLightDesc& s : desc.spotLights) {
     if (s.emission.photometry) {
-      lights.push_back(makeLuminaire(s.position, s.aim, s.emission, photopic, s.where));
+      addLight(makeLuminaire(s.position, s.aim, s.emission, photopic, s.where), s.emission);
       continue;
     }
     SpotLight l;
@@ -171,8 +171,7 @@ Scene::Scene(const SceneDescription& desc, const SpectrumCatalog& catalog)
     double factor = powerFactor(Light{l});
     double scale = emissionScale(s.emission, factor, photopic);
     l.intensity = scaledEmission(s.emission, scale, factor, s.where);
-    lights.push_back(std::move(l));
-    groups.push_back(groupIndex(s.emission));
+    addLight(std::move(l), s.emission);
   }
   // One group: no per-light groups at all, so the hot path has nothing to look up.
   if (lightGroups_.size() == 1) groups.clear();

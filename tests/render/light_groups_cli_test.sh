@@ -36,28 +36,28 @@ within() {
 
 common=(--resolution 48 36 -q --seed 5)
 "$phosphor" render "$scene" -o whole.exr --spp 6 "${common[@]}"
-exrheader whole.exr | grep -q 'phosphor:lightGroups (type string): "ceiling, desk"' || fail "no group names in the header"
-for layer in $(layers ceiling | tr , ' ') $(layers desk | tr , ' '); do
+exrheader whole.exr | grep -q 'phosphor:lightGroups (type string): "window, downlights"' || fail "no group names in the header"
+for layer in $(layers window | tr , ' ') $(layers downlights | tr , ' '); do
   exrheader whole.exr | grep -q "^ *$layer, 32-bit floating-point" || fail "no float layer $layer"
 done
 
 # 1. The groups add up to the beauty, to float rounding.
-within "ceiling + desk = beauty" 1e-5 \
-  whole.exr --ch "$(layers ceiling)" --chnames $beauty whole.exr --ch "$(layers desk)" --chnames $beauty --add \
+within "window + downlights = beauty" 1e-5 \
+  whole.exr --ch "$(layers window)" --chnames $beauty whole.exr --ch "$(layers downlights)" --chnames $beauty --add \
   = whole.exr --ch $beauty
 
-# 2. relight: desk=0 is the ceiling's layers exactly; desk=0.5 halves the desk.
-"$phosphor" relight whole.exr --group desk=0 -o off.exr --preview off.png -q
-oiiotool off.exr --ch $beauty whole.exr --ch "$(layers ceiling)" --chnames $beauty --fail 0 --failpercent 0 --diff \
-  > off.diff || { cat off.diff; fail "desk=0 differs from the ceiling's layers"; }
-"$phosphor" relight whole.exr --group desk=0.5 --group ceiling=1 -o dim.exr -q
-exrheader dim.exr | grep -q 'phosphor:relightWeights (type string): "ceiling=1, desk=0.5"' || fail "weights not recorded"
-exrheader dim.exr | grep -q 'phosphor:lightGroups (type string): "ceiling, desk"' || fail "group names not kept"
-within "relit desk layer = 0.5 desk" 1e-6 \
-  dim.exr --ch "$(layers desk)" --chnames $beauty = whole.exr --ch "$(layers desk)" --chnames $beauty --mulc 0.5
-within "relit beauty = ceiling + 0.5 desk" 1e-5 \
+# 2. relight: downlights=0 is the window's layers exactly; downlights=0.5 halves the downlights.
+"$phosphor" relight whole.exr --group downlights=0 -o off.exr --preview off.png -q
+oiiotool off.exr --ch $beauty whole.exr --ch "$(layers window)" --chnames $beauty --fail 0 --failpercent 0 --diff \
+  > off.diff || { cat off.diff; fail "downlights=0 differs from the window's layers"; }
+"$phosphor" relight whole.exr --group downlights=0.5 --group window=1 -o dim.exr -q
+exrheader dim.exr | grep -q 'phosphor:relightWeights (type string): "window=1, downlights=0.5"' || fail "weights not recorded"
+exrheader dim.exr | grep -q 'phosphor:lightGroups (type string): "window, downlights"' || fail "group names not kept"
+within "relit downlights layer = 0.5 downlights" 1e-6 \
+  dim.exr --ch "$(layers downlights)" --chnames $beauty = whole.exr --ch "$(layers downlights)" --chnames $beauty --mulc 0.5
+within "relit beauty = window + 0.5 downlights" 1e-5 \
   dim.exr --ch $beauty \
-  = whole.exr --ch "$(layers ceiling)" --chnames $beauty whole.exr --ch "$(layers desk)" --chnames $beauty --mulc 0.5 --add
+  = whole.exr --ch "$(layers window)" --chnames $beauty whole.exr --ch "$(layers downlights)" --chnames $beauty --mulc 0.5 --add
 oiiotool --info off.png | grep -q '48 x *36' || fail "relight preview size"
 
 # 3. Merge and resume keep the group layers.
@@ -67,7 +67,7 @@ oiiotool --info off.png | grep -q '48 x *36' || fail "relight preview size"
 cp part1.exr resumed.exr
 "$phosphor" render "$scene" -o resumed.exr --spp 6 --resume "${common[@]}"
 for image in merged resumed; do
-  for group in ceiling desk; do
+  for group in window downlights; do
     within "$image: group $group" 1e-5 $image.exr --ch "$(layers $group)" --chnames $beauty \
       = whole.exr --ch "$(layers $group)" --chnames $beauty
   done
@@ -78,14 +78,14 @@ done
 python3 - sensors.json <<'PY'
 import json, sys
 r = json.load(open(sys.argv[1]))
-assert r["groups"] == ["ceiling", "desk"], r["groups"]
+assert r["groups"] == ["window", "downlights"], r["groups"]
 worst = 0.0
 for reading in r["readings"]:
     v = reading["values"]
     for name in ("illuminance", "melanopic", "melanopic_edi"):
         parts = sum(v[f"group.{g}.{name}"]["mean"] for g in r["groups"])
         worst = max(worst, abs(parts - v[name]["mean"]) / max(abs(v[name]["mean"]), 1e-300))
-        assert v[f"group.desk.{name}"]["standardError"] > 0
+        assert v[f"group.downlights.{name}"]["standardError"] > 0
 assert worst < 1e-7, worst  # the EDIs are written to 9 digits
 for grid in r["grids"]:
     parts = sum(grid["groups"][g]["illuminance_lx"]["average"] for g in r["groups"])

@@ -18,6 +18,7 @@
 #include "integrators/path/path_tracer.h"
 #include "integrators/reuse/reuse_integrator.h"
 #include "render/render_test_scenes.h"
+#include "spectral/photometry/photometric_file.h"
 
 namespace phosphor::test {
 namespace {
@@ -120,8 +121,17 @@ TEST(LightGroups, PathReuseRefusesSeveralGroups) {
   }
 }
 
-// Two point lights of known luminous intensity over a black floor, one per
-// group: each group's illuminance at a sensor is I_g cos θ_g / d_g².
+// An isotropic IES file of `candela`, through the real reader.
+std::shared_ptr<const PhotometricTable> isotropicFile(double candela) {
+  std::string text = "IESNA:LM-63-2002\n[TEST] isotropic\nTILT=NONE\n1 -1 1 3 1 1 2 0 0 0\n1 1 0\n0 90 180\n0\n";
+  for (int k = 0; k < 3; ++k) text += std::to_string(candela) + " ";
+  return std::make_shared<const PhotometricTable>(parseIesFile(text + "\n", "isotropic.ies").table);
+}
+
+// Two lights of known luminous intensity over a black floor, one per
+// group: a point light and a measured luminaire (an isotropic file, which
+// the render core builds as another kind of light): each group's
+// illuminance at a sensor is I_g cos θ_g / d_g².
 TEST(LightGroups, SensorValuesPerGroupFollowEachLightsClosedForm) {
   SceneDescription d = emptyScene(8, Vec3(0, 5, 5), Vec3(0, 0, 0), 30.0f);
   d.materials.push_back(diffuse("black", SpectrumTable::constant(0.0, 300, 900, "black")));
@@ -136,8 +146,12 @@ TEST(LightGroups, SensorValuesPerGroupFollowEachLightsClosedForm) {
   for (int k = 0; k < 2; ++k) {
     PointLightDesc l;
     l.position = where[k];
-    l.emission = emission(catalog().loadSpectrum(k == 0 ? "LED-B3" : "D65"), EmissionUnit::kLuminousIntensity,
-                          intensity[k]);
+    if (k == 0) {
+      l.emission = emission(catalog().loadSpectrum("LED-B3"), EmissionUnit::kLuminousIntensity, intensity[k]);
+    } else {
+      l.emission = emission(catalog().loadSpectrum("D65"), EmissionUnit::kMultiplier, 1.0);
+      l.emission.photometry = PhotometryDesc{"isotropic.ies", isotropicFile(intensity[k])};
+    }
     l.emission.group = names[k];
     d.pointLights.push_back(l);
   }

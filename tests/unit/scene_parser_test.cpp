@@ -286,7 +286,8 @@ TEST_F(SceneParser, LightGroupsInTheOrderTheLightsAreBuilt) {
   EXPECT_EQ(s.shapes[0].emission->group, "window");
   EXPECT_EQ(s.pointLights[1].emission.group, kDefaultLightGroup);
   EXPECT_EQ(lightGroupNames(s), (std::vector<std::string>{"window", "desk_2", "default", "reading-lamp"}));
-  SceneDescription none = parseSceneText(R"({"camera": {}, "shapes": [{"type": "sphere"}]})", "dark.json",
+  SceneDescription none = parseSceneText(R"({"camera": {}, "materials": {"m": {"type": "diffuse", "reflectance": 0.5}},
+                                              "shapes": [{"type": "sphere", "material": "m"}]})", "dark.json",
                                          dir_.path(), catalog());
   EXPECT_EQ(lightGroupNames(none), (std::vector<std::string>{"default"}));
 }

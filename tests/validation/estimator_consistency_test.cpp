@@ -145,6 +145,12 @@ TEST_P(EstimatorConsistency, EveryTechniqueSamplerAndIntegratorAgrees) {
   SceneDescription desc = shippedScene(name);
   desc.camera.width = desc.camera.height = kSize;
   desc.camera.crop = {0, 0, 0, 0};
+  // The beauty only, which path reuse renders for one light group (the
+  // group layers are light_groups_test's).
+  for (ShapeDesc& s : desc.shapes)
+    if (s.emission) s.emission->group = kDefaultLightGroup;
+  for (PointLightDesc& l : desc.pointLights) l.emission.group = kDefaultLightGroup;
+  for (SpotLightDesc& l : desc.spotLights) l.emission.group = kDefaultLightGroup;
   const Film reference = renderVariant(desc, {"path", "cmis", Technique::kMis, "mis"}, 1);
   const int blocks = kSize / kBlock;
   int compared = 0;
