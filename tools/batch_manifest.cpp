@@ -202,8 +202,8 @@ BatchManifest readBatchManifest(const std::filesystem::path& path) {
           name.fail("lighting state '" + state.name + "' is already named on line " + std::to_string(other.line));
       ParamSet weights = entry.requireObject("weights");
       if (weights.keys().empty())
-        entry.require("weights").fail("lighting state '" + state.name + "' weighs no group (every group is at 1 "
-                                      "in the report's \"all\" row already)");
+        entry.require("weights").fail("lighting state '" + state.name + "' weighs no group (every group at 1 is "
+                                      "the report's \"all on\" row already)");
       for (const std::string& group : weights.keys()) {
         ParamValue w = weights.require(group);
         if (!isLightGroupName(group))

@@ -8,6 +8,9 @@
 #include <string>
 
 #include "batch_jobs.h"
+#include "core/output/color_preview.h"
+#include "core/render/film.h"
+#include "relight_command.h"
 #include "core/scene/scene_description.h"
 #include "spectral/atomic_file.h"
 
@@ -70,6 +73,25 @@ double valueUnder(const nlohmann::json& reading, const std::string& quantity, co
   for (const auto& [group, weight] : lighting.weights)
     sum += weight * values[std::string(kLightGroupPrefix) + group + "." + quantity]["mean"].get<double>();
   return sum;
+}
+
+// The manifest's lighting states as previews of the job's image, relit
+// from its group layers at the exposure of the image's own preview (the
+// automatic one of all on), so that dimming shows. Returns (file, state).
+std::vector<std::pair<std::string, std::string>> writeLightingPreviews(const BatchManifest& m, const JobPaths& p) {
+  std::vector<std::pair<std::string, std::string>> written;
+  if (m.renderSpp == 0 || m.lighting.empty()) return written;
+  PreviewOptions fixed;
+  fixed.stops = renderPreview(relitXyz(p.image.string(), {}), PreviewOptions{}).stops;
+  for (std::size_t k = 0; k < m.lighting.size(); ++k) {
+    std::vector<GroupWeight> weights;
+    for (const auto& [group, weight] : m.lighting[k].weights) weights.push_back({group, weight});
+    const Film film = relitXyz(p.image.string(), weights);
+    const std::string file = fmt::format("lighting-{}.png", k + 1);
+    writePreviewPng(p.dir / file, film, fixed);
+    written.push_back({file, m.lighting[k].name});
+  }
+  return written;
 }
 
 }  // namespace
@@ -172,6 +194,15 @@ void writeReport(const BatchManifest& m, const std::vector<BatchJob>& jobs, cons
     std::sort(images.begin() + (m.renderSpp > 0 ? 2 : 0), images.end());
     for (const std::string& f : images) html += fmt::format("<img src=\"{}/{}\" alt=\"{}\"> ", job.name, f, f);
     html += "</p>\n";
+    const auto lighting = writeLightingPreviews(m, p);
+    if (!lighting.empty()) {
+      html += "<p>";
+      for (const auto& [f, state] : lighting)
+        html += fmt::format("<figure style=\"display:inline-block;margin:0 8px 0 0\"><img src=\"{}/{}\" alt=\"{}\">"
+                            "<figcaption>{}</figcaption></figure>",
+                            job.name, f, htmlEscape(state), htmlEscape(state));
+      html += "</p>\n";
+    }
   }
   html += "</body></html>\n";
   writeTextAtomically(out / "report.html", html);

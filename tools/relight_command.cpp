@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -50,7 +51,58 @@ std::vector<std::string> groupsOf(const OIIO::ImageSpec& spec, const std::string
   return groups;
 }
 
+// Each group's weight, in the image's group order: 1 unless given.
+std::vector<double> weightsOf(const std::vector<std::string>& groups, const std::vector<GroupWeight>& given,
+                              const std::string& path) {
+  std::vector<double> weight(groups.size(), 1.0);
+  for (const GroupWeight& w : given) {
+    auto it = std::find(groups.begin(), groups.end(), w.group);
+    if (it == groups.end())
+      throw std::runtime_error(fmt::format("--group {}={}: {} has no light group '{}' (its groups: {})", w.group,
+                                           formatNumber(w.weight), path, w.group, joinNames(groups)));
+    weight[std::size_t(it - groups.begin())] = w.weight;
+  }
+  return weight;
+}
+
+void refuseRelit(const OIIO::ImageSpec& spec, const std::string& path) {
+  if (!headerText(spec, kRelightWeightsAttribute).empty())
+    throw std::runtime_error(path + ": already relit (" + headerText(spec, kRelightWeightsAttribute) +
+                             "): relight the render it was made from");
+}
+
 }  // namespace
+
+Film relitXyz(const std::string& path, const std::vector<GroupWeight>& given) {
+  auto in = openInputImage(path);
+  const OIIO::ImageSpec& spec = in->spec();
+  refuseRelit(spec, path);
+  const std::vector<std::string> groups = groupsOf(spec, path);
+  const std::vector<double> weight = weightsOf(groups, given, path);
+  const std::size_t nc = std::size_t(spec.nchannels), n = std::size_t(spec.width) * std::size_t(spec.height);
+  std::vector<float> px(n * nc);
+  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, px.data()))
+    throw std::runtime_error(path + ": cannot read the pixels: " + in->geterror());
+  std::vector<std::array<int, 3>> source(groups.size());
+  for (std::size_t g = 0; g < groups.size(); ++g)
+    for (int k = 0; k < 3; ++k) {
+      const std::string name = kLightGroupPrefix + groups[g] + ".XYZ." + "XYZ"[k];
+      auto it = std::find(spec.channelnames.begin(), spec.channelnames.end(), name);
+      if (it == spec.channelnames.end()) throw std::runtime_error(path + ": no channel " + name);
+      source[g][std::size_t(k)] = int(it - spec.channelnames.begin());
+    }
+  const ImageWindows windows = imageWindows(spec, path);
+  Film film(windows.width, windows.height, windows.data, {"X", "Y", "Z"});
+  for (int y = 0; y < spec.height; ++y)
+    for (int x = 0; x < spec.width; ++x) {
+      const float* p = &px[(std::size_t(y) * std::size_t(spec.width) + std::size_t(x)) * nc];
+      double v[3] = {0.0, 0.0, 0.0};
+      for (std::size_t g = 0; g < groups.size(); ++g)
+        for (std::size_t k = 0; k < 3; ++k) v[k] += weight[g] * double(p[source[g][k]]);
+      film.add(windows.data.x0 + x, windows.data.y0 + y, v);
+    }
+  return film;
+}
 
 std::vector<GroupWeight> parseGroupWeights(const std::vector<std::string>& values) {
   std::vector<GroupWeight> out;
@@ -131,18 +183,9 @@ int runRelight(const RelightOptions& o) {
 
   auto in = openInputImage(o.image);
   const OIIO::ImageSpec& spec = in->spec();
-  if (!headerText(spec, kRelightWeightsAttribute).empty())
-    throw std::runtime_error(o.image + ": already relit (" + headerText(spec, kRelightWeightsAttribute) +
-                             "): relight the render it was made from");
+  refuseRelit(spec, o.image);
   const std::vector<std::string> groups = groupsOf(spec, o.image);
-  std::vector<double> weight(groups.size(), 1.0);
-  for (const GroupWeight& w : given) {
-    auto it = std::find(groups.begin(), groups.end(), w.group);
-    if (it == groups.end())
-      throw std::runtime_error(fmt::format("--group {}={}: {} has no light group '{}' (its groups: {})", w.group,
-                                           formatNumber(w.weight), o.image, w.group, joinNames(groups)));
-    weight[std::size_t(it - groups.begin())] = w.weight;
-  }
+  const std::vector<double> weight = weightsOf(groups, given, o.image);
   const std::size_t nc = std::size_t(spec.nchannels), n = std::size_t(spec.width) * std::size_t(spec.height);
   std::vector<float> px(n * nc);
   if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, px.data()))

@@ -20,6 +20,8 @@ class App;
 
 namespace phosphor {
 
+class Film;
+
 inline constexpr const char* kRelightWeightsAttribute = "phosphor:relightWeights";
 
 struct RelightOptions {
@@ -42,6 +44,12 @@ struct GroupWeight {
 // for a malformed value (no '=', a name that is no light group name, a
 // weight that is not a finite number ≥ 0) or a group given twice.
 std::vector<GroupWeight> parseGroupWeights(const std::vector<std::string>& values);
+
+// The XYZ of a render with its light groups weighed: Σ_g w_g ·
+// group.<g>.XYZ.X/Y/Z over the image's groups, those not in `weights` at
+// 1; a film of the image's window, channels X, Y, Z. Throws for an image
+// without group layers, an unknown group or a relit image.
+Film relitXyz(const std::string& path, const std::vector<GroupWeight>& weights);
 
 CLI::App* addRelightCommand(CLI::App& app, RelightOptions& options);
 // What needs no file: the --group values and the outputs' extensions.

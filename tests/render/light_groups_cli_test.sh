@@ -6,7 +6,9 @@
 #     group, and the header records the weights and keeps the groups;
 #   - merge of parts and resume restore the group layers (equal to the
 #     unsplit render to float rounding);
-#   - measure's per-group values add up to the combined ones.
+#   - measure's per-group values add up to the combined ones;
+#   - a batch report's lighting states are the groups' values weighed
+#     (averages and points), each with a relit preview.
 #   light_groups_cli_test.sh PHOSPHOR SCENE WORK_DIR
 set -euo pipefail
 phosphor=$1 scene=$2 work=$3
@@ -91,5 +93,30 @@ for grid in r["grids"]:
     parts = sum(grid["groups"][g]["illuminance_lx"]["average"] for g in r["groups"])
     assert abs(parts - grid["illuminance_lx"]["average"]) < 1e-6 * grid["illuminance_lx"]["average"], grid
 print(f"sensors: groups add up to the combined values, worst relative difference {worst:.3g}")
+PY
+# 5. A batch's lighting states: report rows that weigh the groups' rows.
+cat > manifest.json <<JSON
+{"scene": "$scene", "render": {"spp": 2, "resolution": [32, 24]}, "sensors": {"spp": 32},
+ "vary": [{"name": "sky", "key": "shapes[7].emission.luminance", "values": [1500, 4000]}],
+ "lighting": [{"name": "dimmed", "weights": {"downlights": 0.25}}, {"name": "dark", "weights": {"window": 0, "downlights": 0}}]}
+JSON
+"$phosphor" batch manifest.json --output study -q 2> /dev/null
+for job in study/000_sky-1500 study/001_sky-4000; do
+  for f in lighting-1.png lighting-2.png; do oiiotool --info "$job/$f" | grep -q '32 x *24' || fail "$job/$f"; done
+done
+python3 - study/report.csv <<'PY'
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+jobs = sorted({r["job"] for r in rows})
+assert len(jobs) == 2 and len(rows) == 10, [(r["job"], r["lighting"]) for r in rows]
+for job in jobs:
+    by = {r["lighting"]: r for r in rows if r["job"] == job}
+    assert set(by) == {"all on", "only window", "only downlights", "dimmed", "dark"}, set(by)
+    for column in ("desk E avg (lx)", "desk mEDI avg (lx)", "eye E (lx)", "eye mEDI (lx)"):
+        v = {k: float(r[column]) for k, r in by.items()}
+        for state, want in (("all on", v["only window"] + v["only downlights"]),
+                            ("dimmed", v["only window"] + 0.25 * v["only downlights"]), ("dark", 0.0)):
+            assert abs(v[state] - want) <= 2e-5 * v["all on"], (job, column, state, v[state], want)
+print("batch report: the lighting states weigh the groups")
 PY
 echo "light groups: all checks passed"
