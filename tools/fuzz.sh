@@ -88,11 +88,11 @@ printf '"IESNA:LM-63-2002"\n"IESNA91"\n"TILT=NONE"\n"TILT=INCLUDE"\n"[TEST]"\n"[
   grep -ohE '(add_option|add_flag|addChoiceFlag)\(([a-z]+, )?"-[^"]*"' tools/*.cpp | sed 's/.*"\(-[^"]*\)"$/\1/' |
     tr ',' '\n' |
     sed 's/.*/"&"/' | sort -u
-  printf '"render"\n"measure"\n"merge"\n"batch"\n"compare"\n"info"\n"spectra"\n"\\x00"\n"-1"\n"1.5"\n"4294967296"\n"1e400"\n"nan"\n"out.exr"\n"out.png"\n"x.json"\n'
+  printf '"render"\n"measure"\n"merge"\n"batch"\n"relight"\n"desk=0.5"\n"compare"\n"info"\n"spectra"\n"\\x00"\n"-1"\n"1.5"\n"4294967296"\n"1e400"\n"nan"\n"out.exr"\n"out.png"\n"x.json"\n'
 } > "$out/dict/command_line_fuzzer.dict"
 {
   cat "$out/dict/scene_fuzzer.dict"
-  printf '"vary"\n"key"\n"values"\n"parts"\n"base.json"\n"\\x0a---\\x0a"\n"shapes[7].emission"\n"[0]"\n"."\n'
+  printf '"vary"\n"key"\n"values"\n"parts"\n"lighting"\n"weights"\n"base.json"\n"\\x0a---\\x0a"\n"shapes[7].emission"\n"[0]"\n"."\n'
 } > "$out/dict/batch_manifest_fuzzer.dict"
 
 run_one() {  # run_one TARGET: fuzz it, then print one summary line
