@@ -4,14 +4,21 @@ of time budgets and of sample counts, measure each image against a converged
 reference with `phosphor compare`, and write a CSV, log-log plots of error
 against wall time, and a table of equal-time error ratios against hero.
 
-    tools/bench.py [--quick] [--out DIR] [--scenes NAME ...] [--techniques T ...]
+    tools/bench.py [--quick] [--out DIR] [--scenes NAME ...] [--techniques T ...] [--mitsuba [PYTHON]]
 
 The reference is a cmis render with its own seed at many samples, rendered
 once and cached under a hash of the scene's files, the phosphor binary and
 the settings (--cache, default ~/.cache/phosphor/bench). Equal-time ratios
 are of relMSE·seconds (the inverse efficiency, which is constant for a
 1/N-converging estimator), so a render that overshoots its budget by part of
-a pass is not penalised. Not a test: `--quick` is what the `bench` ctest runs
+a pass is not penalised.
+
+--mitsuba also renders every scene with Mitsuba 3 (tools/mitsuba_render.py
+in the venv of tools/setup_mitsuba.sh) at the spp ladder, against the same
+reference (its XYZ layers), and tabulates each technique's relMSE·t over
+Mitsuba's at equal spp. Both times are of the render alone: Phosphor's
+summary line (no start-up, no EXR write), Mitsuba's mi.render after a
+warm-up that compiles its kernels. Not a test: `--quick` is what the `bench` ctest runs
 to check that the outputs exist and are finite.
 """
 
@@ -160,6 +167,48 @@ def reference(phosphor, scene, config, cache, threads, log):
     return path
 
 
+def mitsuba_rows(python, scene, ref, config, work, log):
+    """Mitsuba renders at the spp ladder, compared with the reference's XYZ layers."""
+    xyz_ref = Path(work) / f"{scene.stem}-reference-xyz.exr"
+    run = subprocess.run(["oiiotool", str(ref), "--ch", "XYZ.X,XYZ.Y,XYZ.Z", "-o", str(xyz_ref)],
+                         capture_output=True, text=True)
+    if run.returncode != 0:
+        fail(f"oiiotool could not take the reference's XYZ layers:\n{run.stderr.strip()}")
+    cmd = [python, str(ROOT / "tools" / "mitsuba_render.py"), str(scene), "--out", str(Path(work) / "mitsuba.exr"),
+           "--resolution", str(config["resolution"][0]), str(config["resolution"][1]),
+           "--spp"] + [str(n) for n in config["spp"]]
+    run = subprocess.run(cmd, capture_output=True, text=True)
+    if run.returncode != 0:
+        fail(f"{' '.join(cmd)} failed (status {run.returncode}):\n{run.stderr.strip()}")
+    rows = []
+    for line in run.stdout.splitlines():
+        r = json.loads(line)
+        m = compare(config["phosphor"], r["image"], xyz_ref)
+        rows.append(dict(scene=scene.stem, technique="mitsuba", budget="spp", budget_value=r["spp"], spp=r["spp"],
+                         seconds=r["seconds"], msamples_per_s=config["resolution"][0] * config["resolution"][1] *
+                         r["spp"] / r["seconds"] / 1e6, **m))
+        log(f"{scene.stem} mitsuba ({r['variant']}) spp {r['spp']:>6}: {r['seconds']:7.2f} s relMSE {m['relMSE']:.4g} "
+            f"ΔE00 {m['CIEDE2000']:.3g}")
+    return rows
+
+
+def mitsuba_table(rows, scenes, techniques):
+    """Markdown: per scene and spp, each technique's relMSE·t over Mitsuba's."""
+    lines = ["| scene | spp | Mitsuba relMSE | Mitsuba s | " + " | ".join(f"{t} / Mitsuba" for t in techniques) + " |",
+             "| --- | --- | --- | --- | " + " | ".join("---" for _ in techniques) + " |"]
+    for scene in scenes:
+        for r in sorted((r for r in rows if r["scene"] == scene and r["technique"] == "mitsuba"),
+                        key=lambda r: r["spp"]):
+            by = {q["technique"]: q for q in rows
+                  if q["scene"] == scene and q["budget"] == "spp" and q["budget_value"] == r["spp"]}
+            ref = r["relMSE"] * r["seconds"]
+            ratios = [f"{by[t]['relMSE'] * by[t]['seconds'] / ref:.3g}" if t in by and ref > 0 else "n/a"
+                      for t in techniques]
+            lines.append(f"| {scene} | {r['spp']} | {r['relMSE']:.4g} | {r['seconds']:.2f} | " + " | ".join(ratios)
+                         + " |")
+    return "\n".join(lines) + "\n"
+
+
 def write_csv(path, rows):
     fields = ["scene", "technique", "budget", "budget_value", "spp", "seconds", "msamples_per_s"] + METRICS + \
              ["CIEDE2000", "nonFinite"]
@@ -258,6 +307,9 @@ def main():
     ap.add_argument("--resolution", nargs=2, type=int, help="width and height (default: the mode's)")
     ap.add_argument("--reference-spp", type=int, help="samples per pixel of the reference")
     ap.add_argument("--threads", type=int, help="worker threads (default: all cores)")
+    ap.add_argument("--mitsuba", nargs="?", const=str(ROOT / "build" / "mitsuba-venv" / "bin" / "python"),
+                    help="also render with Mitsuba 3 at the spp ladder: the python of its venv "
+                         "(default build/mitsuba-venv/bin/python, from tools/setup_mitsuba.sh)")
     args = ap.parse_args()
 
     config = dict(QUICK if args.quick else FULL)
@@ -266,6 +318,9 @@ def main():
             config[key] = getattr(args, key)
     if not Path(args.phosphor).exists():
         fail(f"{args.phosphor} does not exist (run ./setup.sh, or pass --phosphor)")
+    if args.mitsuba and not Path(args.mitsuba).exists():
+        fail(f"--mitsuba: no python at {args.mitsuba} (run tools/setup_mitsuba.sh)")
+    config["phosphor"] = args.phosphor
     for t in args.techniques:
         if t not in TECHNIQUES:
             fail(f"unknown technique '{t}' (available: {', '.join(TECHNIQUES)})")
@@ -290,15 +345,20 @@ def main():
                     rows.append(dict(scene=scene.stem, technique=t, budget=kind, budget_value=value, **r, **m))
                     log(f"{scene.stem} {t:7} {kind} {value:>6g}: {r['spp']:5d} spp {r['seconds']:7.2f} s "
                         f"relMSE {m['relMSE']:.4g} ΔE00 {m['CIEDE2000']:.3g}")
+            if args.mitsuba:
+                rows += mitsuba_rows(args.mitsuba, scene, ref, config, work, log)
             write_csv(args.out / "bench.csv", rows)  # after every scene: a failure later keeps these
 
     write_csv(args.out / "bench.csv", rows)
     log(f"wrote {args.out / 'bench.csv'}")
     names = [s.stem for s in scenes]
-    plot(rows, names, args.techniques, args.out, log)
+    plot(rows, names, args.techniques + (["mitsuba"] if args.mitsuba else []), args.out, log)
     table = equal_time_table(rows, names, args.techniques)
     if "reuse" in args.techniques and "cmis" in args.techniques:
         table += "\nPath reuse against the path tracer, both with cmis:\n\n" + reuse_table(rows, names)
+    if args.mitsuba:
+        table += "\nAgainst Mitsuba 3 at equal spp (relMSE·t over Mitsuba's; below 1 is better):\n\n" + \
+            mitsuba_table(rows, names, args.techniques)
     machine = f"{os.cpu_count()} cores, resolution {config['resolution'][0]}x{config['resolution'][1]}, " \
               f"reference {config['reference_spp']} spp cmis"
     (args.out / "equal_time.md").write_text(f"Equal-time relMSE·t ratios against hero ({machine}).\n\n" + table)
