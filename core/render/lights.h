@@ -147,9 +147,9 @@ class LightSet {
   std::vector<Light> lights_;
   std::vector<double> factor_;  // powerFactor per light
   std::vector<int> meshLight_;
+  const std::vector<TriangleMesh>* meshes_ = nullptr;
   std::vector<std::uint32_t> group_;  // per light; empty: all in group 0
   std::size_t groupCount_ = 1;
-  const std::vector<TriangleMesh>* meshes_ = nullptr;
 };
 
 }  // namespace phosphor
