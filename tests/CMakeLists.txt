@@ -96,12 +96,20 @@ add_executable(phosphor_render_tests
   render/render_passes_test.cpp
   render/reuse_test.cpp
   render/spectral_exr_test.cpp
-  render/wavelength_sampler_comparison_test.cpp
 )
 target_include_directories(phosphor_render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(phosphor_render_tests PRIVATE phosphor_integrators phosphor_test_support
   GTest::gtest_main OpenEXR::OpenEXR)
 gtest_discover_tests(phosphor_render_tests PROPERTIES LABELS render DISCOVERY_TIMEOUT 60)
+
+# The wavelength samplers against each other on every shipped scene: whole
+# renders, z-tests and relMSE ratios, so labelled stat (the sanitizer run
+# covers the same code through the render tests, faster).
+add_executable(phosphor_sampler_comparison_tests render/wavelength_sampler_comparison_test.cpp)
+target_include_directories(phosphor_sampler_comparison_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(phosphor_sampler_comparison_tests PRIVATE phosphor_integrators phosphor_test_support
+  GTest::gtest_main)
+gtest_discover_tests(phosphor_sampler_comparison_tests PROPERTIES LABELS stat DISCOVERY_TIMEOUT 60)
 
 # The command line, end to end: the README's first command at 1 spp, and a
 # bad flag that must fail with a one-line error.
