@@ -178,6 +178,9 @@ def mitsuba_rows(python, scene, ref, config, work, log):
            "--resolution", str(config["resolution"][0]), str(config["resolution"][1]),
            "--spp"] + [str(n) for n in config["spp"]]
     run = subprocess.run(cmd, capture_output=True, text=True)
+    if run.returncode == 3:  # a scene Mitsuba cannot render exactly: no rows, said why
+        log(f"{scene.stem}: no Mitsuba rows: {run.stderr.strip()}")
+        return []
     if run.returncode != 0:
         fail(f"{' '.join(cmd)} failed (status {run.returncode}):\n{run.stderr.strip()}")
     rows = []

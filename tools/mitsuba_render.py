@@ -12,8 +12,8 @@ compiles (or loads from Dr.Jit's cache) the kernels, so neither the
 translation, the scene load nor the JIT is counted; each writes
 OUT-<N>spp.exr with channels XYZ.X, XYZ.Y, XYZ.Z in Phosphor's units (the
 specfilm's CIE bands times K_m). Prints one JSON line per render:
-{"spp": N, "seconds": T, "image": PATH}. Exit 77 when Mitsuba cannot be
-imported.
+{"spp": N, "seconds": T, "image": PATH}. Exit 3 when the scene cannot be
+translated (the key on stderr), 77 when Mitsuba cannot be imported.
 """
 
 import argparse
@@ -28,6 +28,9 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from mitsuba_compare import import_mitsuba  # noqa: E402
 from mitsuba_translate import translate  # noqa: E402
+from phosphor_spectra import Untranslatable  # noqa: E402
+
+UNTRANSLATABLE = 3
 
 
 def main():
@@ -44,7 +47,11 @@ def main():
     mi, variant = import_mitsuba(args.variant)
     out = Path(args.out)
     with tempfile.TemporaryDirectory(prefix="mitsuba-render-") as work:
-        t = translate(args.scene, args.data, Path(work), resolution=args.resolution, spp=max(args.spp))
+        try:
+            t = translate(args.scene, args.data, Path(work), resolution=args.resolution, spp=max(args.spp))
+        except Untranslatable as e:
+            print(f"mitsuba_render: {args.scene}: cannot translate {e}", file=sys.stderr)
+            return UNTRANSLATABLE
         scene = mi.load_dict(t.scene)
         mi.render(scene, spp=1, seed=0)  # the kernels, compiled or loaded from the cache
         for i, spp in enumerate(args.spp):
