@@ -67,11 +67,12 @@ std::vector<JobLighting> lightingRows(const BatchManifest& m, const nlohmann::js
 // A reading's value of `quantity` ("illuminance", "melanopic_edi") under a
 // lighting state.
 double valueUnder(const nlohmann::json& reading, const std::string& quantity, const JobLighting& lighting) {
-  const nlohmann::json& values = reading["values"];
-  if (lighting.weights.empty()) return values[quantity]["mean"].get<double>();
+  // at(): a reading without the value (a hand-edited file) throws, naming the key.
+  const nlohmann::json& values = reading.at("values");
+  if (lighting.weights.empty()) return values.at(quantity).at("mean").get<double>();
   double sum = 0.0;
   for (const auto& [group, weight] : lighting.weights)
-    sum += weight * values[std::string(kLightGroupPrefix) + group + "." + quantity]["mean"].get<double>();
+    sum += weight * values.at(std::string(kLightGroupPrefix) + group + "." + quantity).at("mean").get<double>();
   return sum;
 }
 
