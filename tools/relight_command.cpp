@@ -246,23 +246,8 @@ int runRelight(const RelightOptions& o) {
       !writer->close())
     throw std::runtime_error(o.output + ": cannot write: " + (writer ? writer->geterror() : OIIO::geterror()));
 
-  if (!o.preview.empty()) {
-    int xyz[3];
-    for (int k = 0; k < 3; ++k) {
-      auto it = std::find(outSpec.channelnames.begin(), outSpec.channelnames.end(), std::string("XYZ.") + "XYZ"[k]);
-      if (it == outSpec.channelnames.end()) throw std::runtime_error(o.image + ": no XYZ layers to preview");
-      xyz[k] = int(it - outSpec.channelnames.begin());
-    }
-    const ImageWindows windows = imageWindows(spec, o.image);
-    Film film(windows.width, windows.height, windows.data, {"X", "Y", "Z"});
-    for (int y = 0; y < spec.height; ++y)
-      for (int x = 0; x < spec.width; ++x) {
-        const float* p = &out[(std::size_t(y) * std::size_t(spec.width) + std::size_t(x)) * recipes.size()];
-        double v[3] = {p[xyz[0]], p[xyz[1]], p[xyz[2]]};
-        film.add(windows.data.x0 + x, windows.data.y0 + y, v);
-      }
-    writePreviewPng(files.stagingPath(o.preview), film, previewOptionsOf(o));
-  }
+  // The preview from the same weights (relitXyz), through the render's own preview code.
+  if (!o.preview.empty()) writePreviewPng(files.stagingPath(o.preview), relitXyz(o.image, given), previewOptionsOf(o));
   files.commit();
   if (!o.quiet)
     fmt::print(stderr, "phosphor: relit {} with {}{} -> {}\n", o.image, joinNames(shown),
