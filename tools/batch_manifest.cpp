@@ -9,6 +9,7 @@
 
 #include "core/scene/emission_value.h"
 #include "core/scene/params/param_range.h"
+#include "core/scene/setting_ranges.h"
 #include "core/scene/params/param_set.h"
 #include "spectral/input_error.h"
 #include "spectral/input_files.h"
@@ -208,7 +209,7 @@ BatchManifest readBatchManifest(const std::filesystem::path& path) {
         ParamValue w = weights.require(group);
         if (!isLightGroupName(group))
           w.fail("'" + group + "' is not a light group name (1 to 32 letters, digits, '_' or '-')");
-        state.weights.push_back({group, numberIn(w, kNonNegative)});
+        state.weights.push_back({group, numberIn(w, kGroupWeightRange)});
       }
       weights.finish();
       entry.finish();

@@ -40,7 +40,7 @@ int describePhotometry(const std::string& path) {
     fmt::print("rated lumens: none (absolute photometry)\n");
   fmt::print("integrated flux: {:.6g} lm (exact integral of the bilinear interpolant)\n", flux);
   if (file.ratedLumens)
-    fmt::print("ratio (LOR, flux / rated): {:.4f} ({:.2f} %)\n", flux / *file.ratedLumens,
+    fmt::print("ratio (LOR, flux / rated): {:.4g} ({:.4g} %)\n", flux / *file.ratedLumens,
                100.0 * flux / *file.ratedLumens);
   else
     fmt::print("ratio (LOR): none (absolute photometry: the table is the luminaire's own output)\n");

@@ -17,6 +17,7 @@
 #include "core/render/film.h"
 #include "core/scene/emission_value.h"
 #include "core/scene/scene_description.h"
+#include "core/scene/setting_ranges.h"
 #include "command_limits.h"
 #include "input_image.h"
 #include "output_paths.h"
@@ -118,9 +119,9 @@ std::vector<GroupWeight> parseGroupWeights(const std::vector<std::string>& value
     // Decimal, as every number on the command line (command_limits.h).
     bool decimal = isDecimalNumber(number, false);
     if (decimal) w.weight = std::strtod(number.c_str(), nullptr);
-    if (!decimal || !std::isfinite(w.weight) || w.weight < 0.0)
-      throw std::runtime_error("--group " + v + ": the weight must be a finite number of at least 0, found '" +
-                               number + "'");
+    if (!decimal || !kGroupWeightRange.contains(w.weight))
+      throw std::runtime_error("--group " + v + ": the weight must be a number " + kGroupWeightRange.describe() +
+                               ", found '" + number + "'");
     for (const GroupWeight& o : out)
       if (o.group == w.group) throw std::runtime_error("--group " + v + ": group '" + w.group + "' is given twice");
     out.push_back(w);
@@ -227,6 +228,10 @@ int runRelight(const RelightOptions& o) {
       double sum = 0.0;
       for (const auto& [source, w] : recipes[k].terms) sum += w * double(px[p * nc + std::size_t(source)]);
       out[p * recipes.size() + k] = float(sum);
+      // An input written by another tool can hold values the weights push past a float.
+      if (!std::isfinite(out[p * recipes.size() + k]))
+        throw std::runtime_error(o.image + ": channel " + recipes[k].name + " at pixel " + std::to_string(p) +
+                                 " relights to " + formatNumber(sum) + ", beyond a float: lower the weights");
     }
 
   OIIO::ImageSpec outSpec = spec;

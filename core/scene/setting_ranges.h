@@ -16,5 +16,9 @@ inline constexpr Interval kReuseBlockRange = closedInterval(1, 8);         // re
 inline constexpr Interval kCmisEpsilonRange = closedInterval(0.0, 1.0);  // render.cmis_epsilon, --cmis-epsilon
 inline constexpr Interval kResolutionRange = atLeast(1);       // camera.resolution, --resolution
 inline constexpr Interval kSpectralBinsRange = closedInterval(1, 400);     // sensors.spectral_bins.count, --spectral-bins
+// A light group's weight is a dimmer (0 off, 1 as rendered); 10^6 keeps a
+// relit pixel within a float for any render Phosphor writes (radiance under
+// 10^20 per nm, exposure.h), so relight never writes Inf.
+inline constexpr Interval kGroupWeightRange = closedInterval(0.0, 1e6);  // batch lighting weights, relight --group
 
 }  // namespace phosphor

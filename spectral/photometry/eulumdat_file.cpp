@@ -113,6 +113,8 @@ class EulumdatParser {
                             formatNumber(gamma[std::size_t(g)]) + " (cd/klm)";
         double v = number(field);
         require(v >= 0.0, field + " is negative (" + formatNumber(v) + ")");
+        require(v * scale <= kMaxCandela, field + " is " + formatNumber(v * scale) + " cd for the lamps' flux, above the " +
+                                              formatNumber(kMaxCandela) + " cd of any luminaire");
         candela.push_back(v * scale);
       }
     }

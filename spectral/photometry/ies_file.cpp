@@ -178,6 +178,9 @@ class IesParser {
                             formatNumber(vertical[std::size_t(v)]) + ")";
         double c = number(field);
         require(c >= 0.0, field + " is negative (" + formatNumber(c) + ")");
+        require(c * multiplier <= kMaxCandela, field + " times the candela multiplier is " +
+                                                   formatNumber(c * multiplier) + " cd, above the " +
+                                                   formatNumber(kMaxCandela) + " cd of any luminaire");
         candela.push_back(c * multiplier);
       }
     if (next_ < tokens_.size())

@@ -36,6 +36,10 @@ struct PhotometricFile {
 };
 
 // Limit on a photometric file's size (real files are a few hundred kB).
+// The brightest intensity a file may give, after its multiplier: the
+// strongest searchlights reach about 1e9 cd. A larger value is a wrong
+// multiplier or unit, and past float range it would turn samples into Inf.
+inline constexpr double kMaxCandela = 1e12;
 inline constexpr std::uintmax_t kMaxPhotometryBytes = std::uintmax_t(16) << 20;
 
 // By the extension, case-insensitive: .ies or .ldt; anything else throws.
