@@ -44,7 +44,7 @@ done
 packages=(
   cmake ninja-build g++ pkg-config
   libembree-dev libopenexr-dev libimath-dev libopencolorio-dev libopenimageio-dev
-  libglm-dev libtbb-dev libfmt-dev nlohmann-json3-dev libcli11-dev libtinyobjloader-dev
+  libglm-dev libtbb-dev libfmt-dev nlohmann-json3-dev libcli11-dev libtinyobjloader-dev libpng-dev
   libgtest-dev libgmock-dev opencolorio-tools openimageio-tools openexr
   fonts-dejavu-core python3 python3-matplotlib
   ${extra_packages[@]+"${extra_packages[@]}"}

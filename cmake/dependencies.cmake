@@ -11,6 +11,7 @@ find_package(nlohmann_json 3 REQUIRED)    # nlohmann_json::nlohmann_json
 find_package(fmt REQUIRED)                # fmt::fmt
 find_package(CLI11 REQUIRED)              # CLI11::CLI11
 find_package(tinyobjloader REQUIRED)      # tinyobjloader::tinyobjloader
+find_package(PNG REQUIRED)                # PNG::PNG (the previews)
 pkg_check_modules(OCIO REQUIRED IMPORTED_TARGET OpenColorIO>=2.1)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO>=2.4)
 if(PHOSPHOR_BUILD_TESTS)

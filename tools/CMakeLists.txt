@@ -28,7 +28,7 @@ add_library(phosphor_cli STATIC
 target_include_directories(phosphor_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(phosphor_cli PUBLIC phosphor_integrators phosphor_output phosphor_core CLI11::CLI11 fmt::fmt
   nlohmann_json::nlohmann_json
-  PkgConfig::OIIO)
+  PRIVATE OpenEXR::OpenEXR)
 add_executable(phosphor phosphor_main.cpp)
 target_link_libraries(phosphor PRIVATE phosphor_cli)
 install(TARGETS phosphor RUNTIME DESTINATION bin)

@@ -1,7 +1,6 @@
 #include "compare_command.h"
 
 #include <CLI/CLI.hpp>
-#include <OpenImageIO/imageio.h>
 #include <fmt/core.h>
 #include <fmt/format.h>
 
@@ -23,16 +22,13 @@ struct WindowedImage {
 };
 
 WindowedImage readImage(const std::string& path) {
-  auto in = openInputImage(path);
+  ExrPixels read = readInputImage(path);
   WindowedImage img;
-  const OIIO::ImageSpec& spec = in->spec();
-  img.windows = imageWindows(spec, path);
-  img.pixels.width = spec.width;
-  img.pixels.height = spec.height;
-  img.pixels.channels = spec.channelnames;
-  img.pixels.pixels.resize(std::size_t(spec.width) * spec.height * spec.nchannels);
-  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, img.pixels.pixels.data()))
-    throw std::runtime_error(path + ": cannot read the pixels: " + in->geterror());
+  img.windows = imageWindows(read.header);
+  img.pixels.width = read.header.data.width();
+  img.pixels.height = read.header.data.height();
+  img.pixels.channels = std::move(read.header.channels);
+  img.pixels.pixels = std::move(read.pixels);
   return img;
 }
 

@@ -2,6 +2,7 @@
 
 #include <fmt/core.h>
 
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <stdexcept>
@@ -15,46 +16,32 @@
 
 namespace phosphor {
 
-// The reader of the file's extension, by name: create() given the path
-// would test the file against every reader too.
-static std::unique_ptr<OIIO::ImageInput> readerFor(const std::filesystem::path& path) {
-  std::string ext = path.extension().string();
-  return ext.size() > 1 ? OIIO::ImageInput::create(ext.substr(1)) : nullptr;
-}
+namespace {
 
-std::unique_ptr<OIIO::ImageInput> openInputImage(const std::filesystem::path& path) {
+void requireExr(const std::filesystem::path& path) {
   requireInputFile(path, "image", kMaxImageBytes);
-  // The reader the extension names, and no other: OpenImageIO's open()
-  // tries every format's reader on a file its own rejects, and some read a
-  // large file through (2 GB of zeros named .exr took minutes).
-  auto in = readerFor(path);
-  OIIO::ImageSpec opened;
-  std::string why = in ? "" : "no image reader for the extension '" + path.extension().string() + "'";
-  if (in && !in->open(path.string(), opened)) {
-    why = in->geterror();
-    if (why.empty()) why = "not a readable " + path.extension().string() + " image";
-    in.reset();
-  }
-  if (!in) {
-    for (char& c : why)
-      if (c == '\n' || c == '\r') c = ' ';
-    throw std::runtime_error(path.string() + ": cannot open the image: " + why);
-  }
-  const OIIO::ImageSpec& spec = in->spec();
-  requireImageSize(path, spec.width, spec.height, spec.nchannels);
-  return in;
+  std::string ext = path.extension().string();
+  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  if (ext != ".exr")
+    throw std::runtime_error(path.string() + ": cannot open the image: Phosphor reads EXR images (.exr), not '" +
+                             path.extension().string() + "'");
 }
 
-ImageWindows imageWindows(const OIIO::ImageSpec& spec, const std::filesystem::path& path) {
-  ImageWindows w{spec.full_width, spec.full_height, {spec.x, spec.y, spec.x + spec.width, spec.y + spec.height}};
-  if (spec.full_x != 0 || spec.full_y != 0)
-    throw std::runtime_error(fmt::format("{}: its display window starts at ({}, {}), not at pixel (0, 0)",
-                                         path.string(), spec.full_x, spec.full_y));
-  if (w.data.x0 < 0 || w.data.y0 < 0 || w.data.x1 > w.width || w.data.y1 > w.height)
-    throw std::runtime_error(fmt::format("{}: its data window [{}, {}, {}, {}] does not lie inside its {}x{} display window",
-                                         path.string(), w.data.x0, w.data.y0, w.data.x1, w.data.y1, w.width, w.height));
-  return w;
+}  // namespace
+
+ExrHeader readInputHeader(const std::filesystem::path& path) {
+  requireExr(path);
+  ExrHeader header = readExrHeader(path);
+  requireImageSize(path, header.data.width(), header.data.height(), int(header.channels.size()));
+  return header;
 }
+
+ExrPixels readInputImage(const std::filesystem::path& path) {
+  readInputHeader(path);  // the limits, before any pixel is allocated
+  return readExr(path);
+}
+
+ImageWindows imageWindows(const ExrHeader& header) { return {header.width, header.height, header.data}; }
 
 std::string describeWindows(const ImageWindows& w) {
   if (w.data == PixelWindow{0, 0, w.width, w.height}) return fmt::format("the whole {}x{} image", w.width, w.height);
@@ -62,10 +49,10 @@ std::string describeWindows(const ImageWindows& w) {
                      w.height);
 }
 
-double headerNumber(const OIIO::ImageSpec& spec, const std::filesystem::path& path, const char* key,
+double headerNumber(const ExrHeader& header, const std::filesystem::path& path, const char* key,
                     const char* fallback) {
   // Typed (an int, a float) since issue 17; a string in round-1 files.
-  std::optional<MetadataValue> value = headerValue(spec, key);
+  std::optional<MetadataValue> value = header.find(key);
   if (value && !std::holds_alternative<std::string>(*value) && !std::holds_alternative<Matrix44>(*value)) {
     double v = std::visit([](auto x) -> double {
       if constexpr (std::is_arithmetic_v<decltype(x)>) return double(x);
@@ -85,9 +72,9 @@ double headerNumber(const OIIO::ImageSpec& spec, const std::filesystem::path& pa
   return v;
 }
 
-std::uint64_t headerCount(const OIIO::ImageSpec& spec, const std::filesystem::path& path, const char* key,
+std::uint64_t headerCount(const ExrHeader& header, const std::filesystem::path& path, const char* key,
                           const char* fallback) {
-  double v = headerNumber(spec, path, key, fallback);
+  double v = headerNumber(header, path, key, fallback);
   if (v != std::floor(v) || v > 9007199254740992.0)
     throw std::runtime_error(path.string() + ": " + key + " in its header is not a count");
   return std::uint64_t(v);

@@ -1,7 +1,6 @@
 #include "merge_command.h"
 
 #include <CLI/CLI.hpp>
-#include <OpenImageIO/imageio.h>
 #include <fmt/core.h>
 #include <fmt/format.h>
 
@@ -9,6 +8,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "core/output/exr_file.h"
 #include "core/output/image_metadata.h"
 #include "core/render/sample_range.h"
 #include "core/scene/scene_inputs.h"
@@ -25,26 +25,24 @@ namespace fs = std::filesystem;
 
 struct ExrPart {
   std::string path;
-  OIIO::ImageSpec spec;
+  ExrHeader header;
   std::vector<float> pixels;
   std::uint64_t spp = 0, first = 0;
 };
 
-std::string attribute(const OIIO::ImageSpec& spec, const char* name) { return headerText(spec, name); }
+std::string attribute(const ExrHeader& header, const char* name) { return header.text(name); }
 
-std::uint64_t number(const ExrPart& p, const char* name) { return headerCount(p.spec, p.path, name); }
+std::uint64_t number(const ExrPart& p, const char* name) { return headerCount(p.header, p.path, name); }
 
 ExrPart readPart(const std::string& path) {
-  auto in = openInputImage(path);
+  ExrPixels image = readInputImage(path);
   ExrPart p;
   p.path = path;
-  p.spec = in->spec();
-  p.pixels.resize(std::size_t(p.spec.width) * p.spec.height * p.spec.nchannels);
-  if (!in->read_image(0, 0, 0, p.spec.nchannels, OIIO::TypeDesc::FLOAT, p.pixels.data()))
-    throw std::runtime_error(path + ": cannot read the pixels: " + in->geterror());
-  if (attribute(p.spec, "phosphor:interrupted") == "yes" || number(p, "phosphor:sppMin") != number(p, "phosphor:sppMax"))
+  p.header = std::move(image.header);
+  p.pixels = std::move(image.pixels);
+  if (attribute(p.header, "phosphor:interrupted") == "yes" || number(p, "phosphor:sppMin") != number(p, "phosphor:sppMax"))
     throw std::runtime_error(path + ": an interrupted render (pixels have n or n + 1 samples); render the part again");
-  if (!attribute(p.spec, kRelightWeightsAttribute).empty())
+  if (!attribute(p.header, kRelightWeightsAttribute).empty())
     throw std::runtime_error(path + ": a relit image (phosphor relight changed its pixels); merge the renders, then relight");
   p.spp = number(p, "phosphor:spp");
   p.first = number(p, "phosphor:firstSample");
@@ -66,16 +64,16 @@ void mergeImages(const std::vector<std::string>& paths, const std::string& outpu
   const ExrPart& a = parts[0];
   for (const ExrPart& p : parts) {
     // The same pixels of the same image: a crop is the data window.
-    const ImageWindows pw = imageWindows(p.spec, p.path), aw = imageWindows(a.spec, a.path);
+    const ImageWindows pw = imageWindows(p.header), aw = imageWindows(a.header);
     if (pw != aw)
       throw std::runtime_error(fmt::format("{}: cannot merge: it holds {} and {} {}", p.path, describeWindows(pw),
                                            a.path, describeWindows(aw)));
-    if (p.spec.width != a.spec.width || p.spec.height != a.spec.height || p.spec.channelnames != a.spec.channelnames)
+    if (p.header.width != a.header.width || p.header.height != a.header.height || p.header.channels != a.header.channels)
       throw std::runtime_error(p.path + ": its size or channels differ from " + a.path + "'s");
     // Parts of one render read the same scene and files, byte for byte.
-    std::string change = describeInputChange(attribute(p.spec, kInputsAttribute), attribute(a.spec, kInputsAttribute),
+    std::string change = describeInputChange(attribute(p.header, kInputsAttribute), attribute(a.header, kInputsAttribute),
                                              "in " + p.path, "in " + a.path);
-    if (change.empty() && attribute(a.spec, kInputsAttribute).empty())
+    if (change.empty() && attribute(a.header, kInputsAttribute).empty())
       change = "no content hashes of the inputs are recorded (an older Phosphor?)";
     if (!change.empty()) throw std::runtime_error(p.path + ": cannot merge: " + change);
     // Every setting that changes the estimate, and what the channels mean
@@ -84,11 +82,11 @@ void mergeImages(const std::vector<std::string>& paths, const std::string& outpu
                             "phosphor:cmisEpsilon", "phosphor:maxDepth", "phosphor:dispersion", "phosphor:technique",
                             "phosphor:reuseBlock", "phosphor:sensor", "phosphor:lightGroups", "phosphor:units", "phosphor:colorspace",
                             "phosphor:ocioConfig"})
-      if (attribute(p.spec, key) != attribute(a.spec, key))
-        throw std::runtime_error(fmt::format("{}: {} is '{}' but {} has '{}'", p.path, key, attribute(p.spec, key),
-                                             a.path, attribute(a.spec, key)));
+      if (attribute(p.header, key) != attribute(a.header, key))
+        throw std::runtime_error(fmt::format("{}: {} is '{}' but {} has '{}'", p.path, key, attribute(p.header, key),
+                                             a.path, attribute(a.header, key)));
   }
-  protectRecordedInputs(files, decodeInputHashes(attribute(a.spec, kInputsAttribute)));
+  protectRecordedInputs(files, decodeInputHashes(attribute(a.header, kInputsAttribute)));
   std::vector<std::size_t> order(parts.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return parts[x].first < parts[y].first; });
@@ -103,7 +101,7 @@ void mergeImages(const std::vector<std::string>& paths, const std::string& outpu
   double seconds = 0.0;
   for (const ExrPart& p : parts) {
     total += p.spp;
-    seconds += headerNumber(p.spec, p.path, "phosphor:seconds", "0");
+    seconds += headerNumber(p.header, p.path, "phosphor:seconds", "0");
   }
   std::vector<float> merged(a.pixels.size());
   for (std::size_t i = 0; i < merged.size(); ++i) {
@@ -111,21 +109,16 @@ void mergeImages(const std::vector<std::string>& paths, const std::string& outpu
     for (const ExrPart& p : parts) sum += double(p.spp) * double(p.pixels[i]);
     merged[i] = float(sum / double(total));
   }
-  OIIO::ImageSpec spec = a.spec;
-  for (const char* key : {"phosphor:spp", "phosphor:sppMin", "phosphor:sppMax"}) setAttribute(spec, key, countValue(total));
-  setAttribute(spec, "phosphor:firstSample", countValue(parts[order[0]].first));
-  setAttribute(spec, "phosphor:seconds", float(seconds));
+  ExrHeader header = a.header;
+  for (const char* key : {"phosphor:spp", "phosphor:sppMin", "phosphor:sppMax"}) header.set(key, countValue(total));
+  header.set("phosphor:firstSample", countValue(parts[order[0]].first));
+  header.set("phosphor:seconds", float(seconds));
   std::vector<std::string> names;
   for (const ExrPart& p : parts) names.push_back(fs::path(p.path).filename().string());
-  spec.attribute("phosphor:mergedFrom", fmt::format("{}", fmt::join(names, ", ")));
+  header.set("phosphor:mergedFrom", fmt::format("{}", fmt::join(names, ", ")));
 
   fs::path staging = files.stagingPath(output);
-  auto out = OIIO::ImageOutput::create("openexr");
-  if (!out || !out->open(staging.string(), spec) || !out->write_image(OIIO::TypeDesc::FLOAT, merged.data()) ||
-      !out->close()) {
-    std::string why = out ? out->geterror() : OIIO::geterror();
-    throw std::runtime_error(output + ": cannot write: " + why);  // files removes the staged file
-  }
+  writeExrFile(staging, header, merged);  // on failure, files removes the staged file
   files.commit();
   if (!quiet)
     fmt::print(stderr, "phosphor: merged {} parts, {} spp (samples {}–{}) -> {}\n", parts.size(), total,

@@ -1,6 +1,5 @@
 #include "preview_from_exr.h"
 
-#include <OpenImageIO/imageio.h>
 #include <fmt/core.h>
 
 #include <algorithm>
@@ -15,24 +14,21 @@ namespace phosphor {
 
 void writePreviewsFromExr(const std::filesystem::path& exr, const std::filesystem::path& preview,
                           const std::filesystem::path& falsecolor, double exposure) {
-  auto in = openInputImage(exr);
-  const OIIO::ImageSpec& spec = in->spec();
-  std::vector<float> px(std::size_t(spec.width) * spec.height * spec.nchannels);
-  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, px.data()))
-    throw std::runtime_error(exr.string() + ": cannot read: " + in->geterror());
+  const ExrPixels image = readInputImage(exr);
   int c[3];
   for (int k = 0; k < 3; ++k) {
     std::string name = std::string("XYZ.") + "XYZ"[k];
-    auto it = std::find(spec.channelnames.begin(), spec.channelnames.end(), name);
-    if (it == spec.channelnames.end()) throw std::runtime_error(exr.string() + ": no " + name + " layer to preview");
-    c[k] = int(it - spec.channelnames.begin());
+    c[k] = image.header.channelIndex(name);
+    if (c[k] < 0) throw std::runtime_error(exr.string() + ": no " + name + " layer to preview");
   }
   // A crop's data window is the film's window: the previews show its pixels.
-  const ImageWindows windows = imageWindows(spec, exr);
+  const ImageWindows windows = imageWindows(image.header);
+  const int width = windows.data.width(), height = windows.data.height();
+  const std::size_t nc = image.header.channels.size();
   Film film(windows.width, windows.height, windows.data, {"X", "Y", "Z"});
-  for (int y = 0; y < spec.height; ++y)
-    for (int x = 0; x < spec.width; ++x) {
-      const float* p = &px[(std::size_t(y) * spec.width + x) * spec.nchannels];
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
+      const float* p = &image.pixels[(std::size_t(y) * std::size_t(width) + std::size_t(x)) * nc];
       double v[3] = {p[c[0]], p[c[1]], p[c[2]]};
       film.add(windows.data.x0 + x, windows.data.y0 + y, v);
     }

@@ -1,7 +1,6 @@
 #include "relight_command.h"
 
 #include <CLI/CLI.hpp>
-#include <OpenImageIO/imageio.h>
 #include <fmt/core.h>
 #include <fmt/format.h>
 
@@ -33,9 +32,9 @@ bool hasExtension(const std::string& path, const char* extension) {
 }
 
 // The groups an image holds: its phosphor:lightGroups, each with layers.
-std::vector<std::string> groupsOf(const OIIO::ImageSpec& spec, const std::string& path) {
+std::vector<std::string> groupsOf(const ExrHeader& header, const std::string& path) {
   std::vector<std::string> groups;
-  std::string list = headerText(spec, "phosphor:lightGroups");
+  std::string list = header.text("phosphor:lightGroups");
   for (std::size_t at = 0; at < list.size();) {
     std::size_t comma = list.find(", ", at);
     groups.push_back(list.substr(at, comma == std::string::npos ? std::string::npos : comma - at));
@@ -43,7 +42,7 @@ std::vector<std::string> groupsOf(const OIIO::ImageSpec& spec, const std::string
   }
   auto hasLayers = [&](const std::string& g) {
     const std::string prefix = kLightGroupPrefix + g + ".";
-    return std::any_of(spec.channelnames.begin(), spec.channelnames.end(),
+    return std::any_of(header.channels.begin(), header.channels.end(),
                        [&](const std::string& c) { return c.rfind(prefix, 0) == 0; });
   };
   if (groups.size() < 2 || !std::all_of(groups.begin(), groups.end(), hasLayers))
@@ -66,37 +65,34 @@ std::vector<double> weightsOf(const std::vector<std::string>& groups, const std:
   return weight;
 }
 
-void refuseRelit(const OIIO::ImageSpec& spec, const std::string& path) {
-  if (!headerText(spec, kRelightWeightsAttribute).empty())
-    throw std::runtime_error(path + ": already relit (" + headerText(spec, kRelightWeightsAttribute) +
+void refuseRelit(const ExrHeader& header, const std::string& path) {
+  if (!header.text(kRelightWeightsAttribute).empty())
+    throw std::runtime_error(path + ": already relit (" + header.text(kRelightWeightsAttribute) +
                              "): relight the render it was made from");
 }
 
 }  // namespace
 
 Film relitXyz(const std::string& path, const std::vector<GroupWeight>& given) {
-  auto in = openInputImage(path);
-  const OIIO::ImageSpec& spec = in->spec();
-  refuseRelit(spec, path);
-  const std::vector<std::string> groups = groupsOf(spec, path);
+  const ExrHeader header = readInputHeader(path);
+  refuseRelit(header, path);
+  const std::vector<std::string> groups = groupsOf(header, path);
   const std::vector<double> weight = weightsOf(groups, given, path);
-  const std::size_t nc = std::size_t(spec.nchannels), n = std::size_t(spec.width) * std::size_t(spec.height);
-  std::vector<float> px(n * nc);
-  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, px.data()))
-    throw std::runtime_error(path + ": cannot read the pixels: " + in->geterror());
+  const std::vector<float> px = readExr(path).pixels;
+  const std::size_t nc = header.channels.size();
   std::vector<std::array<int, 3>> source(groups.size());
   for (std::size_t g = 0; g < groups.size(); ++g)
     for (int k = 0; k < 3; ++k) {
       const std::string name = kLightGroupPrefix + groups[g] + ".XYZ." + "XYZ"[k];
-      auto it = std::find(spec.channelnames.begin(), spec.channelnames.end(), name);
-      if (it == spec.channelnames.end()) throw std::runtime_error(path + ": no channel " + name);
-      source[g][std::size_t(k)] = int(it - spec.channelnames.begin());
+      source[g][std::size_t(k)] = header.channelIndex(name);
+      if (source[g][std::size_t(k)] < 0) throw std::runtime_error(path + ": no channel " + name);
     }
-  const ImageWindows windows = imageWindows(spec, path);
+  const ImageWindows windows = imageWindows(header);
+  const int width = windows.data.width(), height = windows.data.height();
   Film film(windows.width, windows.height, windows.data, {"X", "Y", "Z"});
-  for (int y = 0; y < spec.height; ++y)
-    for (int x = 0; x < spec.width; ++x) {
-      const float* p = &px[(std::size_t(y) * std::size_t(spec.width) + std::size_t(x)) * nc];
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
+      const float* p = &px[(std::size_t(y) * std::size_t(width) + std::size_t(x)) * nc];
       double v[3] = {0.0, 0.0, 0.0};
       for (std::size_t g = 0; g < groups.size(); ++g)
         for (std::size_t k = 0; k < 3; ++k) v[k] += weight[g] * double(p[source[g][k]]);
@@ -182,15 +178,12 @@ int runRelight(const RelightOptions& o) {
   files.check();
   if (!o.preview.empty()) validatePreviewOptions(previewOptionsOf(o));
 
-  auto in = openInputImage(o.image);
-  const OIIO::ImageSpec& spec = in->spec();
-  refuseRelit(spec, o.image);
-  const std::vector<std::string> groups = groupsOf(spec, o.image);
+  const ExrHeader header = readInputHeader(o.image);
+  refuseRelit(header, o.image);
+  const std::vector<std::string> groups = groupsOf(header, o.image);
   const std::vector<double> weight = weightsOf(groups, given, o.image);
-  const std::size_t nc = std::size_t(spec.nchannels), n = std::size_t(spec.width) * std::size_t(spec.height);
-  std::vector<float> px(n * nc);
-  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, px.data()))
-    throw std::runtime_error(o.image + ": cannot read the pixels: " + in->geterror());
+  const std::vector<float> px = readExr(o.image).pixels;
+  const std::size_t nc = header.channels.size(), n = header.data.pixels();
 
   // Each output channel: its source channels and their weights.
   struct Recipe {
@@ -199,11 +192,8 @@ int runRelight(const RelightOptions& o) {
   };
   std::vector<Recipe> recipes;
   std::vector<std::string> dropped;
-  auto indexOf = [&](const std::string& name) {
-    auto it = std::find(spec.channelnames.begin(), spec.channelnames.end(), name);
-    return it == spec.channelnames.end() ? -1 : int(it - spec.channelnames.begin());
-  };
-  for (const std::string& c : spec.channelnames) {
+  auto indexOf = [&](const std::string& name) { return header.channelIndex(name); };
+  for (const std::string& c : header.channels) {
     if (c.rfind(kLightGroupPrefix, 0) == 0) {
       std::size_t dot = c.find('.', std::string(kLightGroupPrefix).size());
       std::string g = c.substr(std::string(kLightGroupPrefix).size(), dot - std::string(kLightGroupPrefix).size());
@@ -234,22 +224,18 @@ int runRelight(const RelightOptions& o) {
                                  " relights to " + formatNumber(sum) + ", beyond a float: lower the weights");
     }
 
-  OIIO::ImageSpec outSpec = spec;
-  outSpec.nchannels = int(recipes.size());
-  outSpec.channelnames.clear();
-  for (const Recipe& r : recipes) outSpec.channelnames.push_back(r.name);
-  outSpec.channelformats.clear();
-  outSpec.alpha_channel = outSpec.z_channel = -1;
+  ExrHeader relit = header;
+  relit.channels.clear();
+  relit.halfChannels.clear();
+  for (const Recipe& r : recipes) {
+    relit.channels.push_back(r.name);
+    relit.halfChannels.push_back(header.halfChannels[std::size_t(indexOf(r.name))]);
+  }
   std::vector<std::string> shown;
   for (std::size_t g = 0; g < groups.size(); ++g) shown.push_back(groups[g] + "=" + formatNumber(weight[g]));
-  outSpec.attribute(kRelightWeightsAttribute, joinNames(shown));
-  outSpec.attribute("phosphor:relitFrom", fs::path(o.image).filename().string());
-
-  auto writer = OIIO::ImageOutput::create("openexr");
-  fs::path staging = files.stagingPath(o.output);
-  if (!writer || !writer->open(staging.string(), outSpec) || !writer->write_image(OIIO::TypeDesc::FLOAT, out.data()) ||
-      !writer->close())
-    throw std::runtime_error(o.output + ": cannot write: " + (writer ? writer->geterror() : OIIO::geterror()));
+  relit.set(kRelightWeightsAttribute, joinNames(shown));
+  relit.set("phosphor:relitFrom", fs::path(o.image).filename().string());
+  writeExrFile(files.stagingPath(o.output), relit, out);
 
   // The preview from the same weights (relitXyz), through the render's own preview code.
   if (!o.preview.empty()) writePreviewPng(files.stagingPath(o.preview), relitXyz(o.image, given), previewOptionsOf(o));

@@ -1,6 +1,5 @@
 #include "resume_render.h"
 
-#include <OpenImageIO/imageio.h>
 #include <fmt/core.h>
 
 #include <algorithm>
@@ -21,67 +20,63 @@ ResumedRender readRenderToResume(const std::filesystem::path& exr, const Scene& 
                                  const std::map<std::string, MetadataValue>& settings) {
   const std::string name = exr.string();
   if (!std::filesystem::exists(exr)) throw std::runtime_error(name + ": no such image to resume");
-  auto in = openInputImage(exr);
-  const OIIO::ImageSpec& spec = in->spec();
-  if (!headerText(spec, kRelightWeightsAttribute).empty())
+  const ExrHeader header = readInputHeader(exr);
+  if (!header.text(kRelightWeightsAttribute).empty())
     throw std::runtime_error(name + ": cannot resume a relit image (phosphor relight changed its pixels): resume "
                              "the render it was made from, then relight again");
   // The pixels first: a crop is the file's data window, and a resume
   // continues those pixels only (before the settings, since an edited crop
   // changes the scene's hash too, and this says what changed).
   const CameraDesc& cam = scene.cameraDesc();
-  const ImageWindows held = imageWindows(spec, exr), wanted{cam.width, cam.height, pixelWindow(cam)};
+  const ImageWindows held = imageWindows(header), wanted{cam.width, cam.height, pixelWindow(cam)};
   if (held != wanted)
     throw std::runtime_error(fmt::format("{}: cannot resume: it holds {} and this render {}; resume with the "
                                          "crop and resolution it was rendered with",
                                          name, describeWindows(held), describeWindows(wanted)));
   for (const auto& [key, value] : settings) {
     if (key == kInputsAttribute) {
-      std::string change = describeInputChange(headerText(spec, key), metadataText(value));
+      std::string change = describeInputChange(header.text(key), metadataText(value));
       if (!change.empty()) throw std::runtime_error(name + ": cannot resume: " + change);
       continue;
     }
-    if (headerText(spec, key) != metadataText(value))
+    if (header.text(key) != metadataText(value))
       throw std::runtime_error(fmt::format("{}: cannot resume: {} is '{}' there and '{}' here", name, key,
-                                           headerText(spec, key), metadataText(value)));
+                                           header.text(key), metadataText(value)));
   }
-  if (spec.get_int_attribute("acesImageContainerFlag") == 1)
+  if (header.text("acesImageContainerFlag") == "1")
     throw std::runtime_error(name + ": cannot resume an ACES container (it holds R, G, B only: render to ACEScg to resume)");
-  for (int c = 0; c < spec.nchannels; ++c)
-    if (spec.channelformat(c) != OIIO::TypeDesc::FLOAT)
-      throw std::runtime_error(name + ": cannot resume a half-float image (render without --half)");
-  std::vector<float> px(std::size_t(spec.width) * spec.height * spec.nchannels);
-  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, px.data()))
-    throw std::runtime_error(name + ": cannot read: " + in->geterror());
+  for (bool half : header.halfChannels)
+    if (half) throw std::runtime_error(name + ": cannot resume a half-float image (render without --half)");
+  const std::vector<float> px = readExr(exr).pixels;
+  const std::size_t nc = header.channels.size();
 
   ResumedRender out{emptyOutcome(scene).film};
   std::vector<int> source;
   for (const std::string& c : out.film.channels()) {
     std::string want = exrChannelOf(out.film, c);
-    auto it = std::find(spec.channelnames.begin(), spec.channelnames.end(), want);
-    if (it == spec.channelnames.end()) throw std::runtime_error(name + ": cannot resume: no channel " + want);
-    source.push_back(int(it - spec.channelnames.begin()));
+    int index = header.channelIndex(want);
+    if (index < 0) throw std::runtime_error(name + ": cannot resume: no channel " + want);
+    source.push_back(index);
   }
-  auto countIt = std::find(spec.channelnames.begin(), spec.channelnames.end(), kSampleCountChannel);
-  int countChannel = countIt == spec.channelnames.end() ? -1 : int(countIt - spec.channelnames.begin());
+  int countChannel = header.channelIndex(kSampleCountChannel);
   // Without a count channel every pixel has sppMin samples (an interrupt
   // that came after the last tile of a pass leaves spp one short of it).
-  std::uint64_t spp = headerCount(spec, exr, headerText(spec, "phosphor:sppMin").empty() ? "phosphor:spp" : "phosphor:sppMin", "0");
+  std::uint64_t spp = headerCount(header, exr, header.text("phosphor:sppMin").empty() ? "phosphor:spp" : "phosphor:sppMin", "0");
   requireSampleRange(0, spp, name);
-  if (countChannel < 0 && headerText(spec, "phosphor:sppMin") != headerText(spec, "phosphor:sppMax") &&
-      headerText(spec, "phosphor:sppMin") != "0")
+  if (countChannel < 0 && header.text("phosphor:sppMin") != header.text("phosphor:sppMax") &&
+      header.text("phosphor:sppMin") != "0")
     throw std::runtime_error(name + ": cannot resume: pixels have different sample counts and the image does not say which");
-  std::uint64_t first = headerCount(spec, exr, "phosphor:firstSample", "0");
+  std::uint64_t first = headerCount(header, exr, "phosphor:firstSample", "0");
   requireSampleRange(first, spp, name);
   out.firstSample = std::uint32_t(first);
-  out.seconds = headerNumber(spec, exr, "phosphor:seconds", "0");
+  out.seconds = headerNumber(header, exr, "phosphor:seconds", "0");
 
   const PixelWindow w = held.data;  // the file's pixels, rows from the window's top
   std::uint32_t fewest = ~0u;
   std::vector<double> means(source.size());
   for (int y = w.y0; y < w.y1; ++y)
     for (int x = w.x0; x < w.x1; ++x) {
-      const float* p = &px[(std::size_t(y - w.y0) * spec.width + (x - w.x0)) * spec.nchannels];
+      const float* p = &px[(std::size_t(y - w.y0) * std::size_t(w.width()) + std::size_t(x - w.x0)) * nc];
       for (std::size_t c = 0; c < source.size(); ++c) means[c] = p[source[c]];
       std::uint32_t count = std::uint32_t(spp);
       if (countChannel >= 0) {

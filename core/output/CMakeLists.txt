@@ -1,13 +1,15 @@
 # phosphor_output: what writes or shows a render's results. The EXR layers
 # (OCIO colour, XYZ, sensor channels) and writer, the OCIO and false-colour
 # PNG previews, the progress line, and the versions stamped into every
-# image. OpenColorIO, OpenImageIO and OpenEXR are linked here.
+# image. OpenColorIO, OpenEXR (the EXRs) and libpng (the previews) are
+# linked here, and OpenImageIO for the text of legends and grid labels.
 configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/core/output/phosphor_version.h @ONLY)
 
 add_library(phosphor_output STATIC
   camera_matrices.cpp
   color_preview.cpp
   exr_rgb_space.cpp
+  exr_file.cpp
   exr_layers.cpp
   exr_output.cpp
   falsecolor_preview.cpp
@@ -22,4 +24,4 @@ target_include_directories(phosphor_output PUBLIC ${CMAKE_SOURCE_DIR}
   PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(phosphor_output
   PUBLIC phosphor_core phosphor_warnings
-  PRIVATE PkgConfig::OIIO PkgConfig::OCIO OpenEXR::OpenEXR Imath::Imath fmt::fmt)
+  PRIVATE PkgConfig::OIIO PkgConfig::OCIO OpenEXR::OpenEXR Imath::Imath PNG::PNG fmt::fmt)

@@ -70,7 +70,7 @@ ExrImage exrImageFromFilm(const Film& film, const ExrColorOptions& o) {
   const auto [rgb, xyz] = rgbOf(cx, cy, cz);
   img.chromaticities = std::vector<float>(color.rgb.chromaticities.begin(), color.rgb.chromaticities.end());
   const std::filesystem::path config = std::filesystem::absolute(color.path).lexically_normal();
-  img.metadata = {{"oiio:ColorSpace", color.rgb.name}, {"phosphor:colorspace", color.rgb.name},
+  img.metadata = {{"phosphor:colorspace", color.rgb.name},
                   {"phosphor:ocioConfig", config.string()}};
   if (color.rgb.acesContainer) {
     // SMPTE ST 2065-4 allows R, G, B (and A) only: the XYZ layers, the

@@ -32,7 +32,7 @@ struct ExrImage {
   std::vector<float> pixels;  // the data window's, rows from its top, interleaved channels
 
   PixelWindow dataWindow() const { return crop.value_or(PixelWindow{0, 0, width, height}); }
-  std::vector<std::pair<std::string, std::string>> metadata;  // oiio:ColorSpace and the like
+  std::vector<std::pair<std::string, std::string>> metadata;  // phosphor:colorspace and the like
   std::optional<std::vector<float>> chromaticities;           // 8 floats: R, G, B, white (x, y)
   bool acesContainer = false;  // SMPTE ST 2065-4: half, uncompressed, acesImageContainerFlag
 };

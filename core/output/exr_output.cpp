@@ -1,10 +1,10 @@
 #include "exr_output.h"
 
-#include <OpenImageIO/imageio.h>
-
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
+#include "core/output/exr_file.h"
 #include "spectral/atomic_file.h"
 
 namespace phosphor {
@@ -18,26 +18,6 @@ void writeExr(const std::filesystem::path& path, const Film& film, const ImageMe
   image.pixels = film.meanImage();
   writeExr(path, image, metadata);
 }
-
-namespace {
-
-// The pixels held are the data window (a crop); the image is the display
-// window, as compositors read a crop. Both start at the image's top-left
-// pixel (0, 0).
-OIIO::ImageSpec windowedSpec(const ExrImage& image, OIIO::TypeDesc format) {
-  const PixelWindow data = image.dataWindow();
-  if (image.pixels.size() != data.pixels() * image.channels.size())
-    throw std::logic_error("the EXR's pixels do not fill its data window");
-  OIIO::ImageSpec spec(data.width(), data.height(), static_cast<int>(image.channels.size()), format);
-  spec.x = data.x0;
-  spec.y = data.y0;
-  spec.full_x = spec.full_y = 0;
-  spec.full_width = image.width;
-  spec.full_height = image.height;
-  return spec;
-}
-
-}  // namespace
 
 void validateExrStorage(const ExrStorage& storage) {
   for (const char* c : {"zip", "piz", "dwaa", "none"})
@@ -64,21 +44,28 @@ void writeExr(const std::filesystem::path& path, const ExrImage& image, const Im
         ++clamped;
       }
 
-  OIIO::ImageSpec spec = windowedSpec(image, storage.half ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::FLOAT);
-  spec.channelnames = image.channels;
-  spec.attribute("compression", storage.compression);
-  for (const auto& [key, value] : metadata) setAttribute(spec, key, value);
-  for (const auto& [key, value] : image.metadata) spec.attribute(key, value);
-  if (storage.half) setAttribute(spec, "phosphor:halfClampedValues", countValue(clamped));
-  if (image.acesContainer) spec.attribute("acesImageContainerFlag", 1);
-  if (image.chromaticities)
-    spec.attribute("chromaticities", OIIO::TypeDesc(OIIO::TypeDesc::FLOAT, 8), image.chromaticities->data());
-
+  // The pixels held are the data window (a crop); the image is the display
+  // window, as compositors read a crop.
+  ExrHeader header;
+  header.width = image.width;
+  header.height = image.height;
+  header.data = image.dataWindow();
+  if (image.pixels.size() != header.data.pixels() * image.channels.size())
+    throw std::logic_error("the EXR's pixels do not fill its data window");
+  header.channels = image.channels;
+  header.halfChannels.assign(image.channels.size(), storage.half);
+  header.compression = storage.compression;
+  header.attributes = metadata;
+  for (const auto& [key, value] : image.metadata) header.attributes.emplace_back(key, value);
+  if (storage.half) header.attributes.emplace_back("phosphor:halfClampedValues", countValue(clamped));
+  if (image.acesContainer) header.attributes.emplace_back("acesImageContainerFlag", 1);
+  if (image.chromaticities) {
+    if (image.chromaticities->size() != 8) throw std::logic_error("chromaticities are 8 numbers");
+    header.chromaticities.emplace();
+    std::copy(image.chromaticities->begin(), image.chromaticities->end(), header.chromaticities->begin());
+  }
   writeThroughTemporary(path, [&](const std::filesystem::path& tmp) {
-    auto out = OIIO::ImageOutput::create("openexr");
-    if (!out) throw std::runtime_error(path.string() + ": OpenImageIO has no EXR writer");
-    if (!out->open(tmp.string(), spec) || !out->write_image(OIIO::TypeDesc::FLOAT, pixels.data()) || !out->close())
-      throw std::runtime_error(path.string() + ": cannot write the image: " + out->geterror());
+    writeExrFile(tmp, header, pixels);
   });
 }
 

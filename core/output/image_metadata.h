@@ -3,10 +3,9 @@
 // float, double), text as strings, matrices as M44f. Round 1 wrote every
 // value as a string, so a compositor saw "16" where it expects 16.
 //
-// Phosphor reads its own headers through headerValue and headerText, which
-// also accept the strings of round-1 files.
-
-#include <OpenImageIO/imageio.h>
+// Phosphor reads its own headers through ExrHeader (exr_file.h) and
+// headerNumber (tools/input_image.h), which also accept the strings of
+// round-1 files.
 
 #include <cstdint>
 #include <optional>
@@ -28,14 +27,5 @@ MetadataValue countValue(std::uint64_t count);
 
 // The value as text, the same way whatever the side: "16", "0.05", "ACEScg".
 std::string metadataText(const MetadataValue& value);
-
-// Sets the attribute on an OpenImageIO spec with its EXR type.
-void setAttribute(OIIO::ImageSpec& spec, const std::string& key, const MetadataValue& value);
-
-// The attribute as written (string, int, float, double or M44f), or none.
-std::optional<MetadataValue> headerValue(const OIIO::ImageSpec& spec, const std::string& key);
-
-// metadataText of headerValue, "" when the attribute is missing.
-std::string headerText(const OIIO::ImageSpec& spec, const std::string& key);
 
 }  // namespace phosphor

@@ -1,5 +1,5 @@
 #pragma once
-// 8-bit PNGs written through OpenImageIO, atomically: a temporary file in
+// 8-bit PNGs written through libpng, atomically: a temporary file in
 // the same folder, then a rename, so a failed write never leaves half an
 // image where an earlier one was.
 
@@ -11,8 +11,8 @@
 namespace phosphor {
 
 // What a PNG says about itself: `srgb` writes the sRGB chunk (with its gAMA
-// and cHRM, through OpenImageIO's "oiio:ColorSpace" = "sRGB"), so viewers
-// and browsers show the values as sRGB; `text` becomes tEXt chunks.
+// and cHRM), so viewers and browsers show the values as sRGB; `text`
+// becomes tEXt chunks, after "Software" = "Phosphor".
 struct PngTags {
   bool srgb = true;
   std::vector<std::pair<std::string, std::string>> text;
