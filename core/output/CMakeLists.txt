@@ -2,7 +2,8 @@
 # (OCIO colour, XYZ, sensor channels) and writer, the OCIO and false-colour
 # PNG previews, the progress line, and the versions stamped into every
 # image. OpenColorIO, OpenEXR (the EXRs) and libpng (the previews) are
-# linked here, and OpenImageIO for the text of legends and grid labels.
+# linked here; the false-colour maps and text come from OpenImageIO through
+# core/render/shared/image_library.h.
 configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/core/output/phosphor_version.h @ONLY)
 
 add_library(phosphor_output STATIC
@@ -24,4 +25,4 @@ target_include_directories(phosphor_output PUBLIC ${CMAKE_SOURCE_DIR}
   PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(phosphor_output
   PUBLIC phosphor_core phosphor_warnings
-  PRIVATE PkgConfig::OIIO PkgConfig::OCIO OpenEXR::OpenEXR Imath::Imath PNG::PNG fmt::fmt)
+  PRIVATE PkgConfig::OCIO OpenEXR::OpenEXR Imath::Imath PNG::PNG fmt::fmt)

@@ -1,8 +1,6 @@
 #include "falsecolor_preview.h"
 
 #include <OpenColorIO/OpenColorIO.h>
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
 #include <fmt/core.h>
 
 #include <algorithm>
@@ -12,6 +10,7 @@
 
 #include "core/output/grid_overlay.h"
 #include "core/output/png_output.h"
+#include "core/render/shared/image_library.h"
 #include "spectral/text.h"
 
 namespace OCIO = OCIO_NAMESPACE;
@@ -21,7 +20,7 @@ namespace {
 
 constexpr std::array<const char*, 5> kMaps = {"turbo", "viridis", "inferno", "magma", "plasma"};
 constexpr double kMaxDecades = 6.0;
-constexpr const char* kFont = "DejaVuSans";  // fonts-dejavu-core; OIIO searches /usr/share/fonts
+constexpr const char* kFont = "DejaVuSans";  // fonts-dejavu-core; OpenImageIO searches /usr/share/fonts
 
 std::string mapNames() { return joinNames(kMaps); }
 
@@ -44,7 +43,7 @@ float scalePosition(double cdPerM2, const LuminanceRange& r) {
 // tables decoded), and the PNG stores display values: encoded here with the
 // sRGB curve (IEC 61966-2-1), as OpenColorIO's exponent-with-linear
 // transform, inverted. Built once.
-void encodeSrgb(OIIO::ImageBuf& rgb) {
+void encodeSrgb(RgbCanvas& rgb) {
   static const OCIO::ConstCPUProcessorRcPtr encode = [] {
     OCIO::ExponentWithLinearTransformRcPtr curve = OCIO::ExponentWithLinearTransform::Create();
     curve->setGamma({2.4, 2.4, 2.4, 1.0});
@@ -52,31 +51,20 @@ void encodeSrgb(OIIO::ImageBuf& rgb) {
     curve->setDirection(OCIO::TRANSFORM_DIR_INVERSE);
     return OCIO::Config::CreateRaw()->getProcessor(curve)->getDefaultCPUProcessor();
   }();
-  const OIIO::ROI roi = rgb.roi();
-  std::vector<float> pixels(roi.npixels() * 3);
-  rgb.get_pixels(roi, OIIO::TypeDesc::FLOAT, pixels.data());
-  OCIO::PackedImageDesc desc(pixels.data(), roi.width(), roi.height(), 3);
+  OCIO::PackedImageDesc desc(rgb.rgb.data(), rgb.width, rgb.height, 3);
   encode->apply(desc);
-  rgb.set_pixels(roi, OIIO::TypeDesc::FLOAT, pixels.data());
 }
 
-// Colours positions through the OIIO map, sRGB-encoded; NaN positions
-// become black.
-OIIO::ImageBuf colourise(const std::vector<float>& t, int width, int height, const std::string& map) {
-  OIIO::ImageBuf positions(OIIO::ImageSpec(width, height, 1, OIIO::TypeDesc::FLOAT));
+// Colours positions through the OpenImageIO map, sRGB-encoded; NaN
+// positions become black.
+RgbCanvas colourise(const std::vector<float>& t, int width, int height, const std::string& map) {
   std::vector<float> finite(t);
   for (float& v : finite)
     if (std::isnan(v)) v = 0.0f;
-  positions.set_pixels(OIIO::ROI(0, width, 0, height, 0, 1, 0, 1), OIIO::TypeDesc::FLOAT, finite.data());
-  OIIO::ImageBuf rgb = OIIO::ImageBufAlgo::color_map(positions, 0, map);
-  if (rgb.has_error()) throw std::runtime_error("false colour map '" + map + "': " + rgb.geterror());
+  RgbCanvas rgb{width, height, imageLibrary().colorMap(finite, map)};
   encodeSrgb(rgb);
-  for (int y = 0; y < height; ++y)
-    for (int x = 0; x < width; ++x)
-      if (std::isnan(t[std::size_t(y) * width + x])) {
-        const float black[3] = {0, 0, 0};
-        rgb.setpixel(x, y, black);
-      }
+  for (std::size_t i = 0; i < t.size(); ++i)
+    if (std::isnan(t[i])) std::fill_n(&rgb.rgb[i * 3], 3, 0.0f);
   return rgb;
 }
 
@@ -96,21 +84,35 @@ std::vector<double> tickValues(const LuminanceRange& r) {
   return ticks;
 }
 
-void fillRect(OIIO::ImageBuf& canvas, int x0, int x1, int y0, int y1, const float* colour) {
-  OIIO::ImageBufAlgo::fill(canvas, {colour, 3}, OIIO::ROI(x0, x1, y0, y1, 0, 1, 0, 3));
+// Pixels [x0, x1) x [y0, y1), clipped to the canvas.
+void fillRect(RgbCanvas& canvas, int x0, int x1, int y0, int y1, const float* colour) {
+  for (int y = std::max(y0, 0); y < std::min(y1, canvas.height); ++y)
+    for (int x = std::max(x0, 0); x < std::min(x1, canvas.width); ++x)
+      std::copy_n(colour, 3, &canvas.rgb[(std::size_t(y) * std::size_t(canvas.width) + std::size_t(x)) * 3]);
+}
+
+// `image` with its top-left at (x0, y0), clipped to the canvas.
+void paste(RgbCanvas& canvas, int x0, int y0, const RgbCanvas& image) {
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      const int cx = x0 + x, cy = y0 + y;
+      if (cx < 0 || cy < 0 || cx >= canvas.width || cy >= canvas.height) continue;
+      std::copy_n(&image.rgb[(std::size_t(y) * std::size_t(image.width) + std::size_t(x)) * 3], 3,
+                  &canvas.rgb[(std::size_t(cy) * std::size_t(canvas.width) + std::size_t(cx)) * 3]);
+    }
 }
 
 // Draws the colour bar, ticks and labels into the strip right of the image.
 // Returns false when the labels could not be drawn (no font).
-bool drawLegend(OIIO::ImageBuf& canvas, int x0, int height, int fontSize, const LuminanceRange& range,
+bool drawLegend(RgbCanvas& canvas, int x0, int height, int fontSize, const LuminanceRange& range,
                 const std::string& map, const std::string& units) {
   const int top = fontSize * 5 / 2, bottom = height - fontSize;
   const int barX = x0 + fontSize, barW = fontSize * 6 / 5, barH = std::max(2, bottom - top);
   std::vector<float> t(std::size_t(barW) * barH);
   for (int y = 0; y < barH; ++y)
     for (int x = 0; x < barW; ++x) t[std::size_t(y) * barW + x] = 1.0f - float(y) / float(barH - 1);
-  OIIO::ImageBuf bar = colourise(t, barW, barH, map);
-  OIIO::ImageBufAlgo::paste(canvas, barX, top, 0, 0, bar);
+  paste(canvas, barX, top, colourise(t, barW, barH, map));
+  const ImageLibrary& library = imageLibrary();
 
   const float white[3] = {1, 1, 1};
   bool labelled = true;
@@ -120,13 +122,11 @@ bool drawLegend(OIIO::ImageBuf& canvas, int x0, int height, int fontSize, const 
     double v = ticks[i];
     int y = top + int(std::lround((1.0 - scalePosition(v, range)) * (barH - 1)));
     fillRect(canvas, barX + barW, barX + barW + fontSize / 3, y, y + 1, white);
-    labelled = labelled && OIIO::ImageBufAlgo::render_text(canvas, barX + barW + fontSize / 2, y,
-                                                            labels[i], fontSize, kFont, white,
-                                                            OIIO::ImageBufAlgo::TextAlignX::Left,
-                                                            OIIO::ImageBufAlgo::TextAlignY::Center);
+    labelled = labelled && library.drawText(canvas, barX + barW + fontSize / 2, y, labels[i], fontSize, kFont, white,
+                                            TextAlignX::Left, TextAlignY::Center);
   }
-  labelled = labelled && OIIO::ImageBufAlgo::render_text(canvas, x0 + fontSize / 2, fontSize * 3 / 2, units,
-                                                          fontSize, kFont, white);
+  labelled = labelled && library.drawText(canvas, x0 + fontSize / 2, fontSize * 3 / 2, units, fontSize, kFont, white,
+                                          TextAlignX::Left, TextAlignY::Baseline);
   return labelled;
 }
 
@@ -153,6 +153,9 @@ std::vector<std::string> legendLabels(const std::vector<double>& values) {
 }
 
 void validateFalseColorOptions(const FalseColorOptions& o) {
+  // The maps and the legend come from the OpenImageIO module: a missing
+  // module fails here, before a render, not after it.
+  (void)imageLibrary();
   if (std::find(kMaps.begin(), kMaps.end(), o.map) == kMaps.end())
     throw std::runtime_error("unknown false colour map '" + o.map + "' (maps: " + mapNames() + ")");
   for (const std::optional<double>& b : {o.minLuminance, o.maxLuminance})
@@ -210,7 +213,7 @@ FalseColorImage falseColorImage(const Film& film, const FalseColorOptions& o) {
       double v = film.mean(window.x0 + x, window.y0 + y, cy) * o.luminanceScale;
       t[std::size_t(y) * w + x] = std::isfinite(v) ? scalePosition(v, range) : NAN;
     }
-  OIIO::ImageBuf image = colourise(t, w, h, o.map);
+  const RgbCanvas image = colourise(t, w, h, o.map);
 
   FalseColorImage out;
   out.range = range;
@@ -218,10 +221,10 @@ FalseColorImage falseColorImage(const Film& film, const FalseColorOptions& o) {
   out.height = o.legend ? std::max(h, 200) : h;
   const int fontSize = std::clamp(out.height / 25, 11, 20);
   out.width = o.legend ? w + fontSize * 13 / 2 : w;
-  OIIO::ImageBuf canvas(OIIO::ImageSpec(out.width, out.height, 3, OIIO::TypeDesc::FLOAT));
+  RgbCanvas canvas{out.width, out.height, std::vector<float>(std::size_t(out.width) * std::size_t(out.height) * 3)};
   const float background[3] = {0.12f, 0.12f, 0.12f};
   fillRect(canvas, 0, out.width, 0, out.height, background);
-  OIIO::ImageBufAlgo::paste(canvas, 0, 0, 0, 0, image);
+  paste(canvas, 0, 0, image);
   if (o.grid && (o.grid->columns * o.grid->cellPixels != w || o.grid->rows * o.grid->cellPixels != h ||
                  o.grid->values.size() != std::size_t(o.grid->rows) * o.grid->columns))
     throw std::logic_error("a false-colour grid's cells do not tile its image");
@@ -230,8 +233,7 @@ FalseColorImage falseColorImage(const Film& film, const FalseColorOptions& o) {
   if (!labelled)
     out.warning = "the labels were not drawn: OpenImageIO found no font '" + std::string(kFont) +
                   "' (install fonts-dejavu-core)";
-  out.rgb.resize(std::size_t(out.width) * out.height * 3);
-  canvas.get_pixels(OIIO::ROI(0, out.width, 0, out.height, 0, 1, 0, 3), OIIO::TypeDesc::FLOAT, out.rgb.data());
+  out.rgb = std::move(canvas.rgb);
   return out;
 }
 

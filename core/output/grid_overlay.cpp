@@ -1,19 +1,18 @@
 #include "grid_overlay.h"
 
-#include <OpenImageIO/imagebufalgo.h>
 #include <fmt/core.h>
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace phosphor {
 namespace {
 
 // Black on light colours, white on dark ones: by the luma of the display
 // (sRGB-encoded) values under the mark.
-void contrastingColour(const OIIO::ImageBuf& canvas, int x, int y, float* out) {
-  float c[3];
-  canvas.getpixel(x, y, c, 3);
+void contrastingColour(const RgbCanvas& canvas, int x, int y, float* out) {
+  const float* c = &canvas.rgb[(std::size_t(y) * std::size_t(canvas.width) + std::size_t(x)) * 3];
   const float luma = 0.2126f * c[0] + 0.7152f * c[1] + 0.0722f * c[2];
   const float v = luma > 0.45f ? 0.0f : 1.0f;
   out[0] = out[1] = out[2] = v;
@@ -26,7 +25,8 @@ double roundToSignificant(double v, int digits) {
 }
 
 // `colours`: per cell, chosen from the map before the contours were drawn.
-bool drawLabels(OIIO::ImageBuf& canvas, const FalseColorGrid& g, const std::vector<float>& colours, const char* font) {
+bool drawLabels(RgbCanvas& canvas, const FalseColorGrid& g, const std::vector<float>& colours, const char* font) {
+  const ImageLibrary& library = imageLibrary();
   const std::vector<std::string> labels = cellLabels(g);
   std::size_t widest = 0;
   for (std::size_t i = 1; i < labels.size(); ++i)
@@ -34,16 +34,15 @@ bool drawLabels(OIIO::ImageBuf& canvas, const FalseColorGrid& g, const std::vect
   // The largest font, from a third of the cell down to 8 px, whose widest
   // label leaves a 2 px margin in the cell; none fits: no labels.
   for (int size = std::min(16, g.cellPixels / 3); size >= 8; --size) {
-    OIIO::ROI box = OIIO::ImageBufAlgo::text_size(labels[widest], size, font);
-    if (!box.defined()) return false;
-    if (box.width() > g.cellPixels - 4 || box.height() > g.cellPixels - 4) continue;
+    std::optional<TextBox> box = library.textSize(labels[widest], size, font);
+    if (!box) return false;
+    if (box->width > g.cellPixels - 4 || box->height > g.cellPixels - 4) continue;
     for (int r = 0; r < g.rows; ++r)
       for (int c = 0; c < g.columns; ++c) {
         const int x = c * g.cellPixels + g.cellPixels / 2, y = r * g.cellPixels + g.cellPixels / 2;
         const std::size_t cell = std::size_t(r) * g.columns + c;
-        if (!OIIO::ImageBufAlgo::render_text(canvas, x, y, labels[cell], size, font,
-                                             {&colours[cell * 3], 3}, OIIO::ImageBufAlgo::TextAlignX::Center,
-                                             OIIO::ImageBufAlgo::TextAlignY::Center))
+        if (!library.drawText(canvas, x, y, labels[cell], size, font, &colours[cell * 3], TextAlignX::Center,
+                              TextAlignY::Center))
           return false;
       }
     return true;
@@ -84,7 +83,7 @@ std::vector<std::string> cellLabels(const FalseColorGrid& g) {
   return legendLabels(rounded);
 }
 
-bool drawGridOverlay(OIIO::ImageBuf& canvas, const FalseColorGrid& g, const std::vector<double>& levels,
+bool drawGridOverlay(RgbCanvas& canvas, const FalseColorGrid& g, const std::vector<double>& levels,
                      const char* font) {
   const int w = g.columns * g.cellPixels, h = g.rows * g.cellPixels;
   std::vector<float> labelColours(std::size_t(g.rows) * g.columns * 3);
@@ -105,7 +104,9 @@ bool drawGridOverlay(OIIO::ImageBuf& canvas, const FalseColorGrid& g, const std:
         if (line[std::size_t(y) * w + x]) contrastingColour(canvas, x, y, &colours[(std::size_t(y) * w + x) * 3]);
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x)
-        if (line[std::size_t(y) * w + x]) canvas.setpixel(x, y, &colours[(std::size_t(y) * w + x) * 3], 3);
+        if (line[std::size_t(y) * w + x])
+          std::copy_n(&colours[(std::size_t(y) * w + x) * 3], 3,
+                      &canvas.rgb[(std::size_t(y) * std::size_t(canvas.width) + std::size_t(x)) * 3]);
   }
   return !g.labels || drawLabels(canvas, g, labelColours, font);
 }

@@ -12,13 +12,12 @@
 // L. Lines and labels are black or white, whichever contrasts with the map
 // under them, so they read on every colour map.
 
-#include <OpenImageIO/imagebuf.h>
-
 #include <cstdint>
 #include <string>
 #include <vector>
 
 #include "core/output/falsecolor_preview.h"
+#include "core/render/shared/image_library.h"
 
 namespace phosphor {
 
@@ -37,7 +36,7 @@ std::vector<std::string> cellLabels(const FalseColorGrid& grid);
 // Draws the contours at `levels` and, when they fit in the cells, the
 // labels into `canvas`, whose top-left holds the grid's map. Returns false
 // when the labels could not be drawn for want of the font.
-bool drawGridOverlay(OIIO::ImageBuf& canvas, const FalseColorGrid& grid, const std::vector<double>& levels,
+bool drawGridOverlay(RgbCanvas& canvas, const FalseColorGrid& grid, const std::vector<double>& levels,
                      const char* font);
 
 }  // namespace phosphor

@@ -1,6 +1,7 @@
 #pragma once
 // An RGB image texture, looked up through OpenImageIO's shared
-// TextureSystem. The colour returned is linear Rec.709 (D65), the space of
+// TextureSystem, which lives in the module core/render/shared/image_library.h
+// loads on the first texture. The colour returned is linear Rec.709 (D65), the space of
 // the texture basis (spectral/srgb_basis.h).
 //
 // Loading (once, when the material is built):
@@ -12,7 +13,7 @@
 //     (data/ocio/config.ocio; spectral/data_directory.h ocioConfigPath).
 //     Half and float pixels (EXR) are taken as linear Rec.709 already.
 //   - The linear float image is written once as a tiled, MIP-mapped float
-//     EXR (ImageBufAlgo::make_texture) into the cache folder
+//     EXR (ImageLibrary::writeTexture, OpenImageIO's make_texture) into the cache folder
 //     $TMPDIR/phosphor-textures-<uid>/, named by a hash of the source file's
 //     bytes (and, for sRGB pixels, of the config's), written to a temporary
 //     name and renamed, so concurrent processes and edited files are safe.
@@ -23,7 +24,8 @@
 // corner of the image and (1, 1) the top-right (the OBJ convention), texel
 // centres at ((i + ½)/width, 1 − (j + ½)/height) for row j from the top.
 // No allocation and no string lookup: the handle is stored and each thread's
-// TextureSystem info is fetched once per thread.
+// TextureSystem info is fetched once per thread. One virtual call per
+// lookup (into the module), as OpenImageIO's texture() always was.
 
 #include <filesystem>
 #include <memory>
