@@ -13,15 +13,15 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 option(PHOSPHOR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(PHOSPHOR_BUILD_TESTS "Build the GoogleTest suite" ON)
 # libFuzzer targets for the readers (tests/fuzz, driven by tools/fuzz.sh).
-# Needs clang; implies the sanitizers and replaces the test suite.
-option(PHOSPHOR_FUZZ "Build the libFuzzer targets (clang) instead of the tests" OFF)
+# Needs clang; implies the sanitizers. The tests are built beside them from
+# the same objects (setup.sh --sanitize and --fuzz share build-asan/).
+option(PHOSPHOR_FUZZ "Build the libFuzzer targets too (clang)" OFF)
 if(PHOSPHOR_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "PHOSPHOR_FUZZ needs clang (configure with -DCMAKE_CXX_COMPILER=clang++), "
                         "not ${CMAKE_CXX_COMPILER_ID}")
   endif()
   set(PHOSPHOR_SANITIZE ON CACHE BOOL "" FORCE)
-  set(PHOSPHOR_BUILD_TESTS OFF)
 endif()
 # Wavelengths per camera path (spectral/wavelength_distribution.h). 1 gives a
 # monochromatic path tracer, to measure what the lanes cost; the test suite

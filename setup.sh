@@ -4,10 +4,12 @@
 # re-running it rebuilds only what changed.
 #
 #   ./setup.sh              build into build/
-#   ./setup.sh --sanitize   build with AddressSanitizer + UBSan into build-asan/
-#                           (the binaries of the unit, render and slurm labels)
-#   ./setup.sh --fuzz       build the libFuzzer targets (clang, ASan + UBSan)
-#                           into build-fuzz/; tools/fuzz.sh runs them
+#   ./setup.sh --sanitize   build with AddressSanitizer + UBSan (clang) into
+#                           build-asan/ (the binaries of the unit, render and
+#                           slurm labels)
+#   ./setup.sh --fuzz       build the libFuzzer targets into the same build-asan/,
+#                           from the same objects; tools/fuzz.sh runs them
+#                           (both options together build both)
 #   ./setup.sh --with-mitsuba  also install Mitsuba 3 into BUILD_DIR/mitsuba-venv
 #                           (tools/setup_mitsuba.sh), the independent renderer
 #                           the validation.mitsuba tests compare with
@@ -17,26 +19,32 @@ cd "$(dirname "$0")"
 
 build_dir=${BUILD_DIR:-build}
 cmake_args=(-DCMAKE_BUILD_TYPE=Release)
-build_target=all
+build_targets=()
 extra_packages=()
 with_mitsuba=0
 for arg in "$@"; do
   case "$arg" in
-    # -O1 and line tables only (-g1): what ASan needs for its reports,
-    # and a third less to compile than RelWithDebInfo's -O2 -g.
-    --sanitize) build_dir=${BUILD_DIR:-build-asan}
-                cmake_args=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG"
-                            -DPHOSPHOR_SANITIZE=ON)
-                build_target=phosphor_sanitizer_suite ;;
-    --fuzz)     build_dir=${BUILD_DIR:-build-fuzz}
-                cmake_args=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ -DPHOSPHOR_FUZZ=ON)
-                build_target=phosphor_fuzzers
-                extra_packages=(clang libclang-rt-14-dev) ;;
+    --sanitize) build_targets+=(phosphor_sanitizer_suite) ;;
+    --fuzz)     build_targets+=(phosphor_fuzzers) ;;
     --with-mitsuba) with_mitsuba=1 ;;
-    -h|--help) sed -n '2,14p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
     *) echo "setup.sh: unknown option '$arg' (see --help)" >&2; exit 2 ;;
   esac
 done
+sanitized=0
+if ((${#build_targets[@]})); then
+  # One clang build for the sanitizer tests and the fuzz targets: every
+  # object under ASan + UBSan with libFuzzer's coverage (PHOSPHOR_FUZZ).
+  # -O1 and line tables only (-g1): what ASan needs for its reports, and a
+  # third less to compile than RelWithDebInfo's -O2 -g.
+  sanitized=1
+  build_dir=${BUILD_DIR:-build-asan}
+  cmake_args=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG"
+              -DCMAKE_CXX_COMPILER=clang++ -DPHOSPHOR_FUZZ=ON)
+  extra_packages=(clang libclang-rt-14-dev)
+else
+  build_targets=(all)
+fi
 
 # fonts-dejavu-core: the false-colour legend's labels (OpenImageIO render_text);
 # python3-matplotlib: tools/bench.py's plots.
@@ -68,6 +76,10 @@ fi
 jobs=$(nproc 2>/dev/null || echo 2)
 if [[ ! -f "$build_dir/build.ninja" ]]; then
   cmake -S . -B "$build_dir" -G Ninja "${cmake_args[@]}" >/dev/null
+elif ((sanitized)) && ! grep -q '^PHOSPHOR_FUZZ:BOOL=ON$' "$build_dir/CMakeCache.txt"; then
+  # A sanitizer folder from before the two builds were one (GCC, no fuzz targets).
+  echo "setup.sh: $build_dir is an older sanitizer build (not clang with PHOSPHOR_FUZZ); remove it and rerun" >&2
+  exit 1
 fi
-cmake --build "$build_dir" --parallel "$jobs" --target "$build_target"
+cmake --build "$build_dir" --parallel "$jobs" --target "${build_targets[@]}"
 if ((with_mitsuba)); then BUILD_DIR=$build_dir tools/setup_mitsuba.sh; fi

@@ -17,5 +17,7 @@ endif()
 if(PHOSPHOR_FUZZ)
   # Coverage feedback for libFuzzer in all of Phosphor's code, not only in
   # the fuzz targets; the targets add -fsanitize=fuzzer (which brings main).
+  # The test binaries link without libFuzzer: the ASan runtime has empty
+  # defaults for the coverage callbacks.
   target_compile_options(phosphor_warnings INTERFACE -fsanitize=fuzzer-no-link)
 endif()

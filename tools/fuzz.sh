@@ -2,7 +2,8 @@
 # Runs the libFuzzer targets (tests/fuzz/) under AddressSanitizer + UBSan:
 # the spectrum CSV reader, the IES and EULUMDAT readers, the OBJ reader, the scene parser with its scene
 # build, and the command line (parsed and checked, never run). Builds them
-# first (./setup.sh --fuzz, clang from Debian).
+# first (./setup.sh --fuzz: clang from Debian, into build-asan/ beside the
+# sanitizer tests).
 #
 #   tools/fuzz.sh                       every target for 60 s (what CI runs)
 #   tools/fuzz.sh --time 3600 --jobs 2  an hour each, two targets at a time
@@ -10,11 +11,11 @@
 #
 # Seeds are the shipped data (data/spectra, data/scenes and their meshes) and
 # the bad-input catalogue. The corpus each run grows is kept in
-# build-fuzz/corpus/TARGET, so later runs start where earlier ones stopped.
+# build-asan/corpus/TARGET, so later runs start where earlier ones stopped.
 # A crash, a sanitizer report, a leak, a 10 s timeout or a broken invariant
-# (tests/fuzz/fuzz_expect.h) saves the input in build-fuzz/artifacts/TARGET/
-# and makes the script fail; replay one with `build-fuzz/bin/TARGET FILE`.
-# Every run appends a line to build-fuzz/fuzz-history.csv (the README's
+# (tests/fuzz/fuzz_expect.h) saves the input in build-asan/artifacts/TARGET/
+# and makes the script fail; replay one with `build-asan/bin/TARGET FILE`.
+# Every run appends a line to build-asan/fuzz-history.csv (the README's
 # totals come from it).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -26,7 +27,7 @@ while (($#)); do
   case "$1" in
     --time) seconds=${2:?--time needs seconds}; shift 2 ;;
     --jobs) jobs=${2:?--jobs needs a count}; shift 2 ;;
-    -h|--help) sed -n '2,17p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,19p' "$0"; exit 0 ;;
     -*) echo "fuzz.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
     *) targets+=("$1"); shift ;;
   esac
@@ -40,7 +41,7 @@ done
 [[ $jobs =~ ^[1-9][0-9]*$ ]] || { echo "fuzz.sh: --jobs must be a positive count" >&2; exit 2; }
 
 ./setup.sh --fuzz
-out=build-fuzz
+out=build-asan
 
 # Seeds, refreshed every run from what the repository ships.
 seed() {  # seed TARGET FILE...

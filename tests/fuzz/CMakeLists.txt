@@ -1,5 +1,6 @@
 # libFuzzer targets, one per reader users feed by hand, and the command line. Built by
-# `./setup.sh --fuzz` into build-fuzz/, run by tools/fuzz.sh.
+# `./setup.sh --fuzz` into build-asan/ (beside the sanitizer tests, from the
+# same objects), run by tools/fuzz.sh.
 add_custom_target(phosphor_fuzzers)
 function(phosphor_fuzzer name)
   add_executable(${name} ${name}.cpp)
