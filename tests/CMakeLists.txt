@@ -363,6 +363,15 @@ add_test(NAME cli.cropped_renders_resume_and_merge
 set_tests_properties(cli.crop_is_the_data_window cli.cropped_renders_resume_and_merge PROPERTIES
   LABELS render SKIP_RETURN_CODE 77 TIMEOUT 300)
 
+# The longest tests start first: on a fresh build ctest has no timings, runs
+# in order, and a long test started late ran alone at the end (the resume
+# test's 174 s under ASan; validation.mitsuba's 156 s).
+set_tests_properties(cli.resume_equals_the_uninterrupted_render cli.cropped_renders_resume_and_merge
+  slurm.four_task_array_then_merge PROPERTIES COST 1000)
+if(NOT PHOSPHOR_SANITIZE)
+  set_tests_properties(validation.mitsuba PROPERTIES COST 2000)
+endif()
+
 # What the sanitizer run builds (setup.sh --sanitize): the binaries of the
 # unit, render and slurm labels, which it runs. Build `all` in build-asan to
 # run the stat and validation labels under the sanitizers too.

@@ -5,7 +5,8 @@
 # first (./setup.sh --fuzz: clang from Debian, into build-asan/ beside the
 # sanitizer tests).
 #
-#   tools/fuzz.sh                       every target for 60 s (what CI runs)
+#   tools/fuzz.sh                       every target for 60 s
+#   tools/fuzz.sh --time 30 --jobs 2    half a minute each (what CI runs)
 #   tools/fuzz.sh --time 3600 --jobs 2  an hour each, two targets at a time
 #   tools/fuzz.sh --time 600 scene_fuzzer
 #
@@ -27,7 +28,7 @@ while (($#)); do
   case "$1" in
     --time) seconds=${2:?--time needs seconds}; shift 2 ;;
     --jobs) jobs=${2:?--jobs needs a count}; shift 2 ;;
-    -h|--help) sed -n '2,19p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,20p' "$0"; exit 0 ;;
     -*) echo "fuzz.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
     *) targets+=("$1"); shift ;;
   esac
