@@ -7,6 +7,9 @@ if(PHOSPHOR_SANITIZE)
   target_compile_options(phosphor_warnings INTERFACE
     -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(phosphor_warnings INTERFACE -fsanitize=address,undefined)
+  # Compiled into each target; only executables' copies are linked (nothing
+  # pulls it from a static library).
+  target_sources(phosphor_warnings INTERFACE ${CMAKE_SOURCE_DIR}/cmake/sanitizer_options.cpp)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     # GCC 12 reports false -Wmaybe-uninitialized through std::variant's move
     # constructor once ASan instruments it; the Release build keeps the check.
