@@ -9,7 +9,7 @@ namespace phosphor {
 
 struct PathSettings {
   int maxDepth = 16;  // scattering events: 1 = direct lighting (docs/scene-format.md, max_depth)
-  int russianRouletteDepth = 3;  // first bounce at which paths may be terminated
+  int russianRouletteDepth = 5;  // first bounce at which paths may be terminated (README, "Russian roulette")
   DispersionMode dispersion = DispersionMode::kMis;
   Technique technique = Technique::kMis;
 };
