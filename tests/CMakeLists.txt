@@ -132,6 +132,9 @@ add_test(NAME cli.rejects_an_unknown_view_before_rendering
   COMMAND phosphor render ${CMAKE_SOURCE_DIR}/data/scenes/cornell-fl11.json -o unused.png --view Filmic)
 set_tests_properties(cli.rejects_an_unknown_view_before_rendering PROPERTIES
   PASS_REGULAR_EXPRESSION "has no view 'Filmic' \\(views: ")
+add_test(NAME cli.info_writes_the_table_the_renderer_uses
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/info_write_csv_test.sh $<TARGET_FILE:phosphor>)
+set_tests_properties(cli.info_writes_the_table_the_renderer_uses PROPERTIES LABELS render)
 add_test(NAME cli.render_line_lamps
   COMMAND phosphor render ${CMAKE_SOURCE_DIR}/data/scenes/line-lamps.json
           -o ${CMAKE_CURRENT_BINARY_DIR}/cli_line_lamps.exr --spp 1 -q)

@@ -177,7 +177,8 @@ def mitsuba_rows(python, scene, ref, config, work, log):
     cmd = [python, str(ROOT / "tools" / "mitsuba_render.py"), str(scene), "--out", str(Path(work) / "mitsuba.exr"),
            "--resolution", str(config["resolution"][0]), str(config["resolution"][1]),
            "--spp"] + [str(n) for n in config["spp"]]
-    run = subprocess.run(cmd, capture_output=True, text=True)
+    # RGB colours are translated with the tables this Phosphor fits.
+    run = subprocess.run(cmd, capture_output=True, text=True, env=dict(os.environ, PHOSPHOR=str(config["phosphor"])))
     if run.returncode == 3:  # a scene Mitsuba cannot render exactly: no rows, said why
         log(f"{scene.stem}: no Mitsuba rows: {run.stderr.strip()}")
         return []

@@ -87,6 +87,12 @@ void CommandLine::checkGivenFlags() const {
   if (*relightCmd_) checkRelightFlags(relightOptions_);
   if (*infoCmd_ && infoCmd_->count("--observer") > 0 && isPhotometricFileName(spectrumOptions_.spectrum))
     throw std::runtime_error("--observer is for spectra: a photometric file (.ies, .ldt) has no spectrum");
+  if (*infoCmd_ && (infoCmd_->count("--role") > 0 || infoCmd_->count("--write-csv") > 0) &&
+      isPhotometricFileName(spectrumOptions_.spectrum))
+    throw std::runtime_error("--role and --write-csv are for spectra: a photometric file (.ies, .ldt) has none");
+  if (*infoCmd_ && infoCmd_->count("--role") > 0 &&
+      !(spectrumOptions_.spectrum.starts_with("{") || spectrumOptions_.spectrum.starts_with("[")))
+    throw std::runtime_error("--role is for a spectrum form given as JSON, such as '{\"rgb\": [0.8, 0.1, 0.1]}'");
 }
 
 int CommandLine::run() const {
@@ -101,7 +107,7 @@ int CommandLine::run() const {
   if (*infoCmd_) {
     // A luminaire's photometric file by its extension, else a spectrum.
     if (isPhotometricFileName(spectrumOptions_.spectrum)) return describePhotometry(spectrumOptions_.spectrum);
-    return describeSpectrum(spectrumOptions_.spectrum, spectrumOptions_.observer);
+    return describeSpectrum(spectrumOptions_);
   }
   fmt::print("{}", app_.help());
   return 0;

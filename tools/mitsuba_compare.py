@@ -183,6 +183,7 @@ def main():
     if not os.access(args.phosphor, os.X_OK):
         print(f"mitsuba_compare: no Phosphor binary at {args.phosphor}", file=sys.stderr)
         return 2
+    os.environ["PHOSPHOR"] = args.phosphor  # the translation asks it for the tables of RGB colours
     tmp = None
     if not args.work:
         tmp = tempfile.TemporaryDirectory(prefix="mitsuba-compare-")

@@ -166,7 +166,7 @@ def translate(scene_path, data_dir, work_dir, resolution=None, max_depth=None, s
             ekey = f"{key}.emission"
             check_keys(e, {"spectrum", "flux_lm", "luminance", "scale", "two_sided"}, ekey)
             two_sided_light = bool(e.get("two_sided", False))
-            table = spectra.resolve(e["spectrum"], f"{ekey}.spectrum")
+            table = spectra.resolve(e["spectrum"], f"{ekey}.spectrum", "emission")
             (unit,) = [k for k in ("flux_lm", "luminance", "scale") if k in e]
             area = float(np.sum(mesh.triangle_areas()))
             factor = (2.0 if two_sided_light else 1.0) * np.pi * area
@@ -203,7 +203,7 @@ def translate(scene_path, data_dir, work_dir, resolution=None, max_depth=None, s
         check_keys(l, {"type", "position", "emission"}, key)
         e = l["emission"]
         check_keys(e, {"spectrum", "flux_lm", "intensity_cd", "scale"}, f"{key}.emission")
-        table = spectra.resolve(e["spectrum"], f"{key}.emission.spectrum")
+        table = spectra.resolve(e["spectrum"], f"{key}.emission.spectrum", "emission")
         (unit,) = [k for k in ("flux_lm", "intensity_cd", "scale") if k in e]
         scale = emission_scale(unit, float(e[unit]), table, photopic, point_light_factor())
         mi_scene[f"light{i}"] = {"type": "point", "position": [float(x) for x in l["position"]],

@@ -5,11 +5,17 @@ them (docs/spectrum-csv.md). This module resolves every SPECTRUM form of
 docs/scene-format.md that has a closed definition (built-in names, CSV files,
 inline tables, constants, black bodies, scaling) into such a table, and
 reproduces the photometric scaling of core/render/scene.cpp `emissionScale`.
-RGB colours are refused: their spectra come from Phosphor's own fit.
+RGB colours have no closed definition (Phosphor fits a smooth spectrum to
+each): their tables are asked of Phosphor itself (`phosphor info FORM
+--role ROLE --write-csv`), which writes the exact table it renders with.
 """
 
 import csv
+import json
 import math
+import os
+import subprocess
+import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -118,12 +124,34 @@ def blackbody(temperature):
     return Table(lam, b / b.max())
 
 
+def default_phosphor():
+    """The phosphor binary that fits RGB colours: $PHOSPHOR, else build/bin/phosphor."""
+    return os.environ.get("PHOSPHOR", str(Path(__file__).resolve().parent.parent / "build" / "bin" / "phosphor"))
+
+
+def phosphor_table(phosphor, value, role, key):
+    """The table Phosphor renders with for a spectrum form (an RGB colour)."""
+    with tempfile.TemporaryDirectory() as tmp:
+        out = Path(tmp) / "spectrum.csv"
+        cmd = [phosphor, "info", json.dumps(value), "--role", role, "--write-csv", str(out)]
+        try:
+            run = subprocess.run(cmd, capture_output=True, text=True)
+        except OSError as e:
+            raise Untranslatable(key, f"an RGB colour needs Phosphor's fit, but {phosphor} cannot run ({e}); "
+                                      "set PHOSPHOR to the binary") from None
+        if run.returncode != 0:
+            raise Untranslatable(key, f"phosphor info refused it: {run.stderr.strip()}")
+        return next(iter(read_csv_table(out).values()))
+
+
 class SpectrumResolver:
-    def __init__(self, catalog, scene_dir):
+    def __init__(self, catalog, scene_dir, phosphor=None):
         self.catalog = catalog
         self.scene_dir = Path(scene_dir)
+        self.phosphor = phosphor or default_phosphor()
 
-    def resolve(self, value, key):
+    def resolve(self, value, key, role="reflectance"):
+        """role: "reflectance" or "emission" (what an RGB colour means)."""
         if isinstance(value, bool):
             raise Untranslatable(key, "a boolean is not a spectrum")
         if isinstance(value, (int, float)):
@@ -144,11 +172,11 @@ class SpectrumResolver:
             if set(value) == {"file", "column"}:
                 return read_csv_table(self._path(value["file"]), value["column"])
             if set(value) == {"spectrum", "scale"}:
-                return self.resolve(value["spectrum"], key + ".spectrum").scaled(float(value["scale"]))
+                return self.resolve(value["spectrum"], key + ".spectrum", role).scaled(float(value["scale"]))
             if set(value) == {"blackbody"}:
                 return blackbody(float(value["blackbody"]))
-            if "rgb" in value:
-                raise Untranslatable(key, "RGB spectra come from Phosphor's own sigmoid fit; give a table instead")
+            if set(value) == {"rgb"}:
+                return phosphor_table(self.phosphor, value, role, key)
         raise Untranslatable(key, f"spectrum form not translated: {value!r}")
 
     def _path(self, name):

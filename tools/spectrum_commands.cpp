@@ -7,6 +7,9 @@
 #include <stdexcept>
 
 #include "builtin_catalog.h"
+#include "core/scene/params/param_set.h"
+#include "core/scene/spectrum_value.h"
+#include "spectral/atomic_file.h"
 #include "spectral/colorimetry.h"
 #include "spectral/spectrum_catalog.h"
 #include "spectral/spectrum_csv.h"
@@ -21,8 +24,16 @@ CLI::App* addSpectraCommand(CLI::App& app, SpectrumCommandOptions& o) {
 
 CLI::App* addInfoCommand(CLI::App& app, SpectrumCommandOptions& o) {
   CLI::App* c = app.add_subcommand("info", "Describe a spectrum (range, rows, XYZ, chromaticity) or a luminaire's photometric file (.ies, .ldt: type, symmetry, flux, peak)");
-  c->add_option("spectrum", o.spectrum, "A built-in name (see 'spectra'), a CSV file, or an .ies/.ldt file")->required();
+  c->add_option("spectrum", o.spectrum,
+                "A built-in name (see 'spectra'), a CSV file, an .ies/.ldt file, or a scene file's spectrum form "
+                "as JSON, such as '{\"rgb\": [0.8, 0.1, 0.1]}'")
+      ->required();
   c->add_option("--observer", o.observer, "Observer for the colorimetry")->capture_default_str();
+  c->add_option("--role", o.role, "What a JSON spectrum form describes (an RGB colour means a different spectrum for each)")
+      ->check(CLI::IsMember({"reflectance", "emission"}))
+      ->capture_default_str();
+  c->add_option("--write-csv", o.writeCsv,
+                "Also write the table Phosphor renders with to this spectrum CSV (linear between its rows, zero outside)");
   return c;
 }
 
@@ -45,14 +56,55 @@ int listSpectra(const std::string& kind) {
   return 0;
 }
 
-int describeSpectrum(const std::string& nameOrFile, const std::string& observerName) {
+namespace {
+
+// A scene file's SPECTRUM form, resolved exactly as a scene resolves it
+// (relative files against the working folder).
+SpectrumFile resolveSpectrumForm(const std::string& json, const std::string& role) {
+  ParamDocument doc = ParamDocument::parse(json, "the spectrum argument");
+  SpectrumResolver resolver(builtinCatalog(), std::filesystem::current_path());
+  SpectrumTable t = resolver.resolve(doc.root(), role == "emission" ? SpectrumRole::kEmission
+                                                                    : SpectrumRole::kReflectance);
+  SpectrumFile file;
+  file.path = json;
+  file.metadata["name"] = t.name();
+  file.metadata["role"] = role;
+  file.columns = {"value"};
+  file.tables.push_back(std::move(t));
+  return file;
+}
+
+void writeSpectrumCsv(const std::filesystem::path& path, const SpectrumFile& file) {
+  const SpectrumTable& t = file.tables.front();
+  std::string text = fmt::format("# name: {}\n# source: phosphor info {}\n", t.name(), file.path);
+  text += "wavelength_nm," + file.columns.front() + "\n";
+  for (std::size_t i = 0; i < t.size(); ++i)
+    text += fmt::format("{:.17g},{:.17g}\n", t.wavelengths()[i], t.values()[i]);  // round-trips exactly
+  writeTextAtomically(path, text);
+}
+
+}  // namespace
+
+int describeSpectrum(const SpectrumCommandOptions& options) {
   const SpectrumCatalog& catalog = builtinCatalog();
+  const std::string& nameOrFile = options.spectrum;
+  bool isForm = !nameOrFile.empty() && (nameOrFile.front() == '{' || nameOrFile.front() == '[');
   // A name with a path or a .csv ending is a file (as in scene files).
   std::error_code ec;  // a symlink loop is the reader's error, not an exception here
-  bool isFile = std::filesystem::path(nameOrFile).extension() == ".csv" ||
-                nameOrFile.find('/') != std::string::npos || std::filesystem::symlink_status(nameOrFile, ec).type() !=
-                                                                 std::filesystem::file_type::not_found;
-  SpectrumFile file = isFile ? readSpectrumCsv(nameOrFile) : catalog.loadFile(catalog.require(nameOrFile));
+  bool isFile = !isForm && (std::filesystem::path(nameOrFile).extension() == ".csv" ||
+                            nameOrFile.find('/') != std::string::npos ||
+                            std::filesystem::symlink_status(nameOrFile, ec).type() !=
+                                std::filesystem::file_type::not_found);
+  SpectrumFile file = isForm   ? resolveSpectrumForm(nameOrFile, options.role)
+                      : isFile ? readSpectrumCsv(nameOrFile)
+                               : catalog.loadFile(catalog.require(nameOrFile));
+  if (!options.writeCsv.empty()) {
+    if (file.tables.size() != 1)
+      throw std::runtime_error("--write-csv writes one spectrum, but " + file.path + " has " +
+                               std::to_string(file.tables.size()) + " columns");
+    writeSpectrumCsv(options.writeCsv, file);
+  }
+  const std::string& observerName = options.observer;
   Sensor observer = catalog.loadSensor(observerName);
   fmt::print("file: {}\n", file.path);
   for (const auto& [key, value] : file.metadata) fmt::print("{}: {}\n", key, value);

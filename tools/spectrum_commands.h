@@ -17,6 +17,8 @@ struct SpectrumCommandOptions {
   std::string kind;                    // spectra --kind
   std::string spectrum;                // info SPECTRUM
   std::string observer = "CIE1931-2";  // info --observer
+  std::string role = "reflectance";    // info --role, for a JSON spectrum form
+  std::string writeCsv;                // info --write-csv
 };
 
 // `phosphor spectra` and `phosphor info`, added to `app`.
@@ -25,7 +27,10 @@ CLI::App* addInfoCommand(CLI::App& app, SpectrumCommandOptions& options);
 
 // Lists the built-in spectra (optionally one kind) with range and samples.
 int listSpectra(const std::string& kind);
-// Range, samples, metadata and colorimetry of a built-in name or a CSV file.
-int describeSpectrum(const std::string& nameOrFile, const std::string& observer);
+// Range, samples, metadata and colorimetry of a built-in name, a CSV file, or
+// any SPECTRUM form of a scene file given as JSON ('{"rgb": [0.8, 0.1, 0.1]}',
+// '{"blackbody": 3000}'), resolved as the renderer resolves it for `role`;
+// with writeCsv, that table also goes to a spectrum CSV (one column).
+int describeSpectrum(const SpectrumCommandOptions& options);
 
 }  // namespace phosphor
