@@ -47,10 +47,14 @@ LightSet::LightSet(std::vector<Light> lights, const std::vector<TriangleMesh>& m
     if (auto* a = std::get_if<AreaLight>(&lights_[i])) {
       const TriangleMesh& m = meshes[a->mesh];
       a->triangleCdf.resize(m.triangleCount());
+      a->triangleFrame.resize(m.triangleCount());
       double sum = 0.0;
       for (std::size_t t = 0; t < m.triangleCount(); ++t) {
         sum += m.triangleArea(t);
         a->triangleCdf[t] = static_cast<float>(sum);
+        const Vec3 &v0 = m.positions[m.indices[3 * t]], &v1 = m.positions[m.indices[3 * t + 1]],
+                   &v2 = m.positions[m.indices[3 * t + 2]];
+        a->triangleFrame[t] = {glm::normalize(glm::cross(v1 - v0, v2 - v0)), interpolationError(v0, v1, v2)};
       }
       for (float& c : a->triangleCdf) c = static_cast<float>(c / sum);
       a->triangleCdf.back() = 1.0f;
@@ -125,7 +129,7 @@ std::optional<LightSample> LightSet::sample(const Vec3& p, double uLight, const 
     const Vec3 &v0 = m.positions[m.indices[3 * t]], &v1 = m.positions[m.indices[3 * t + 1]],
                &v2 = m.positions[m.indices[3 * t + 2]];
     Vec3 q = b1 * v0 + b2 * v1 + (1.0f - b1 - b2) * v2;
-    Vec3 n = glm::normalize(glm::cross(v1 - v0, v2 - v0));
+    const Vec3& n = a->triangleFrame[t].normal;
     Vec3 d = q - p;
     float dist2 = glm::dot(d, d);
     if (!(dist2 > 0.0f)) return std::nullopt;
@@ -138,7 +142,7 @@ std::optional<LightSample> LightSet::sample(const Vec3& p, double uLight, const 
     s.pdfSolidAngle = double(dist2) / (double(a->area) * c);
     s.emitted = powers.emission[l];
     if (a->table) s.emitted = a->photometricFactor(-s.wi, c) * s.emitted;
-    s.target = {q, n, interpolationError(v0, v1, v2), {a->mesh, static_cast<std::uint32_t>(t)}};
+    s.target = {q, n, a->triangleFrame[t].error, {a->mesh, static_cast<std::uint32_t>(t)}};
     return s;
   }
   // Point, spot and luminaire lights: a delta in position.

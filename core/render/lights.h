@@ -29,6 +29,13 @@ struct AreaLight {
   bool twoSided = false;
   float area = 0.0f;
   std::vector<float> triangleCdf;  // cumulative area fraction per triangle, last = 1
+  // Per triangle, what every light sample on it needs and that does not
+  // depend on the sample: its unit normal and its points' error bound.
+  struct TriangleFrame {
+    Vec3 normal;
+    float error;
+  };
+  std::vector<TriangleFrame> triangleFrame;
   // A measured luminaire's luminous opening (a planar shape), the near-
   // field model: the radiance toward ω leaving the front face is
   // radiance(λ) · candela(ω) / (area · cos θ), so that the whole opening
@@ -36,7 +43,7 @@ struct AreaLight {
   // `radiance` is per candela, and `frame` is the luminaire's (n = −nadir,
   // the back of the opening). Null for a Lambertian emitter.
   std::shared_ptr<const PhotometricTable> table;
-  Frame frame;
+  Frame frame{};  // zero for a Lambertian emitter, which has no photometric frame
   double frontFlux = 0.0;  // ∫ candela dω over the front half, lm
   // The factor on `radiance` toward a world direction leaving the front
   // face with cos θ = cosFront > 0.

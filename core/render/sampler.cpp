@@ -61,8 +61,23 @@ std::uint32_t PixelSampler::hash(std::uint32_t x) {
   return x;
 }
 
+namespace {
+// The pixel-independent half of a pair's key, hash(pair · φ + c), for the
+// pairs a path uses (about 20 per sample): looked up instead of hashed.
+std::uint32_t pairSalt(std::uint32_t pair) { return PixelSampler::hash(pair * 0x9e3779b9u + 0x632be5abu); }
+struct PairSalts {
+  static constexpr std::uint32_t kCount = 256;
+  std::uint32_t salt[kCount];
+  PairSalts() {
+    for (std::uint32_t p = 0; p < kCount; ++p) salt[p] = pairSalt(p);
+  }
+};
+}  // namespace
+
 std::uint32_t PixelSampler::pairKey() {
-  std::uint32_t key = hash(pixelKey_ ^ hash(pair_ * 0x9e3779b9u + 0x632be5abu));
+  static const PairSalts salts;
+  std::uint32_t salt = pair_ < PairSalts::kCount ? salts.salt[pair_] : pairSalt(pair_);
+  std::uint32_t key = hash(pixelKey_ ^ salt);
   ++pair_;
   return key;
 }
