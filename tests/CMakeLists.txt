@@ -26,6 +26,7 @@ add_executable(phosphor_unit_tests
   unit/ocio_roles_test.cpp
   unit/microfacet_test.cpp
   unit/piecewise_quadratic_distribution_test.cpp
+  unit/stokes_emission_test.cpp
   unit/sampler_test.cpp
   unit/shadow_ray_test.cpp
   unit/shape_builder_test.cpp
