@@ -1,14 +1,34 @@
 #include "wavelength_samplers.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
+#include <utility>
 
 #include "spectral/spectrum_integral.h"
 
 namespace phosphor {
 
+double reemissionWeight(const StokesEmission& fluorescence, const LightSet& lights) {
+  // a μ Φ / N is smooth but not polynomial (N is a cubic's running
+  // integral): Simpson's rule at 0.05 nm, enough for a weight.
+  const SpectrumTable& a = fluorescence.excitation();
+  const double lo = a.minLambda(), hi = std::min(a.maxLambda(), fluorescence.excitationLimit());
+  if (!(hi > lo)) return 0.0;
+  auto f = [&](double mu) {
+    double phi = 0.0;
+    for (std::size_t l = 0; l < lights.size(); ++l) phi += lights.power(l, mu);
+    return fluorescence.excitationFactor(mu) * phi;  // q a(μ) μ / N(μ) · Φ(μ)
+  };
+  const int n = 2 * std::max(1, static_cast<int>(std::ceil((hi - lo) / 0.1)));
+  const double h = (hi - lo) / n;
+  double sum = f(lo) + f(hi);
+  for (int i = 1; i < n; ++i) sum += (i % 2 ? 4.0 : 2.0) * f(lo + i * h);
+  return sum * h / 3.0;
+}
+
 PiecewiseQuadraticDistribution makeCmisDistribution(const Sensor& sensor, const LightSet& lights,
-                                                    double epsilon) {
+                                                    double epsilon, std::span<const Material> materials) {
   if (!(epsilon >= 0.0 && epsilon <= 1.0)) throw std::invalid_argument("cmis epsilon must be in [0, 1]");
   const double lo = sensor.minLambda(), hi = sensor.maxLambda();
   // ∫ [Σ_l Φ_l] S = Σ_l factor_l Σ_c ∫ T_l s_c / ∫ s_c, exactly.
@@ -19,12 +39,23 @@ PiecewiseQuadraticDistribution makeCmisDistribution(const Sensor& sensor, const 
     for (const SensorChannel& c : sensor.channels())
       lightMass += c.pdfWeight * lights.powerFactorOf(l) * integrateProduct(lights.emissionTable(l), c.response) /
                    c.integral;
+  // Fluorescent materials' re-emission, weighted by what the lamps give them.
+  std::vector<std::pair<const SpectrumTable*, double>> reemission;
+  for (const Material& m : materials)
+    if (const StokesEmission* f = m.fluorescence())
+      if (double w = reemissionWeight(*f, lights); w > 0.0) {
+        reemission.emplace_back(&f->emission(), w);
+        for (const SensorChannel& c : sensor.channels())
+          lightMass += c.pdfWeight * w * integrateProduct(f->emission(), c.response) / c.integral;
+      }
   double wLight = lightMass > 0.0 ? (1.0 - epsilon) / lightMass : 0.0;
   double wSensor = lightMass > 0.0 ? epsilon / sensorMass : 1.0 / sensorMass;
 
   std::vector<double> x = sensor.breakpoints();
   for (std::size_t l = 0; l < lights.size(); ++l)
     for (double v : lights.emissionTable(l).wavelengths()) x.push_back(v);
+  for (const auto& [e, w] : reemission)
+    for (double v : e->wavelengths()) x.push_back(v);
   x.push_back(lo);
   x.push_back(hi);
   std::sort(x.begin(), x.end());
@@ -37,13 +68,48 @@ PiecewiseQuadraticDistribution makeCmisDistribution(const Sensor& sensor, const 
     if (s <= 0.0) return 0.0;
     double phi = 0.0;
     for (std::size_t l = 0; l < lights.size(); ++l) phi += lights.power(l, lambda);
+    for (const auto& [e, w] : reemission) phi += w * e->eval(lambda);
     return wLight * phi * s + wSensor * s;
   };
   return PiecewiseQuadraticDistribution(std::move(x), f);
 }
 
+std::optional<WavelengthDistribution> makeExcitationSampler(const StokesEmission& fluorescence,
+                                                            const LightSet& lights, double epsilon) {
+  const SpectrumTable& a = fluorescence.excitation();
+  const double lo = a.minLambda(), hi = std::min(a.maxLambda(), fluorescence.excitationLimit());
+  if (!(hi > lo)) return std::nullopt;
+  std::vector<double> x(a.wavelengths().begin(), a.wavelengths().end());
+  for (std::size_t l = 0; l < lights.size(); ++l)
+    for (double v : lights.emissionTable(l).wavelengths()) x.push_back(v);
+  x.push_back(lo);
+  x.push_back(hi);
+  std::sort(x.begin(), x.end());
+  x.erase(std::unique(x.begin(), x.end()), x.end());
+  x.erase(std::remove_if(x.begin(), x.end(), [&](double v) { return v < lo || v > hi; }), x.end());
+  auto lit = [&](double mu) {
+    double phi = 0.0;
+    for (std::size_t l = 0; l < lights.size(); ++l) phi += lights.power(l, mu);
+    return a.eval(mu) * phi;
+  };
+  auto massOf = [&](const auto& f) {
+    try {
+      return PiecewiseQuadraticDistribution(x, f).integral();
+    } catch (const std::invalid_argument&) {
+      return 0.0;  // no mass on the range
+    }
+  };
+  double flatMass = massOf([&](double mu) { return a.eval(mu); });
+  if (!(flatMass > 0.0)) return std::nullopt;
+  double litMass = massOf(lit);
+  double wLit = litMass > 0.0 ? (1.0 - epsilon) / litMass : 0.0;
+  double wFlat = litMass > 0.0 ? epsilon / flatMass : 1.0 / flatMass;
+  return WavelengthDistribution{
+      PiecewiseQuadraticDistribution(std::move(x), [&](double mu) { return wLit * lit(mu) + wFlat * a.eval(mu); })};
+}
+
 WavelengthDistribution makeWavelengthSampler(WavelengthSampling kind, const Sensor& sensor, const LightSet& lights,
-                                             double epsilon) {
+                                             double epsilon, std::span<const Material> materials) {
   switch (kind) {
     case WavelengthSampling::kHero:
       return WavelengthDistribution{UniformWavelengths(sensor.minLambda(), sensor.maxLambda())};
@@ -55,7 +121,7 @@ WavelengthDistribution makeWavelengthSampler(WavelengthSampling kind, const Sens
     case WavelengthSampling::kCmis:
       break;
   }
-  return WavelengthDistribution{makeCmisDistribution(sensor, lights, epsilon)};
+  return WavelengthDistribution{makeCmisDistribution(sensor, lights, epsilon, materials)};
 }
 
 }  // namespace phosphor

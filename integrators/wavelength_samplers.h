@@ -17,19 +17,41 @@
 // covered.
 
 #include "core/render/lights.h"
+#include "core/render/materials/material.h"
 #include "core/scene/render_settings.h"
+#include <optional>
+#include <span>
+
 #include "spectral/sensor.h"
+#include "spectral/stokes_emission.h"
 #include "spectral/wavelength_distribution.h"
 
 namespace phosphor {
 
 // The default ε is kDefaultCmisEpsilon (core/scene/render_settings.h).
 
+// `materials`: the scene's, whose fluorescent ones add their re-emission to
+// the cmis pdf (docs/fluorescence.md §3): light that no lamp emits.
 WavelengthDistribution makeWavelengthSampler(WavelengthSampling kind, const Sensor& sensor, const LightSet& lights,
-                                             double epsilon = kDefaultCmisEpsilon);
+                                             double epsilon = kDefaultCmisEpsilon,
+                                             std::span<const Material> materials = {});
+
+// The excitation pdf of a fluorescent material (docs/fluorescence.md §3):
+// g(μ) ∝ (1 − ε) a(μ) Σ_l Φ_l(μ) / ∫ a Σ Φ + ε a(μ) / ∫ a, on the part of
+// the excitation table below the kernel's excitation limit (above it
+// nothing is re-emitted). Nothing when a has no mass there: the material
+// then only reflects.
+std::optional<WavelengthDistribution> makeExcitationSampler(const StokesEmission& fluorescence,
+                                                            const LightSet& lights, double epsilon);
 
 // The cmis pdf on its own (exposed for tests and the benchmark).
 PiecewiseQuadraticDistribution makeCmisDistribution(const Sensor& sensor, const LightSet& lights,
-                                                    double epsilon);
+                                                    double epsilon, std::span<const Material> materials = {});
+
+// What a fluorescent material would re-emit if it received the whole of the
+// lamps' power, w_f e_f(λ) with w_f = q ∫ a(μ) μ Σ_l Φ_l(μ) / N(μ) dμ: its
+// term in the cmis pdf, as Σ_l Φ_l(λ) is the lamps' (a heuristic weight,
+// like the lamps': any positive one keeps the estimator unbiased).
+double reemissionWeight(const StokesEmission& fluorescence, const LightSet& lights);
 
 }  // namespace phosphor

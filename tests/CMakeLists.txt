@@ -92,6 +92,7 @@ gtest_discover_tests(phosphor_stat_tests PROPERTIES LABELS stat DISCOVERY_TIMEOU
 # Render tests: whole images against closed forms and each other (z-tests).
 add_executable(phosphor_render_tests
   render/closed_form_render_test.cpp
+  render/fluorescence_render_test.cpp
   render/irradiance_test.cpp
   render/light_groups_test.cpp
   render/render_passes_test.cpp
@@ -260,7 +261,7 @@ endforeach()
 foreach(scene cornell-fl11 cornell-d65 cornell-led cornell-glossy line-lamps laser-plane prism-fl11
               lamp-beyond-sensor office-desk hard-narrow-line hard-dim-sensor hard-closed-box
               hard-bright-line-dim-lamp hard-grazing-light hard-tiny-light hard-light-in-glass
-              hard-point-on-surface hard-high-ior hard-slivers hard-black-world)
+              hard-point-on-surface hard-high-ior hard-slivers hard-black-world brightener-uv)
   add_test(NAME guard.${scene}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hard_cases/guard_test.sh $<TARGET_FILE:phosphor>
             ${CMAKE_SOURCE_DIR}/data/scenes/${scene}.json ${CMAKE_CURRENT_BINARY_DIR}/guard)

@@ -55,10 +55,21 @@ struct DielectricDesc {
   float roughness = 0.0f;  // GGX α; 0 = smooth (delta)
 };
 
+// A Lambertian surface that also fluoresces (docs/fluorescence.md §1): it
+// reflects `reflectance` unshifted, absorbs `excitation`, and re-emits
+// `quantumYield` of the absorbed photons with the radiant shape `emission`,
+// at longer wavelengths only.
+struct FluorescentDesc {
+  SpectrumTable reflectance;  // in [0, 1]
+  SpectrumTable excitation;   // in [0, 1]; reflectance + excitation ≤ 1
+  SpectrumTable emission;     // ≥ 0, its shape only (normalised by the kernel)
+  double quantumYield = 1.0;  // in [0, 1]
+};
+
 struct MaterialDesc {
   std::string name;
   SourceLocation where;
-  std::variant<DiffuseDesc, ConductorDesc, DielectricDesc> model;
+  std::variant<DiffuseDesc, ConductorDesc, DielectricDesc, FluorescentDesc> model;
   bool twoSided = false;  // diffuse and conductor: the back side mirrors the front
 };
 

@@ -10,6 +10,7 @@
 #include "core/scene/transform_value.h"
 #include "spectral/input_error.h"
 #include "spectral/input_files.h"
+#include "spectral/stokes_emission.h"
 #include "spectral/text.h"
 
 namespace phosphor {
@@ -69,6 +70,24 @@ std::filesystem::path textureFile(const ParamValue& file, const SpectrumResolver
   return path;
 }
 
+FluorescentDesc parseFluorescent(const ParamSet& m, const SpectrumResolver& spectra) {
+  FluorescentDesc f;
+  f.reflectance = spectra.resolve(m.require("reflectance"), SpectrumRole::kReflectance);
+  ParamValue excitation = m.require("excitation");
+  f.excitation = spectra.resolve(excitation, SpectrumRole::kReflectance);
+  ParamValue emission = m.require("emission");
+  f.emission = spectra.resolve(emission, SpectrumRole::kEmission);
+  f.quantumYield = numberIn(m.require("quantum_yield"), closedInterval(0.0, 1.0));
+  if (std::optional<double> at = firstWavelengthAboveOne(f.reflectance, f.excitation))
+    excitation.fail(excitation.label() + ": reflectance + excitation is " +
+                    formatNumber(f.reflectance.eval(*at) + f.excitation.eval(*at)) + " at " + formatNumber(*at) +
+                    " nm, but a surface cannot return more than it receives (at most 1)");
+  // The kernel divides by ∫ e(λ) λ dλ, positive unless e is zero everywhere.
+  if (!(f.emission.maxValue() > 0.0))
+    emission.fail(emission.label() + ": '" + f.emission.name() + "' is zero everywhere: nothing to re-emit");
+  return f;
+}
+
 }  // namespace
 
 std::vector<MaterialDesc> parseMaterials(const ParamSet& materials,
@@ -80,7 +99,7 @@ std::vector<MaterialDesc> parseMaterials(const ParamSet& materials,
     MaterialDesc d;
     d.name = name;
     d.where = where(m);
-    std::string type = m.requireChoice("type", {"diffuse", "conductor", "dielectric"});
+    std::string type = m.requireChoice("type", {"diffuse", "conductor", "dielectric", "fluorescent"});
     if (type == "diffuse") {
       DiffuseDesc diffuse;
       if (m.requireOneOf({"reflectance", "texture"}) == "reflectance")
@@ -88,6 +107,9 @@ std::vector<MaterialDesc> parseMaterials(const ParamSet& materials,
       else
         diffuse.texture = TextureDesc{textureFile(m.require("texture"), spectra), spectra.srgbBasis()};
       d.model = std::move(diffuse);
+      d.twoSided = m.getBool("two_sided", false);
+    } else if (type == "fluorescent") {
+      d.model = parseFluorescent(m, spectra);
       d.twoSided = m.getBool("two_sided", false);
     } else if (type == "conductor") {
       ConductorDesc c;

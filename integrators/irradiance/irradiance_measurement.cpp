@@ -133,7 +133,8 @@ IrradianceResults measureIrradiance(const Scene& scene, const SceneDescription& 
                   {"technique", nameOf(o.path.technique)},
                   {"cmisEpsilon", fmt::format("{}", o.cmisEpsilon)}};
 
-  WavelengthDistribution wavelengths = makeWavelengthSampler(o.wavelengths, lighting, scene.lights(), o.cmisEpsilon);
+  WavelengthDistribution wavelengths = makeWavelengthSampler(o.wavelengths, lighting, scene.lights(), o.cmisEpsilon,
+                                                             scene.materials());
   PathTracer tracer(scene, o.path);
   const Material receiver = whiteReceiver();
   const std::size_t perGroup = lighting.size(), channels = res.channels.size();

@@ -8,7 +8,8 @@ namespace phosphor {
 
 RenderOutcome renderScene(const Scene& scene, const RenderJob& job) {
   const RenderSettings& s = job.settings;
-  WavelengthDistribution wavelengths = makeWavelengthSampler(s.wavelengths, scene.sensor(), scene.lights(), s.cmisEpsilon);
+  WavelengthDistribution wavelengths = makeWavelengthSampler(s.wavelengths, scene.sensor(), scene.lights(), s.cmisEpsilon,
+                                                             scene.materials());
   PathRenderOptions options;
   options.path = pathSettingsOf(s);
   options.budget = job.budget;

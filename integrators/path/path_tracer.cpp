@@ -1,10 +1,12 @@
 #include "path_tracer.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <variant>
 
 #include "core/render/frame.h"
+#include "integrators/wavelength_samplers.h"
 
 namespace phosphor {
 
@@ -43,7 +45,52 @@ namespace phosphor {
 // whose material disperses (smooth or rough), the mainstream alternative, so
 // the two can be compared.
 
-PathTracer::PathTracer(const Scene& scene, const PathSettings& settings) : scene_(scene), settings_(settings) {}
+// Fluorescence (docs/fluorescence.md §2). At a fluorescent vertex the path
+// takes the elastic term (the diffuse model, beta / P_e) or shifts: the
+// prefix closes with A_m = beta_m / ((1 − P_e) Σ pi), a tuple of excitation
+// wavelengths ν is drawn from the material's pdf g, and from then on every
+// contribution c (in the new lanes) reaches the camera lanes through
+// toCamera · c, with toCamera ← toCamera · diag(A) · K, K_mn = κ(ν_n → λ_m)
+// / g(ν_n). The bookkeeping restarts at beta = pi = 1, and the vertex's
+// re-emission lobe is a unit-albedo Lambertian (κ is in the map).
+
+PathTracer::PathTracer(const Scene& scene, const PathSettings& settings) : scene_(scene), settings_(settings) {
+  for (const Material& m : scene_.materials()) {
+    excitation_.emplace_back();
+    if (const StokesEmission* f = m.fluorescence())
+      excitation_.back() = makeExcitationSampler(*f, scene_.lights(), kDefaultCmisEpsilon);
+  }
+}
+
+const WavelengthDistribution* PathTracer::excitationSampler(const Material& material) const {
+  const std::vector<Material>& all = scene_.materials();
+  if (!material.fluorescence() || &material < all.data() || &material >= all.data() + all.size()) return nullptr;
+  const std::optional<WavelengthDistribution>& g = excitation_[std::size_t(&material - all.data())];
+  return g ? &*g : nullptr;
+}
+
+namespace {
+
+using LaneMatrix = std::array<LaneSpectrum, kLanes>;  // [k][m]: row k, column m
+
+LaneSpectrum applied(const LaneMatrix& t, const LaneSpectrum& c) {
+  LaneSpectrum r(0.0);
+  for (int k = 0; k < kLanes; ++k)
+    for (int m = 0; m < kLanes; ++m) r[k] += t[k][m] * c[m];
+  return r;
+}
+
+LaneMatrix product(const LaneMatrix& a, const LaneMatrix& b) {
+  LaneMatrix r;
+  for (int k = 0; k < kLanes; ++k) {
+    r[k] = LaneSpectrum(0.0);
+    for (int m = 0; m < kLanes; ++m)
+      for (int n = 0; n < kLanes; ++n) r[k][n] += a[k][m] * b[m][n];
+  }
+  return r;
+}
+
+}  // namespace
 
 // Path reuse splits the path at its secondary vertex y (DESIGN.md §4): when
 // the observer takes y, contributions from there on go to the suffix
@@ -56,6 +103,11 @@ LaneSpectrum PathTracer::trace(const PathStart& start, const WavelengthSample& l
   const LightSet& lights = scene_.lights();
   lights.evaluate(lambda, scratch.powers);
   const LanePowers& powers = scratch.powers;
+  // The tuple the path carries: the camera's, until a fluorescent shift.
+  const WavelengthSample* tuple = &lambda;
+  WavelengthSample shiftedTuple;
+  bool shifted = false;
+  LaneMatrix toCamera;  // camera lane k's share of lane m's contributions, once shifted
 
   LaneSpectrum beta(1.0), pi(1.0), piBefore(0.0), radiance(0.0);
   LaneSpectrum* sink = &radiance;  // where contributions go: the pixel, or the reuse suffix
@@ -63,8 +115,9 @@ LaneSpectrum PathTracer::trace(const PathStart& start, const WavelengthSample& l
   for (LaneSpectrum& g : groups) g = LaneSpectrum(0.0);
   // Every term goes to the sink, and a pixel's also to its light's group.
   auto contribute = [&](std::size_t light, const LaneSpectrum& term) {
-    *sink += term;
-    if (!groups.empty() && sink == &radiance) groups[lights.groupOf(light)] += term;
+    LaneSpectrum camera = shifted ? applied(toCamera, term) : term;
+    *sink += camera;
+    if (!groups.empty() && sink == &radiance) groups[lights.groupOf(light)] += camera;
   };
   // The prefix's beta and pi, which a reuse suffix leaves out of its own.
   LaneSpectrum prefixBeta(1.0), prefixPi(1.0);
@@ -122,7 +175,9 @@ LaneSpectrum PathTracer::trace(const PathStart& start, const WavelengthSample& l
     const Material& material = *scatters;
     Frame frame = Frame::fromNormal(hit->shadingNormal);
     Vec3 wo = frame.toLocal(-direction);
-    if (observer && depth == 0) {
+    if (observer && shifted) {
+      // Path reuse shares tuples between pixels: a shifted path is not offered.
+    } else if (observer && depth == 0) {
       observer->primary(*hit, material, -direction);
     } else if (observer && depth == 1) {
       if (LaneSpectrum* suffix = observer->secondary(*hit, material)) {
@@ -146,6 +201,37 @@ LaneSpectrum PathTracer::trace(const PathStart& start, const WavelengthSample& l
     };
     const SurfacePoint here = hit->point();
 
+    // Fluorescence: the elastic term, or the shift (above). The pair of
+    // random numbers is drawn at every fluorescent vertex, whichever term.
+    bool reemits = false;
+    if (material.fluorescence()) {
+      Vec2 uTerm = sampler.next2D();  // x: which term, y: the excitation tuple
+      if (const WavelengthDistribution* g = excitationSampler(material)) {
+        double elastic = material.elasticProbability(sp, *tuple);
+        if (uTerm.x < elastic) {
+          beta *= 1.0 / elastic;
+        } else {
+          double sum = pi.sum();
+          if (!(sum > 0.0)) break;
+          const StokesEmission& fl = *material.fluorescence();
+          WavelengthSample next = g->sampleTuple(uTerm.y);
+          double closing = 1.0 / ((1.0 - elastic) * sum);
+          LaneMatrix step;
+          for (int m = 0; m < kLanes; ++m)
+            for (int n = 0; n < kLanes; ++n)
+              step[m][n] = beta[m] * closing * fl.kappa(next.lambda[n], tuple->lambda[m]) / next.pdf[n];
+          toCamera = shifted ? product(toCamera, step) : step;
+          shifted = true;
+          shiftedTuple = next;
+          tuple = &shiftedTuple;
+          lights.evaluate(*tuple, scratch.powers);
+          beta = pi = LaneSpectrum(1.0);
+          piBefore = LaneSpectrum(0.0);
+          reemits = true;
+        }
+      }
+    }
+
     // The mainstream alternative to MIS across lanes at dispersion: from the
     // first dispersive vertex on, the hero carries on alone. Done before
     // next-event estimation so that both techniques at this vertex, and all
@@ -165,12 +251,13 @@ LaneSpectrum PathTracer::trace(const PathStart& start, const WavelengthSample& l
       if (ls && !sameSide(ls->wi, wi.z)) ls.reset();
       if (ls && !ls->delta && settings_.technique == Technique::kBsdf) ls.reset();
     }
-    VertexScattering scattering = material.scatter(sp, wo, ls ? &wi : nullptr, uBsdf, uLobe, lambda);
+    VertexScattering scattering = reemits ? material.scatterReemission(wo, ls ? &wi : nullptr, uBsdf)
+                                          : material.scatter(sp, wo, ls ? &wi : nullptr, uBsdf, uLobe, *tuple);
     if (ls && !scattering.fLight.isZero()) {
       ++stats.rays;
       if (scene_.visible(here, ls->target)) {
         LaneSpectrum pTechniques = ls->selection * ls->pdfSolidAngle;
-        if (!ls->delta && settings_.technique == Technique::kMis) pTechniques += material.pdf(sp, wo, wi, lambda);
+        if (!ls->delta && settings_.technique == Technique::kMis) pTechniques += material.pdf(sp, wo, wi, *tuple);
         double sum = (pi * pTechniques).sum();
         if (sum > 0.0) contribute(ls->light, beta * scattering.fLight * ls->emitted * (1.0 / sum));
       }
@@ -197,7 +284,9 @@ LaneSpectrum PathTracer::trace(const PathStart& start, const WavelengthSample& l
     if (depth + 1 >= settings_.russianRouletteDepth) {
       int alive = 0;
       for (int k = 0; k < kLanes; ++k) alive += pi[k] > 0.0;
-      double weight = alive * (prefixBeta * beta).max() / (prefixPi * pi).sum();
+      // Shifted, the camera lanes' throughput is toCamera · beta.
+      double weight = shifted ? kLanes * (prefixBeta * applied(toCamera, beta)).max() / (prefixPi.max() * pi.sum())
+                              : alive * (prefixBeta * beta).max() / (prefixPi * pi).sum();
       double survive = std::min(0.95, weight);
       if (!(uRoulette < survive)) break;
       beta *= 1.0 / survive;

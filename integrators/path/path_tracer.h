@@ -19,6 +19,7 @@
 // hero and continuous MIS run the same tracer.
 
 #include <cstdint>
+#include <optional>
 #include <variant>
 #include <vector>
 
@@ -29,6 +30,7 @@
 #include "core/render/scene.h"
 #include "integrators/path/path_observer.h"
 #include "integrators/path/path_settings.h"
+#include "spectral/wavelength_distribution.h"
 
 namespace phosphor {
 
@@ -80,8 +82,13 @@ class PathTracer {
                      PathScratch& scratch, PathStats& stats, PathObserver* observer = nullptr) const;
 
  private:
+  // The excitation pdf of material i (docs/fluorescence.md §3), or null
+  // when it does not fluoresce or can re-emit nothing.
+  const WavelengthDistribution* excitationSampler(const Material& material) const;
+
   const Scene& scene_;
   PathSettings settings_;
+  std::vector<std::optional<WavelengthDistribution>> excitation_;  // per scene material
 };
 
 }  // namespace phosphor

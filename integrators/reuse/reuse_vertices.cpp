@@ -27,7 +27,9 @@ double reuseTechniquePdf(const ReuseVertices& l, const ReuseVertices& k) {
 }
 
 void ReuseRecorder::primary(const SurfaceHit& x, const Material& material, const Vec3& wo) {
-  if (!std::holds_alternative<DiffuseMaterial>(material.model())) return;
+  // Diffuse only; a fluorescent surface's re-emission shifts the tuple,
+  // which a block shares (docs/fluorescence.md §2).
+  if (!std::holds_alternative<DiffuseMaterial>(material.model()) || material.fluorescence()) return;
   if (!(glm::dot(wo, x.shadingNormal) > 0.0f || material.twoSided())) return;
   v_.primary = true;
   v_.x = x.position;
@@ -41,7 +43,8 @@ void ReuseRecorder::primary(const SurfaceHit& x, const Material& material, const
 }
 
 LaneSpectrum* ReuseRecorder::secondary(const SurfaceHit& y, const Material& material) {
-  if (!v_.primary || !std::holds_alternative<DiffuseMaterial>(material.model())) return nullptr;
+  if (!v_.primary || !std::holds_alternative<DiffuseMaterial>(material.model()) || material.fluorescence())
+    return nullptr;
   v_.y = y.position;
   v_.yShadingNormal = y.shadingNormal;
   v_.yGeometricNormal = y.geometricNormal;

@@ -50,6 +50,12 @@ TEST(HotPath, TracingAndAccumulatingAllocatesNothing) {
   dielectric.ior = CauchyIor{1.5, 0.0042, 0.0};
   glass.model = dielectric;
   d.materials.push_back(glass);
+  MaterialDesc brightened;  // fluorescent: the mercury lamp's 365 and 405 nm lines shift
+  brightened.name = "brightened";
+  brightened.model = FluorescentDesc{SpectrumTable::constant(0.4, 420, 830, "rho"),
+                                     SpectrumTable({330, 340, 400, 410}, {0.0, 0.6, 0.6, 0.0}, "a"),
+                                     SpectrumTable({400, 440, 520}, {0.0, 1.0, 0.0}, "e"), 0.8};
+  d.materials.push_back(brightened);
   auto addShape = [&](decltype(ShapeDesc::geometry) g, int material, Vec3 at) {
     ShapeDesc s;
     s.geometry = g;
@@ -60,6 +66,7 @@ TEST(HotPath, TracingAndAccumulatingAllocatesNothing) {
   addShape(BoxShape{{4, 0.1f, 4}}, 0, {0, -0.05f, 0});
   addShape(SphereShape{0.4f}, 1, {-0.6f, 0.4f, 0});
   addShape(SphereShape{0.4f}, 2, {0.6f, 0.4f, 0});
+  addShape(SphereShape{0.3f}, 3, {0, 0.3f, -0.8f});
   ShapeDesc panel;
   panel.geometry = RectangleShape{1, 1};
   panel.toWorld = glm::translate(Mat4(1.0f), Vec3(0, 2, 0)) * glm::rotate(Mat4(1.0f), kPi, Vec3(1, 0, 0));

@@ -145,7 +145,7 @@ const std::vector<ErrorCase> kCases = {
 
     // ---- materials
     {"UnknownMaterialType", 'm', material(R"("type": "plastic")"), 3,
-     "key 'type' must be one of: diffuse, conductor, dielectric (found 'plastic')"},
+     "key 'type' must be one of: diffuse, conductor, dielectric, fluorescent (found 'plastic')"},
     {"MissingMaterialType", 'm', material(R"("reflectance": 0.5)"), 3,
      "missing required key 'type' in materials.white"},
     {"MaterialNotAnObject", 'm', R"("white": "diffuse")", 3,

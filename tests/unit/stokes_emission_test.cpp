@@ -9,20 +9,15 @@
 #include <vector>
 
 #include "spectral/stokes_emission.h"
+#include "support/spectrum_fixtures.h"
 
 namespace phosphor {
 namespace {
 
-// A Gaussian emission band tabulated every 0.1 nm, symmetric about its centre.
+using test::midpointIntegral;
+
 SpectrumTable gaussianBand(double centre, double sigma, double halfWidth) {
-  std::vector<double> x, v;
-  int n = static_cast<int>(std::lround(2.0 * halfWidth / 0.1));
-  for (int i = 0; i <= n; ++i) {
-    double l = centre - halfWidth + 0.1 * i;
-    x.push_back(l);
-    v.push_back(std::exp(-0.5 * (l - centre) * (l - centre) / (sigma * sigma)));
-  }
-  return SpectrumTable(x, v, "gaussian band");
+  return test::gaussianBand(centre, sigma, halfWidth, 0.1);
 }
 
 // The brightener: excitation 0.9 on 340-390 nm.
@@ -30,21 +25,12 @@ SpectrumTable excitationBox() {
   return SpectrumTable({339.9, 340.0, 390.0, 390.1}, {0.0, 0.9, 0.9, 0.0}, "excitation");
 }
 
-// ∫_lo^hi f by the midpoint rule on n cells: converges as 1/n², blind to
-// where the tables' rows are.
-template <class F>
-double midpoint(F f, double lo, double hi, int n) {
-  double h = (hi - lo) / n, sum = 0.0;
-  for (int i = 0; i < n; ++i) sum += f(lo + (i + 0.5) * h);
-  return sum * h;
-}
-
 TEST(StokesEmission, UnderALineTheExitanceIsTheClosedForm) {
   // 365 nm absorbed with a = 0.9, re-emitted at 445 nm with q = 0.8: the
   // whole re-emitted power per unit irradiance at 365 nm is
   // q a 365 / 445, because ∫ e λ / ∫ e = 445 for a band symmetric about it.
   StokesEmission s(excitationBox(), gaussianBand(445.0, 12.0, 60.0), 0.8);
-  double perIrradiance = midpoint([&](double l) { return s.kappa(365.0, l); }, 380.0, 510.0, 200000);
+  double perIrradiance = midpointIntegral([&](double l) { return s.kappa(365.0, l); }, 380.0, 510.0, 200000);
   EXPECT_NEAR(perIrradiance, 0.8 * 0.9 * 365.0 / 445.0, 1e-7);
 }
 
@@ -56,7 +42,7 @@ TEST(StokesEmission, PhotonsAreConservedTimesTheYield) {
   StokesEmission s(excitation, emission, 0.65);
   for (double mu : {310.0, 365.0, 399.0, 412.5, 450.0, 471.3, 499.0}) {
     // From μ up, so that the rule never straddles the Stokes cut.
-    double photons = midpoint([&](double l) { return s.kappa(mu, l) * l; }, std::max(mu, 390.0), 610.0, 400000);
+    double photons = midpointIntegral([&](double l) { return s.kappa(mu, l) * l; }, std::max(mu, 390.0), 610.0, 400000);
     EXPECT_NEAR(photons, 0.65 * excitation.eval(mu) * mu, 1e-6 * mu) << "mu = " << mu;
   }
 }
@@ -66,7 +52,7 @@ TEST(StokesEmission, TheNormalisationIsExact) {
   StokesEmission s(excitationBox(), emission, 1.0);
   for (double mu : {350.0, 400.0, 415.0, 450.0, 511.7, 599.0}) {
     double lo = std::max(mu, 400.0);
-    double brute = midpoint([&](double l) { return emission.eval(l) * l; }, lo, 600.0, 400000);
+    double brute = midpointIntegral([&](double l) { return emission.eval(l) * l; }, lo, 600.0, 400000);
     EXPECT_NEAR(s.normalisation(mu), brute, 1e-7 * s.normalisation(350.0)) << "mu = " << mu;
   }
   EXPECT_EQ(s.normalisation(600.0), 0.0);

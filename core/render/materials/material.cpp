@@ -4,6 +4,8 @@
 #include <type_traits>
 
 #include "core/render/materials/local_directions.h"
+#include "core/render/shared/sampling.h"
+#include "spectral/spectrum_integral.h"
 #include "spectral/input_error.h"
 
 namespace phosphor {
@@ -71,6 +73,37 @@ VertexScattering Material::scatter(const ShadingPoint& sp, Vec3 wo, const Vec3* 
       model_);
 }
 
+Material::Material(DiffuseMaterial diffuse, bool twoSided, std::shared_ptr<const StokesEmission> fluorescence)
+    : model_(std::move(diffuse)), twoSided_(twoSided), fluorescence_(std::move(fluorescence)) {
+  const SpectrumTable& a = fluorescence_->excitation();
+  reemissionWeight_ = fluorescence_->quantumYield() * integrate(a) / (a.maxLambda() - a.minLambda());
+}
+
+double Material::elasticProbability(const ShadingPoint& sp, const WavelengthSample& lambda) const {
+  if (!fluorescence_) return 1.0;
+  double rho = std::get<DiffuseMaterial>(model_).reflectance(sp, lambda).sum() / kLanes;
+  return rho + reemissionWeight_ > 0.0 ? rho / (rho + reemissionWeight_) : 1.0;
+}
+
+VertexScattering Material::scatterReemission(Vec3 wo, const Vec3* wiLight, Vec2 u) const {
+  VertexScattering v;
+  bool mirror = twoSided_ && wo.z < 0.0f;
+  if (mirror) wo = otherSide(wo);
+  if (wo.z <= 0.0f) return v;
+  Vec3 wiL(0.0f);
+  if (wiLight) wiL = mirror ? otherSide(*wiLight) : *wiLight;
+  if (wiLight && wiL.z > 0.0f) v.fLight = LaneSpectrum(static_cast<double>(wiL.z) * kInvPiD);
+  Vec3 wi = toFloat(sampleCosineHemisphere(u.x, u.y));
+  if (wi.z > 0.0f) {
+    BsdfSample s;
+    s.wi = mirror ? otherSide(wi) : wi;
+    s.f = LaneSpectrum(static_cast<double>(wi.z) * kInvPiD);
+    s.pdf = LaneSpectrum(cosineHemispherePdf(wi.z));
+    v.sampled = s;
+  }
+  return v;
+}
+
 bool Material::isDispersive() const {
   const auto* d = std::get_if<DielectricMaterial>(&model_);
   return d && d->ior().dispersive();
@@ -86,10 +119,14 @@ Material makeMaterial(const MaterialDesc& desc) {
       using D = std::decay_t<decltype(d)>;
       if constexpr (std::is_same_v<D, DiffuseDesc>) return DiffuseMaterial(d);
       else if constexpr (std::is_same_v<D, ConductorDesc>) return ConductorMaterial(d);
+      else if constexpr (std::is_same_v<D, FluorescentDesc>) return DiffuseMaterial(DiffuseDesc{d.reflectance, {}});
       else return DielectricMaterial(d);
     }, desc.model);
   };
   try {
+    if (const auto* f = std::get_if<FluorescentDesc>(&desc.model))
+      return Material(std::get<DiffuseMaterial>(build()), desc.twoSided,
+                      std::make_shared<const StokesEmission>(f->excitation, f->emission, f->quantumYield));
     return Material(build(), desc.twoSided);
   } catch (const std::invalid_argument& e) {
     if (desc.where.file.empty()) throw;

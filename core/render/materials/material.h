@@ -13,6 +13,7 @@
 //   - Dielectrics are two-sided by nature (the inside is the −z side) and
 //     ignore the flag.
 
+#include <memory>
 #include <optional>
 #include <utility>
 #include <variant>
@@ -22,6 +23,7 @@
 #include "core/render/materials/dielectric.h"
 #include "core/render/materials/diffuse.h"
 #include "core/scene/scene_description.h"
+#include "spectral/stokes_emission.h"
 
 namespace phosphor {
 
@@ -37,6 +39,9 @@ struct VertexScattering {
 class Material {
  public:
   Material(MaterialModel model, bool twoSided) : model_(std::move(model)), twoSided_(twoSided) {}
+  // A fluorescent surface (docs/fluorescence.md): `diffuse` is its unshifted
+  // reflection, `fluorescence` its re-emission.
+  Material(DiffuseMaterial diffuse, bool twoSided, std::shared_ptr<const StokesEmission> fluorescence);
 
   LaneSpectrum eval(const ShadingPoint& sp, Vec3 wo, Vec3 wi, const WavelengthSample& lambda) const;
   LaneSpectrum pdf(const ShadingPoint& sp, Vec3 wo, Vec3 wi, const WavelengthSample& lambda) const;
@@ -55,9 +60,25 @@ class Material {
   const MaterialModel& model() const { return model_; }
   bool twoSided() const { return twoSided_; }
 
+  // Fluorescence: null for a material that does not fluoresce. The model is
+  // then the elastic reflection alone, and the path tracer chooses between
+  // it and the re-emission at each vertex (docs/fluorescence.md §2).
+  const StokesEmission* fluorescence() const { return fluorescence_.get(); }
+  // The probability of the elastic term, ρ̄ / (ρ̄ + q ā): ρ̄ the mean of the
+  // reflectance over the lanes, ā the excitation's mean over its table. A
+  // symmetric function of the tuple, so the same whichever lane is the
+  // hero. 1 for a material that does not fluoresce.
+  double elasticProbability(const ShadingPoint& sp, const WavelengthSample& lambda) const;
+  // The re-emission's directions: a Lambertian lobe of albedo 1 on every
+  // lane (the integrator applies κ), evaluated toward *wiLight and sampled
+  // by cosine, on the sides the material has. Same pdf as the model's.
+  VertexScattering scatterReemission(Vec3 wo, const Vec3* wiLight, Vec2 u) const;
+
  private:
   MaterialModel model_;
   bool twoSided_;
+  std::shared_ptr<const StokesEmission> fluorescence_;  // shared: Material is copied
+  double reemissionWeight_ = 0.0;                       // q ā
 };
 
 // Builds the material a description asks for. Invalid parameters throw: an
