@@ -115,5 +115,53 @@ TEST(FluorescentFurnace, WithoutExcitationOnlyTheLineRemains) {
   }
 }
 
+// The closed form on a patch: excitation 0.9 at 340-390 nm, a band
+// at 445 nm, q = 0.8, no reflectance, lit at normal incidence by a point
+// light whose spectrum is a line at 365 nm, in an otherwise black world.
+// Its radiance is L(λ) = κ(365 → λ) E₀ / π = q 0.9 · 365 e(λ) E₀ / (π N),
+// the camera reads K_m ∫ s_c L dλ. The camera's field of view is 0.5°, so
+// every pixel sees the patch's centre (E varies by under 2·10⁻⁴ over it).
+TEST(FluorescentPatch, UnderAUvLineReEmitsTheClosedForm) {
+  FluorescentFurnace f;  // its tables
+  const double intensity = 2.0, distance = 1.0;
+  SceneDescription d = emptyScene(8, Vec3(0.0f, -2.0f, 2.0f), Vec3(0.0f), 0.5f);
+  MaterialDesc m;
+  m.name = "brightener";
+  m.model = FluorescentDesc{SpectrumTable::constant(0.0, 400, 830, "black"), f.excitation, f.emission, f.q};
+  d.materials.push_back(m);
+  ShapeDesc patch;
+  patch.geometry = RectangleShape{1.0f, 1.0f};
+  patch.material = 0;
+  d.shapes.push_back(patch);
+  PointLightDesc uv;
+  uv.position = Vec3(0.0f, 0.0f, float(distance));
+  uv.emission = test::emission(f.line, EmissionUnit::kRadiometric, intensity);
+  d.pointLights.push_back(uv);
+
+  double n = midpoint([&](double l) { return f.emission.eval(l) * l; }, 390.0, 500.0);
+  double absorbed = midpoint([&](double mu) { return f.excitation.eval(mu) * mu * intensity * f.line.eval(mu); },
+                             360.0, 370.0) / (distance * distance);
+  for (WavelengthSampling w : {WavelengthSampling::kHero, WavelengthSampling::kCmis}) {
+    Scene scene(d, catalog());
+    WavelengthDistribution wavelengths =
+        makeWavelengthSampler(w, scene.sensor(), scene.lights(), kDefaultCmisEpsilon, scene.materials());
+    PathRenderOptions o;
+    o.budget.samplesPerPixel = 256;
+    o.path.maxDepth = 4;
+    o.seed = 17;
+    RenderOutcome out = renderPathTraced(scene, wavelengths, o);
+    for (std::size_t c = 0; c < 3; ++c) {
+      const SpectrumTable& s = d.sensor.channels()[c].response;
+      double expected =
+          kKm * midpoint([&](double l) { return s.eval(l) * f.q * f.emission.eval(l) * absorbed / (3.14159265358979323846 * n); }, 390.0,
+                         500.0);
+      MeanEstimate e = meanOf(pixels(out.film, c));
+      EXPECT_LT(std::abs(zScore(e, expected)), kZTestSigmas)
+          << (w == WavelengthSampling::kHero ? "hero " : "cmis ") << d.sensor.channels()[c].name << ": "
+          << describe(e, expected);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace phosphor::test
