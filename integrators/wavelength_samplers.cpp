@@ -9,17 +9,36 @@
 
 namespace phosphor {
 
+namespace {
+
+// x with every lamp's rows and the ends added, sorted, unique, within [lo, hi].
+std::vector<double> withLampRows(std::vector<double> x, const LightSet& lights, double lo, double hi) {
+  for (std::size_t l = 0; l < lights.size(); ++l)
+    for (double v : lights.emissionTable(l).wavelengths()) x.push_back(v);
+  x.push_back(lo);
+  x.push_back(hi);
+  std::sort(x.begin(), x.end());
+  x.erase(std::unique(x.begin(), x.end()), x.end());
+  x.erase(std::remove_if(x.begin(), x.end(), [&](double v) { return v < lo || v > hi; }), x.end());
+  return x;
+}
+
+// Σ_l Φ_l(λ).
+double lampPower(const LightSet& lights, double lambda) {
+  double phi = 0.0;
+  for (std::size_t l = 0; l < lights.size(); ++l) phi += lights.power(l, lambda);
+  return phi;
+}
+
+}  // namespace
+
 double reemissionWeight(const StokesEmission& fluorescence, const LightSet& lights) {
   // a μ Φ / N is smooth but not polynomial (N is a cubic's running
   // integral): Simpson's rule at 0.05 nm, enough for a weight.
   const SpectrumTable& a = fluorescence.excitation();
   const double lo = a.minLambda(), hi = std::min(a.maxLambda(), fluorescence.excitationLimit());
   if (!(hi > lo)) return 0.0;
-  auto f = [&](double mu) {
-    double phi = 0.0;
-    for (std::size_t l = 0; l < lights.size(); ++l) phi += lights.power(l, mu);
-    return fluorescence.excitationFactor(mu) * phi;  // q a(μ) μ / N(μ) · Φ(μ)
-  };
+  auto f = [&](double mu) { return fluorescence.excitationFactor(mu) * lampPower(lights, mu); };  // q a μ / N · Φ
   const int n = 2 * std::max(1, static_cast<int>(std::ceil((hi - lo) / 0.1)));
   const double h = (hi - lo) / n;
   double sum = f(lo) + f(hi);
@@ -52,22 +71,15 @@ PiecewiseQuadraticDistribution makeCmisDistribution(const Sensor& sensor, const 
   double wSensor = lightMass > 0.0 ? epsilon / sensorMass : 1.0 / sensorMass;
 
   std::vector<double> x = sensor.breakpoints();
-  for (std::size_t l = 0; l < lights.size(); ++l)
-    for (double v : lights.emissionTable(l).wavelengths()) x.push_back(v);
   for (const auto& [e, w] : reemission)
     for (double v : e->wavelengths()) x.push_back(v);
-  x.push_back(lo);
-  x.push_back(hi);
-  std::sort(x.begin(), x.end());
-  x.erase(std::unique(x.begin(), x.end()), x.end());
-  x.erase(std::remove_if(x.begin(), x.end(), [&](double v) { return v < lo || v > hi; }), x.end());
+  x = withLampRows(std::move(x), lights, lo, hi);
 
   // Sum of products of piecewise-linear tables: quadratic between breakpoints.
   auto f = [&](double lambda) {
     double s = sensor.envelope(lambda);
     if (s <= 0.0) return 0.0;
-    double phi = 0.0;
-    for (std::size_t l = 0; l < lights.size(); ++l) phi += lights.power(l, lambda);
+    double phi = lampPower(lights, lambda);
     for (const auto& [e, w] : reemission) phi += w * e->eval(lambda);
     return wLight * phi * s + wSensor * s;
   };
@@ -79,19 +91,8 @@ std::optional<WavelengthDistribution> makeExcitationSampler(const StokesEmission
   const SpectrumTable& a = fluorescence.excitation();
   const double lo = a.minLambda(), hi = std::min(a.maxLambda(), fluorescence.excitationLimit());
   if (!(hi > lo)) return std::nullopt;
-  std::vector<double> x(a.wavelengths().begin(), a.wavelengths().end());
-  for (std::size_t l = 0; l < lights.size(); ++l)
-    for (double v : lights.emissionTable(l).wavelengths()) x.push_back(v);
-  x.push_back(lo);
-  x.push_back(hi);
-  std::sort(x.begin(), x.end());
-  x.erase(std::unique(x.begin(), x.end()), x.end());
-  x.erase(std::remove_if(x.begin(), x.end(), [&](double v) { return v < lo || v > hi; }), x.end());
-  auto lit = [&](double mu) {
-    double phi = 0.0;
-    for (std::size_t l = 0; l < lights.size(); ++l) phi += lights.power(l, mu);
-    return a.eval(mu) * phi;
-  };
+  std::vector<double> x = withLampRows({a.wavelengths().begin(), a.wavelengths().end()}, lights, lo, hi);
+  auto lit = [&](double mu) { return a.eval(mu) * lampPower(lights, mu); };
   auto massOf = [&](const auto& f) {
     try {
       return PiecewiseQuadraticDistribution(x, f).integral();
