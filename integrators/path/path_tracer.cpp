@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 #include <variant>
 
 #include "core/render/frame.h"
@@ -64,7 +65,11 @@ PathTracer::PathTracer(const Scene& scene, const PathSettings& settings) : scene
 
 const WavelengthDistribution* PathTracer::excitationSampler(const Material& material) const {
   const std::vector<Material>& all = scene_.materials();
-  if (!material.fluorescence() || &material < all.data() || &material >= all.data() + all.size()) return nullptr;
+  // A surface start's material (a sensor's receiver) need not be the scene's:
+  // std::less orders pointers into different objects too.
+  std::less<const Material*> before;
+  if (!material.fluorescence() || before(&material, all.data()) || !before(&material, all.data() + all.size()))
+    return nullptr;
   const std::optional<WavelengthDistribution>& g = excitation_[std::size_t(&material - all.data())];
   return g ? &*g : nullptr;
 }
