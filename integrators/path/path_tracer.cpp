@@ -221,10 +221,14 @@ LaneSpectrum PathTracer::trace(const PathStart& start, const WavelengthSample& l
           const StokesEmission& fl = *material.fluorescence();
           WavelengthSample next = g->sampleTuple(uTerm.y);
           double closing = 1.0 / ((1.0 - elastic) * sum);
+          // κ(ν → λ) = factor(ν) e(λ) for ν < λ: each factor evaluated once.
+          LaneSpectrum perExcitation, perEmission;
+          for (int n = 0; n < kLanes; ++n) perExcitation[n] = fl.excitationFactor(next.lambda[n]) / next.pdf[n];
+          for (int m = 0; m < kLanes; ++m) perEmission[m] = beta[m] * closing * fl.emission().eval(tuple->lambda[m]);
           LaneMatrix step;
           for (int m = 0; m < kLanes; ++m)
             for (int n = 0; n < kLanes; ++n)
-              step[m][n] = beta[m] * closing * fl.kappa(next.lambda[n], tuple->lambda[m]) / next.pdf[n];
+              step[m][n] = next.lambda[n] < tuple->lambda[m] ? perEmission[m] * perExcitation[n] : 0.0;
           toCamera = shifted ? product(toCamera, step) : step;
           shifted = true;
           shiftedTuple = next;
