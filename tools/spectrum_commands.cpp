@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "builtin_catalog.h"
+#include "output_paths.h"
 #include "core/scene/params/param_set.h"
 #include "core/scene/spectrum_value.h"
 #include "spectral/atomic_file.h"
@@ -60,7 +61,8 @@ namespace {
 
 // A scene file's SPECTRUM form, resolved exactly as a scene resolves it
 // (relative files against the working folder).
-SpectrumFile resolveSpectrumForm(const std::string& json, const std::string& role) {
+SpectrumFile resolveSpectrumForm(const std::string& json, const std::string& role,
+                                 std::vector<std::filesystem::path>& filesRead) {
   ParamDocument doc = ParamDocument::parse(json, "the spectrum argument");
   SpectrumResolver resolver(builtinCatalog(), std::filesystem::current_path());
   SpectrumTable t = resolver.resolve(doc.root(), role == "emission" ? SpectrumRole::kEmission
@@ -71,16 +73,24 @@ SpectrumFile resolveSpectrumForm(const std::string& json, const std::string& rol
   file.metadata["role"] = role;
   file.columns = {"value"};
   file.tables.push_back(std::move(t));
+  filesRead = resolver.filesRead();
   return file;
 }
 
-void writeSpectrumCsv(const std::filesystem::path& path, const SpectrumFile& file) {
+// Written through OutputFiles (output_paths.h): never over a file it read.
+void writeSpectrumCsv(const std::filesystem::path& path, const SpectrumFile& file,
+                      const std::vector<std::filesystem::path>& inputs) {
+  OutputFiles outputs;
+  outputs.add("--write-csv", path);
+  for (const std::filesystem::path& in : inputs) outputs.protect("the spectrum's file", in);
+  outputs.check();
   const SpectrumTable& t = file.tables.front();
   std::string text = fmt::format("# name: {}\n# source: phosphor info {}\n", t.name(), file.path);
   text += "wavelength_nm," + file.columns.front() + "\n";
   for (std::size_t i = 0; i < t.size(); ++i)
     text += fmt::format("{:.17g},{:.17g}\n", t.wavelengths()[i], t.values()[i]);  // round-trips exactly
-  writeTextAtomically(path, text);
+  writeTextAtomically(outputs.stagingPath(path), text);
+  outputs.commit();
 }
 
 }  // namespace
@@ -95,14 +105,16 @@ int describeSpectrum(const SpectrumCommandOptions& options) {
                             nameOrFile.find('/') != std::string::npos ||
                             std::filesystem::symlink_status(nameOrFile, ec).type() !=
                                 std::filesystem::file_type::not_found);
-  SpectrumFile file = isForm   ? resolveSpectrumForm(nameOrFile, options.role)
+  std::vector<std::filesystem::path> filesRead;
+  if (isFile) filesRead.push_back(nameOrFile);
+  SpectrumFile file = isForm   ? resolveSpectrumForm(nameOrFile, options.role, filesRead)
                       : isFile ? readSpectrumCsv(nameOrFile)
                                : catalog.loadFile(catalog.require(nameOrFile));
   if (!options.writeCsv.empty()) {
     if (file.tables.size() != 1)
       throw std::runtime_error("--write-csv writes one spectrum, but " + file.path + " has " +
                                std::to_string(file.tables.size()) + " columns");
-    writeSpectrumCsv(options.writeCsv, file);
+    writeSpectrumCsv(options.writeCsv, file, filesRead);
   }
   const std::string& observerName = options.observer;
   Sensor observer = catalog.loadSensor(observerName);
