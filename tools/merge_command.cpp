@@ -79,7 +79,7 @@ void mergeImages(const std::vector<std::string>& paths, const std::string& outpu
     // Every setting that changes the estimate, and what the channels mean
     // (R, G, B in another colour space must not be averaged).
     for (const char* key : {"phosphor:scene", "phosphor:seed", "phosphor:integrator", "phosphor:wavelengths",
-                            "phosphor:cmisEpsilon", "phosphor:maxDepth", "phosphor:dispersion", "phosphor:technique",
+                            "phosphor:cmisEpsilon", "phosphor:maxDepth", "phosphor:branches", "phosphor:dispersion", "phosphor:technique",
                             "phosphor:reuseBlock", "phosphor:sensor", "phosphor:lightGroups", "phosphor:units", "phosphor:colorspace",
                             "phosphor:ocioConfig"})
       if (attribute(p.header, key) != attribute(a.header, key))

@@ -128,7 +128,7 @@ def translate(scene_path, data_dir, work_dir, resolution=None, max_depth=None, s
             "X": irregular(xbar), "Y": irregular(ybar), "Z": irregular(zbar)}
 
     render = desc.get("render", {})
-    check_keys(render, {"spp", "max_depth", "seed", "integrator", "reuse_block", "wavelengths", "dispersion"},
+    check_keys(render, {"spp", "max_depth", "seed", "integrator", "reuse_block", "branches", "wavelengths", "dispersion"},
                "render")
     depth = int(max_depth if max_depth is not None else render.get("max_depth", 16))
 

@@ -218,6 +218,9 @@ int runRender(const RenderCommandOptions& o) {
       {"phosphor:technique", nameOf(settings.technique)},
       {"phosphor:seed", countValue(settings.seed)},
       {"phosphor:maxDepth", int(settings.maxDepth)},
+      // Path reuse does not split (path_tracer.cpp, "Splitting").
+      {"phosphor:branches", settings.integrator == IntegratorKind::kPath ? MetadataValue(int(settings.branches))
+                                                                          : MetadataValue("n/a")},
       {"phosphor:sensor", scene.sensor().name()},
       // The light groups (one name: no group layers), in the layers' order.
       {"phosphor:lightGroups", joinNames(scene.lightGroups())},

@@ -34,6 +34,8 @@ CLI::Option* addChoiceFlag(CLI::App& command, const std::string& name, std::opti
 void addRenderSettingsFlags(CLI::App& command, RenderSettingsFlags& f, SettingsFlagsFor use) {
   command.add_option("--seed", f.seed, "Seed of the sampler (default: the scene's render.seed)");
   command.add_option("--max-depth", f.maxDepth, "Maximum number of scattering events (default: render.max_depth)");
+  command.add_option("--branches", f.branches,
+                     "Continuations per first vertex of a path, 1 to 16; 1 does not split (default: render.branches, 2)");
   addChoiceFlag(command, "--wavelengths", f.wavelengths, "Wavelength sampler (default: render.wavelengths)");
   command.add_option("--cmis-epsilon", f.cmisEpsilon, "Defensive fraction of the cmis pdf (default: render.cmis_epsilon, 0.05)");
   addChoiceFlag(command, "--dispersion", f.dispersion, "Dispersive lanes (default: render.dispersion)");
@@ -46,6 +48,7 @@ void addRenderSettingsFlags(CLI::App& command, RenderSettingsFlags& f, SettingsF
 
 void checkRenderSettingsFlags(const RenderSettingsFlags& f) {
   if (f.maxDepth) checkFlagRange("--max-depth", *f.maxDepth, kMaxDepthRange);
+  if (f.branches) checkFlagRange("--branches", *f.branches, kBranchesRange);
   if (f.reuseBlock) checkFlagRange("--reuse-block", *f.reuseBlock, kReuseBlockRange);
   if (f.cmisEpsilon) checkFlagRange("--cmis-epsilon", *f.cmisEpsilon, kCmisEpsilonRange);
   // --seed: CLI11 takes an unsigned 32-bit number only, kSeedRange.
@@ -54,6 +57,7 @@ void checkRenderSettingsFlags(const RenderSettingsFlags& f) {
 RenderSettings withFlags(RenderSettings s, const RenderSettingsFlags& f) {
   if (f.seed) s.seed = *f.seed;
   if (f.maxDepth) s.maxDepth = *f.maxDepth;
+  if (f.branches) s.branches = *f.branches;
   if (f.wavelengths) s.wavelengths = *f.wavelengths;
   if (f.cmisEpsilon) s.cmisEpsilon = *f.cmisEpsilon;
   if (f.dispersion) s.dispersion = *f.dispersion;

@@ -24,6 +24,7 @@ namespace phosphor {
 struct RenderSettingsFlags {
   std::optional<std::uint32_t> seed;
   std::optional<int> maxDepth;
+  std::optional<int> branches;
   std::optional<WavelengthSampling> wavelengths;
   std::optional<double> cmisEpsilon;
   std::optional<DispersionMode> dispersion;

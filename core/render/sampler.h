@@ -23,6 +23,7 @@ class PixelSampler {
   // Starts sample `index` of a pixel; the dimension counter restarts at 0.
   void start(int x, int y, std::uint32_t index) {
     pixelKey_ = hash(seed_ ^ hash(static_cast<std::uint32_t>(x) ^ hash(static_cast<std::uint32_t>(y))));
+    index_ = index;
     reversedIndex_ = reverseBits(index);
     pair_ = 0;
   }
@@ -35,6 +36,17 @@ class PixelSampler {
     start(x, y, index);
     pixelKey_ = hash(pixelKey_ ^ hash(batch * 0x9e3779b9u + 0x2545f491u));
   }
+
+  // Path splitting: branch b of k continues the current sample from pair
+  // `pair` on as sample index·k + b of the same sequence. The branches of a
+  // pixel's N samples are then N·k stratified points in every later pair,
+  // and each branch alone is uniform (its dimensions are those of a valid
+  // sample). The pairs before `pair` keep the sample's own index.
+  void branch(std::uint32_t pair, std::uint32_t b, std::uint32_t k) {
+    pair_ = pair;
+    reversedIndex_ = reverseBits(index_ * k + b);
+  }
+  std::uint32_t pairsUsed() const { return pair_; }
 
   // A 2D point in [0, 1)²; consumes one dimension pair.
   Vec2 next2D();
@@ -55,7 +67,7 @@ class PixelSampler {
   std::uint32_t reversedShuffle(std::uint32_t key) const;
   std::uint32_t seed_;
   // The sample index enters every scramble bit-reversed: reversed once here.
-  std::uint32_t pixelKey_ = 0, reversedIndex_ = 0, pair_ = 0;
+  std::uint32_t pixelKey_ = 0, index_ = 0, reversedIndex_ = 0, pair_ = 0;
 };
 
 }  // namespace phosphor

@@ -42,12 +42,18 @@ enum class Technique {
 // defensive share at that small price.
 inline constexpr double kDefaultCmisEpsilon = 0.05;
 
+// Measured (README, "Splitting at the first vertex"): on the Cornell boxes
+// 2 and 3 branches both cost 0.81–0.83 of the unsplit relMSE·t; 2 keeps a
+// pass, and so the time per spp, shorter.
+inline constexpr int kDefaultBranches = 2;
+
 struct RenderSettings {
   int spp = 64;       // the image's samples per pixel (sensors have their own, sensors.spp)
   int maxDepth = 16;  // scattering events: 1 = direct lighting
   std::uint32_t seed = 0;
   IntegratorKind integrator = IntegratorKind::kPath;
   int reuseBlock = 3;  // pixels per side of a path-reuse block
+  int branches = kDefaultBranches;  // continuations per first vertex of a path; 1 does not split
   WavelengthSampling wavelengths = WavelengthSampling::kCmis;
   double cmisEpsilon = kDefaultCmisEpsilon;  // the cmis pdf's defensive share
   DispersionMode dispersion = DispersionMode::kMis;

@@ -134,6 +134,7 @@ RenderSettings parseRender(const ParamSet& r) {
   }
   s.integrator = getNamed(r, "integrator", s.integrator);
   s.reuseBlock = getIntIn(r, "reuse_block", s.reuseBlock, kReuseBlockRange);
+  s.branches = getIntIn(r, "branches", s.branches, kBranchesRange);
   s.wavelengths = getNamed(r, "wavelengths", s.wavelengths);
   s.cmisEpsilon = getFloatIn(r, "cmis_epsilon", s.cmisEpsilon, kCmisEpsilonRange);
   s.dispersion = getNamed(r, "dispersion", s.dispersion);

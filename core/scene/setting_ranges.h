@@ -13,6 +13,7 @@ inline constexpr Interval kSppRange = atLeast(1);              // render.spp, --
 inline constexpr Interval kMaxDepthRange = atLeast(1);         // render.max_depth, --max-depth
 inline constexpr Interval kSeedRange = closedInterval(0.0, 4294967295.0);  // render.seed, --seed
 inline constexpr Interval kReuseBlockRange = closedInterval(1, 8);         // render.reuse_block, --reuse-block
+inline constexpr Interval kBranchesRange = closedInterval(1, 16);          // render.branches, --branches
 inline constexpr Interval kCmisEpsilonRange = closedInterval(0.0, 1.0);  // render.cmis_epsilon, --cmis-epsilon
 inline constexpr Interval kResolutionRange = atLeast(1);       // camera.resolution, --resolution
 inline constexpr Interval kSpectralBinsRange = closedInterval(1, 400);     // sensors.spectral_bins.count, --spectral-bins

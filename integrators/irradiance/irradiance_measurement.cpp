@@ -129,6 +129,7 @@ IrradianceResults measureIrradiance(const Scene& scene, const SceneDescription& 
   res.firstSample = o.firstSample;
   res.seed = o.seed;
   res.settings = {{"maxDepth", std::to_string(o.path.maxDepth)},
+                  {"branches", std::to_string(o.path.firstVertexBranches)},
                   {"dispersion", nameOf(o.path.dispersion)},
                   {"technique", nameOf(o.path.technique)},
                   {"cmisEpsilon", fmt::format("{}", o.cmisEpsilon)}};

@@ -9,7 +9,9 @@ namespace phosphor {
 
 struct PathSettings {
   int maxDepth = 16;  // scattering events: 1 = direct lighting (docs/scene-format.md, max_depth)
-  int russianRouletteDepth = 5;  // first bounce at which paths may be terminated (README, "Russian roulette")
+  int russianRouletteDepth = 5;
+  // Continuations per first vertex (path_tracer.cpp, "Splitting"): 1 does not split.
+  int firstVertexBranches = kDefaultBranches;  // first bounce at which paths may be terminated (README, "Russian roulette")
   DispersionMode dispersion = DispersionMode::kMis;
   Technique technique = Technique::kMis;
 };
@@ -19,6 +21,7 @@ inline PathSettings pathSettingsOf(const RenderSettings& r) {
   p.maxDepth = r.maxDepth;
   p.dispersion = r.dispersion;
   p.technique = r.technique;
+  p.firstVertexBranches = r.branches;
   return p;
 }
 

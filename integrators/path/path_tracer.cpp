@@ -93,6 +93,12 @@ LaneMatrix product(const LaneMatrix& a, const LaneMatrix& b) {
   return r;
 }
 
+// A direction is usable only where the geometric and shading normals agree
+// on the side; otherwise light would leak through the surface.
+bool sameSide(const Vec3& wiWorld, const Vec3& ng, float wiLocalZ) {
+  return (glm::dot(wiWorld, ng) > 0.0f) == (wiLocalZ > 0.0f);
+}
+
 }  // namespace
 
 // Path reuse splits the path at its secondary vertex y (DESIGN.md §4): when
@@ -117,8 +123,9 @@ LaneSpectrum PathTracer::trace(const PathStart& start, const WavelengthSample& l
   std::vector<LaneSpectrum>& groups = scratch.groupRadiance;  // empty with one light group
   for (LaneSpectrum& g : groups) g = LaneSpectrum(0.0);
   // Every term goes to the sink, and a pixel's also to its light's group.
+  double share = 1.0;  // a branch's weight, 1/k, once the path has split
   auto contribute = [&](std::size_t light, const LaneSpectrum& term) {
-    LaneSpectrum camera = shifted ? applied(toCamera, term) : term;
+    LaneSpectrum camera = (shifted ? applied(toCamera, term) : term) * share;
     *sink += camera;
     if (!groups.empty() && sink == &radiance) groups[lights.groupOf(light)] += camera;
   };
@@ -135,146 +142,18 @@ LaneSpectrum PathTracer::trace(const PathStart& start, const WavelengthSample& l
   }
   ++stats.paths;
 
-  for (int depth = 0;; ++depth) {
-    std::optional<SurfaceHit> hit;
-    if (depth == 0 && surface) {
-      hit = surface->hit;
-    } else {
-      ++stats.rays;
-      hit = scene_.intersect(origin, direction);
-    }
-    if (!hit) break;
-
-    // Emission reached by the camera ray or a BSDF sample.
-    // Light sampling covers it unless the last bounce was a delta; without
-    // light sampling (Technique::kBsdf) BSDF sampling stands alone, and
-    // without BSDF sampling (kNee) only what light sampling cannot reach.
-    const bool lightSamplingCovers = !lastDelta && settings_.technique != Technique::kBsdf;
-    if (hit->light >= 0 && (lastDelta || settings_.technique != Technique::kNee)) {
-      float cosLight = -glm::dot(hit->geometricNormal, direction);
-      LaneSpectrum le = lights.emittedRadiance(hit->light, cosLight, direction, powers);
-      if (!le.isZero()) {
-        LaneSpectrum denominator = pi;
-        if (lightSamplingCovers)
-          denominator += piBefore * lights.pdfOfHit(hit->light, hit->distance, cosLight, powers);
-        double sum = denominator.sum();
-        if (sum > 0.0) contribute(std::size_t(hit->light), beta * le * (1.0 / sum));
-      }
-    }
-    const Material* scatters = depth == 0 && surface ? surface->material
-                               : hit->material >= 0  ? &scene_.materials()[hit->material]
-                                                     : nullptr;
-    if (depth >= settings_.maxDepth || !scatters) break;
-
-    // Draw this bounce's random numbers together, so that every path uses
-    // the same dimensions for the same purpose (stratification); not before
-    // the path is known to scatter here, since a path that escapes needs none.
-    Vec2 uLightPoint = sampler.next2D();
-    Vec2 uBsdf = sampler.next2D();
-    Vec2 uChoices = sampler.next2D();  // x: which light, y: which BSDF lobe
-    double uLight = uChoices.x, uLobe = uChoices.y;
-    double uRoulette = sampler.next1D();
-
-    const Material& material = *scatters;
-    Frame frame = Frame::fromNormal(hit->shadingNormal);
-    Vec3 wo = frame.toLocal(-direction);
-    if (observer && shifted) {
-      // Path reuse shares tuples between pixels: a shifted path is not offered.
-    } else if (observer && depth == 0) {
-      observer->primary(*hit, material, -direction);
-    } else if (observer && depth == 1) {
-      if (LaneSpectrum* suffix = observer->secondary(*hit, material)) {
-        // Roulette keeps deciding on the whole path's throughput, as it
-        // would without reuse (any survival probability is unbiased; this
-        // one keeps the path lengths, and so the cost, of the path tracer).
-        prefixBeta = beta;
-        prefixPi = pi;
-        beta = pi = LaneSpectrum(1.0);
-        piBefore = LaneSpectrum(0.0);
-        sink = suffix;
-        *sink = LaneSpectrum(0.0);
-      }
-    }
-    ShadingPoint sp{hit->uv};
-    const Vec3& ng = hit->geometricNormal;
-    // A direction is usable only where the geometric and shading normals
-    // agree on the side; otherwise light would leak through the surface.
-    auto sameSide = [&](const Vec3& wiWorld, float wiLocalZ) {
-      return (glm::dot(wiWorld, ng) > 0.0f) == (wiLocalZ > 0.0f);
-    };
-    const SurfacePoint here = hit->point();
-
-    // Fluorescence: the elastic term, or the shift (above). The pair of
-    // random numbers is drawn at every fluorescent vertex, whichever term.
-    bool reemits = false;
-    if (material.fluorescence()) {
-      Vec2 uTerm = sampler.next2D();  // x: which term, y: the excitation tuple
-      if (const WavelengthDistribution* g = excitationSampler(material)) {
-        double elastic = material.elasticProbability(sp, *tuple);
-        if (uTerm.x < elastic) {
-          beta *= 1.0 / elastic;
-        } else {
-          double sum = pi.sum();
-          if (!(sum > 0.0)) break;
-          WavelengthSample next = g->sampleTuple(uTerm.y);
-          double closing = 1.0 / ((1.0 - elastic) * sum);
-          LaneMatrix step;
-          material.fluorescence()->atLanes(next, *tuple, step);  // κ(ν_n → λ_m)
-          for (int m = 0; m < kLanes; ++m)
-            for (int n = 0; n < kLanes; ++n) step[m][n] *= beta[m] * closing / next.pdf[n];
-          toCamera = shifted ? product(toCamera, step) : step;
-          shifted = true;
-          shiftedTuple = next;
-          tuple = &shiftedTuple;
-          lights.evaluate(*tuple, scratch.powers);
-          beta = pi = LaneSpectrum(1.0);
-          piBefore = LaneSpectrum(0.0);
-          reemits = true;
-        }
-      }
-    }
-
-    // The mainstream alternative to MIS across lanes at dispersion: from the
-    // first dispersive vertex on, the hero carries on alone. Done before
-    // next-event estimation so that both techniques at this vertex, and all
-    // later ones, are weighted over the hero only (their weights still sum
-    // to one).
-    if (settings_.dispersion == DispersionMode::kTerminateSecondary && material.isDispersive()) {
-      for (int k = 1; k < kLanes; ++k) beta[k] = pi[k] = piBefore[k] = 0.0;
-    }
-
-    // Next-event estimation: a light sample, and the BSDF toward it
-    // evaluated in the same call that samples the BSDF (Material::scatter).
-    std::optional<LightSample> ls;
-    Vec3 wi(0.0f);
-    if (material.hasNonDeltaLobe()) {
-      ls = lights.sample(hit->position, uLight, uLightPoint, powers);
-      if (ls) wi = frame.toLocal(ls->wi);
-      if (ls && !sameSide(ls->wi, wi.z)) ls.reset();
-      if (ls && !ls->delta && settings_.technique == Technique::kBsdf) ls.reset();
-    }
-    VertexScattering scattering = reemits ? material.scatterReemission(wo, ls ? &wi : nullptr, uBsdf)
-                                          : material.scatter(sp, wo, ls ? &wi : nullptr, uBsdf, uLobe, *tuple);
-    if (ls && !scattering.fLight.isZero()) {
-      ++stats.rays;
-      if (scene_.visible(here, ls->target)) {
-        LaneSpectrum pTechniques = ls->selection * ls->pdfSolidAngle;
-        if (!ls->delta && settings_.technique == Technique::kMis) pTechniques += material.pdf(sp, wo, wi, *tuple);
-        double sum = (pi * pTechniques).sum();
-        if (sum > 0.0) contribute(ls->light, beta * scattering.fLight * ls->emitted * (1.0 / sum));
-      }
-    }
-
-    // Continue by BSDF sampling at the hero.
-    std::optional<BsdfSample>& bs = scattering.sampled;
-    if (!bs) break;
+  // Continues the path from `here` along the sampled direction: the MIS
+  // bookkeeping, roulette and the next ray. False when the path ends.
+  auto advance = [&](const std::optional<BsdfSample>& bs, const Frame& frame, const Vec3& ng,
+                     const SurfacePoint& here, double uRoulette, int depth) {
+    if (!bs) return false;
     Vec3 wiWorld = frame.toWorld(bs->wi);
-    if (!sameSide(wiWorld, bs->wi.z)) break;
+    if (!sameSide(wiWorld, ng, bs->wi.z)) return false;
     piBefore = pi;
     beta *= bs->f;
     pi *= bs->pdf;
     double scale = pi.max();
-    if (!(scale > 0.0) || !std::isfinite(scale)) break;
+    if (!(scale > 0.0) || !std::isfinite(scale)) return false;
     beta *= 1.0 / scale;
     pi *= 1.0 / scale;
     piBefore *= 1.0 / scale;
@@ -282,7 +161,8 @@ LaneSpectrum PathTracer::trace(const PathStart& start, const WavelengthSample& l
 
     // Russian roulette on the largest per-lane estimator weight,
     // m·beta_j / Σ pi with m the lanes still alive: the throughput a
-    // single-wavelength tracer would carry.
+    // single-wavelength tracer would carry. A branch's share stays out of
+    // it: each branch is rouletted as the unsplit path would be.
     if (depth + 1 >= settings_.russianRouletteDepth) {
       int alive = 0;
       for (int k = 0; k < kLanes; ++k) alive += pi[k] > 0.0;
@@ -290,11 +170,203 @@ LaneSpectrum PathTracer::trace(const PathStart& start, const WavelengthSample& l
       double weight = shifted ? kLanes * (prefixBeta * applied(toCamera, beta)).max() / (prefixPi.max() * pi.sum())
                               : alive * (prefixBeta * beta).max() / (prefixPi * pi).sum();
       double survive = std::min(0.95, weight);
-      if (!(uRoulette < survive)) break;
+      if (!(uRoulette < survive)) return false;
       beta *= 1.0 / survive;
     }
     origin = offsetRayOrigin(here, wiWorld);
     direction = glm::normalize(wiWorld);
+    return true;
+  };
+
+  // Splitting at the first vertex (PathSettings::firstVertexBranches): the
+  // vertex, its emission and its light sample are shared; each of k
+  // branches samples its own continuation and counts 1/k. The expectation
+  // of the mean of k unbiased continuations is the continuation's, so the
+  // estimator stays unbiased; the indirect light, which carries most of
+  // the error, gets k samples for one camera ray and one light sample.
+  struct SplitVertex {
+    const Material* material;
+    ShadingPoint sp;
+    Frame frame;
+    Vec3 wo, ng;
+    SurfacePoint here;
+    LaneSpectrum beta, pi;
+    std::uint32_t pair;  // the sampler's first branch dimension
+  };
+  std::optional<SplitVertex> split;
+  const std::uint32_t branches = std::uint32_t(settings_.firstVertexBranches);
+
+  for (std::uint32_t branch = 0; branch == 0 || (split && branch < branches); ++branch) {
+    int firstDepth = 0;
+    if (branch > 0) {
+      const SplitVertex& v = *split;
+      beta = v.beta;
+      pi = v.pi;
+      if (shifted) {  // the last branch re-emitted: back to the camera's tuple
+        shifted = false;
+        tuple = &lambda;
+        lights.evaluate(lambda, scratch.powers);
+      }
+      sampler.branch(v.pair, branch, branches);
+      Vec2 uBsdf = sampler.next2D();
+      Vec2 uContinue = sampler.next2D();  // x: which BSDF lobe, y: roulette
+      VertexScattering scattering = v.material->scatter(v.sp, v.wo, nullptr, uBsdf, uContinue.x, lambda);
+      if (!advance(scattering.sampled, v.frame, v.ng, v.here, uContinue.y, 0)) continue;
+      firstDepth = 1;
+    }
+    for (int depth = firstDepth;; ++depth) {
+      std::optional<SurfaceHit> hit;
+      if (depth == 0 && surface) {
+        hit = surface->hit;
+      } else {
+        ++stats.rays;
+        hit = scene_.intersect(origin, direction);
+      }
+      if (!hit) break;
+
+      // Emission reached by the camera ray or a BSDF sample.
+      // Light sampling covers it unless the last bounce was a delta; without
+      // light sampling (Technique::kBsdf) BSDF sampling stands alone, and
+      // without BSDF sampling (kNee) only what light sampling cannot reach.
+      const bool lightSamplingCovers = !lastDelta && settings_.technique != Technique::kBsdf;
+      if (hit->light >= 0 && (lastDelta || settings_.technique != Technique::kNee)) {
+        float cosLight = -glm::dot(hit->geometricNormal, direction);
+        LaneSpectrum le = lights.emittedRadiance(hit->light, cosLight, direction, powers);
+        if (!le.isZero()) {
+          LaneSpectrum denominator = pi;
+          if (lightSamplingCovers)
+            denominator += piBefore * lights.pdfOfHit(hit->light, hit->distance, cosLight, powers);
+          double sum = denominator.sum();
+          if (sum > 0.0) contribute(std::size_t(hit->light), beta * le * (1.0 / sum));
+        }
+      }
+      const Material* scatters = depth == 0 && surface ? surface->material
+                                 : hit->material >= 0  ? &scene_.materials()[hit->material]
+                                                       : nullptr;
+      if (depth >= settings_.maxDepth || !scatters) break;
+
+      const Material& material = *scatters;
+      // The first vertex splits unless path reuse takes the path apart there,
+      // the vertex re-emits (its tuple would change per branch) or it is
+      // purely specular (one continuation is all there is).
+      const bool splits = depth == 0 && branches > 1 && !observer && !material.fluorescence() &&
+                          material.hasNonDeltaLobe();
+
+      // Draw this bounce's random numbers together, so that every path uses
+      // the same dimensions for the same purpose (stratification); not before
+      // the path is known to scatter here, since a path that escapes needs none.
+      // A split vertex draws its continuation's as branch 0 (sampler.h).
+      Vec2 uLightPoint = sampler.next2D();
+      Vec2 uBsdf;
+      double uLight, uLobe, uRoulette;
+      std::uint32_t branchPair = 0;
+      if (splits) {
+        uLight = sampler.next2D().x;
+        branchPair = sampler.pairsUsed();
+        sampler.branch(branchPair, 0, branches);
+        uBsdf = sampler.next2D();
+        Vec2 uContinue = sampler.next2D();
+        uLobe = uContinue.x;
+        uRoulette = uContinue.y;
+      } else {
+        uBsdf = sampler.next2D();
+        Vec2 uChoices = sampler.next2D();  // x: which light, y: which BSDF lobe
+        uLight = uChoices.x;
+        uLobe = uChoices.y;
+        uRoulette = sampler.next1D();
+      }
+
+      Frame frame = Frame::fromNormal(hit->shadingNormal);
+      Vec3 wo = frame.toLocal(-direction);
+      if (observer && shifted) {
+        // Path reuse shares tuples between pixels: a shifted path is not offered.
+      } else if (observer && depth == 0) {
+        observer->primary(*hit, material, -direction);
+      } else if (observer && depth == 1) {
+        if (LaneSpectrum* suffix = observer->secondary(*hit, material)) {
+          // Roulette keeps deciding on the whole path's throughput, as it
+          // would without reuse (any survival probability is unbiased; this
+          // one keeps the path lengths, and so the cost, of the path tracer).
+          prefixBeta = beta;
+          prefixPi = pi;
+          beta = pi = LaneSpectrum(1.0);
+          piBefore = LaneSpectrum(0.0);
+          sink = suffix;
+          *sink = LaneSpectrum(0.0);
+        }
+      }
+      ShadingPoint sp{hit->uv};
+      const Vec3& ng = hit->geometricNormal;
+      const SurfacePoint here = hit->point();
+
+      // Fluorescence: the elastic term, or the shift (above). The pair of
+      // random numbers is drawn at every fluorescent vertex, whichever term.
+      bool reemits = false;
+      if (material.fluorescence()) {
+        Vec2 uTerm = sampler.next2D();  // x: which term, y: the excitation tuple
+        if (const WavelengthDistribution* g = excitationSampler(material)) {
+          double elastic = material.elasticProbability(sp, *tuple);
+          if (uTerm.x < elastic) {
+            beta *= 1.0 / elastic;
+          } else {
+            double sum = pi.sum();
+            if (!(sum > 0.0)) break;
+            WavelengthSample next = g->sampleTuple(uTerm.y);
+            double closing = 1.0 / ((1.0 - elastic) * sum);
+            LaneMatrix step;
+            material.fluorescence()->atLanes(next, *tuple, step);  // κ(ν_n → λ_m)
+            for (int m = 0; m < kLanes; ++m)
+              for (int n = 0; n < kLanes; ++n) step[m][n] *= beta[m] * closing / next.pdf[n];
+            toCamera = shifted ? product(toCamera, step) : step;
+            shifted = true;
+            shiftedTuple = next;
+            tuple = &shiftedTuple;
+            lights.evaluate(*tuple, scratch.powers);
+            beta = pi = LaneSpectrum(1.0);
+            piBefore = LaneSpectrum(0.0);
+            reemits = true;
+          }
+        }
+      }
+
+      // The mainstream alternative to MIS across lanes at dispersion: from the
+      // first dispersive vertex on, the hero carries on alone. Done before
+      // next-event estimation so that both techniques at this vertex, and all
+      // later ones, are weighted over the hero only (their weights still sum
+      // to one).
+      if (settings_.dispersion == DispersionMode::kTerminateSecondary && material.isDispersive()) {
+        for (int k = 1; k < kLanes; ++k) beta[k] = pi[k] = piBefore[k] = 0.0;
+      }
+
+      // Next-event estimation: a light sample, and the BSDF toward it
+      // evaluated in the same call that samples the BSDF (Material::scatter).
+      std::optional<LightSample> ls;
+      Vec3 wi(0.0f);
+      if (material.hasNonDeltaLobe()) {
+        ls = lights.sample(hit->position, uLight, uLightPoint, powers);
+        if (ls) wi = frame.toLocal(ls->wi);
+        if (ls && !sameSide(ls->wi, ng, wi.z)) ls.reset();
+        if (ls && !ls->delta && settings_.technique == Technique::kBsdf) ls.reset();
+      }
+      VertexScattering scattering = reemits ? material.scatterReemission(wo, ls ? &wi : nullptr, uBsdf)
+                                            : material.scatter(sp, wo, ls ? &wi : nullptr, uBsdf, uLobe, *tuple);
+      if (ls && !scattering.fLight.isZero()) {
+        ++stats.rays;
+        if (scene_.visible(here, ls->target)) {
+          LaneSpectrum pTechniques = ls->selection * ls->pdfSolidAngle;
+          if (!ls->delta && settings_.technique == Technique::kMis) pTechniques += material.pdf(sp, wo, wi, *tuple);
+          double sum = (pi * pTechniques).sum();
+          if (sum > 0.0) contribute(ls->light, beta * scattering.fLight * ls->emitted * (1.0 / sum));
+        }
+      }
+
+      // Continue by BSDF sampling at the hero.
+      if (splits) {
+        split = SplitVertex{&material, sp, frame, wo, ng, here, beta, pi, branchPair};
+        share = 1.0 / branches;
+      }
+      if (!advance(scattering.sampled, frame, ng, here, uRoulette, depth)) break;
+    }
   }
 
   if (sink != &radiance && !sink->isFinite()) {

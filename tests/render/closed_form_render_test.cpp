@@ -29,6 +29,42 @@ TEST(ClosedFormRender, FurnaceSphere) {
   }
 }
 
+// Splitting at the first vertex (PathSettings::firstVertexBranches) keeps
+// the furnace's radiance for any number of branches: in the furnace every
+// bounce's light is indirect, so each branch carries most of the estimate.
+// The default (2) is FurnaceSphere's; 1 does not split. A split render is
+// a different estimator, so the same seed gives a different film.
+class SplitFurnace : public ::testing::TestWithParam<int> {};
+
+TEST_P(SplitFurnace, KeepsTheFurnaceRadiance) {
+  const double albedo = 0.7, scale = 0.01;
+  SpectrumTable fl11 = catalog().loadSpectrum("FL11");
+  Scene scene(furnaceScene(fl11, albedo, scale), catalog());
+  auto renderWith = [&](int branches) {
+    PathRenderOptions o;
+    o.budget.samplesPerPixel = 32;
+    o.path.maxDepth = 200;
+    o.path.firstVertexBranches = branches;
+    o.seed = 8;
+    WavelengthDistribution cmis = makeWavelengthSampler(WavelengthSampling::kCmis, scene.sensor(), scene.lights(),
+                                                        kDefaultCmisEpsilon, scene.materials());
+    RenderOutcome out = renderPathTraced(scene, cmis, o);
+    EXPECT_EQ(out.nonFinite, 0u);
+    return out;
+  };
+  RenderOutcome out = renderWith(GetParam());
+  for (std::size_t c = 0; c < 3; ++c) {
+    double expected = kKm * scale * integrateProduct(fl11, scene.sensor().channels()[c].response) / (1.0 - albedo);
+    MeanEstimate e = meanOf(pixels(out.film, c));
+    EXPECT_LT(std::abs(zScore(e, expected)), kZTestSigmas) << scene.sensor().channels()[c].name << ": " << describe(e, expected);
+  }
+  if (GetParam() != 1) {
+    EXPECT_NE(out.film.sums(), renderWith(1).film.sums());
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Branches, SplitFurnace, ::testing::Values(1, 3, 16));
+
 // A smooth, lossless, dispersive glass ball inside the furnace changes
 // nothing: radiance stays L_e / (1 − a) everywhere outside the glass (it is
 // η² times that inside). This exercises dispersion both ways: MIS across

@@ -163,5 +163,54 @@ TEST(FluorescentPatch, UnderAUvLineReEmitsTheClosedForm) {
   }
 }
 
+// Splitting at the first vertex (path_tracer.cpp, "Splitting") with a
+// fluorescent vertex further on: a branch that re-emits changes the tuple
+// the path carries, and the next branch must start from the camera's. The
+// camera sees only a grey ceiling, black in the UV, over the brightener
+// patch of the test above and its 365 nm point light, so all it sees is
+// the patch's glow, reflected: every contribution passes the split vertex
+// and then a re-emission. Split and unsplit renders must agree in
+// expectation (region z-tests); the unsplit estimator is the one the
+// closed forms above check.
+TEST(FluorescentSplitting, BranchesPastAReemittingVertexKeepTheExpectation) {
+  FluorescentFurnace f;  // its tables
+  SceneDescription d = emptyScene(24, Vec3(0.0f, 0.0f, 0.2f), Vec3(0.0f, 0.0f, 1.0f), 60.0f);
+  MaterialDesc brightener;
+  brightener.name = "brightener";
+  brightener.model = FluorescentDesc{SpectrumTable::constant(0.0, 400, 830, "black"), f.excitation, f.emission, f.q, {}, {}};
+  d.materials.push_back(brightener);
+  d.materials.push_back(diffuse("grey above 390 nm", SpectrumTable{{389.0, 391.0, 830.0}, {0.0, 0.8, 0.8}, "grey"}));
+  ShapeDesc patch;
+  patch.geometry = RectangleShape{2.0f, 2.0f};
+  patch.material = 0;
+  d.shapes.push_back(patch);
+  ShapeDesc ceiling;
+  ceiling.geometry = RectangleShape{3.0f, 3.0f};
+  ceiling.material = 1;
+  ceiling.toWorld = glm::translate(Mat4(1.0f), Vec3(0.0f, 0.0f, 1.0f)) *
+                    glm::rotate(Mat4(1.0f), glm::radians(180.0f), Vec3(1.0f, 0.0f, 0.0f));
+  d.shapes.push_back(ceiling);
+  PointLightDesc uv;
+  uv.position = Vec3(0.0f, 0.0f, 0.5f);
+  uv.emission = test::emission(f.line, EmissionUnit::kRadiometric, 2.0);
+  d.pointLights.push_back(uv);
+  Scene scene(d, catalog());
+  WavelengthDistribution cmis = makeWavelengthSampler(WavelengthSampling::kCmis, scene.sensor(), scene.lights(),
+                                                      kDefaultCmisEpsilon, scene.materials());
+  auto renderWith = [&](int branches, std::uint32_t seed) {
+    PathRenderOptions o;
+    o.budget.samplesPerPixel = 64;
+    o.path.maxDepth = 6;
+    o.path.firstVertexBranches = branches;
+    o.seed = seed;
+    RenderOutcome out = renderPathTraced(scene, cmis, o);
+    EXPECT_EQ(out.nonFinite, 0u);
+    return std::move(out.film);
+  };
+  Film unsplit = renderWith(1, 41);
+  ASSERT_GT(meanOf(pixels(unsplit, 1)).mean(), 0.0);  // the glow reaches the camera
+  expectSameExpectation(unsplit, renderWith(3, 42), "1 branch vs 3");
+}
+
 }  // namespace
 }  // namespace phosphor::test

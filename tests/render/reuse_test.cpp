@@ -42,6 +42,7 @@ Film renderPath(const Scene& scene, const WavelengthDistribution& w, int spp, st
   PathRenderOptions o;
   o.budget.samplesPerPixel = spp;
   o.path.maxDepth = maxDepth;
+  o.path.firstVertexBranches = 1;  // path reuse does not split: a block of one is this tracer
   o.seed = seed;
   return renderPathTraced(scene, w, o).film;
 }

@@ -63,5 +63,48 @@ TEST(PixelSampler, PixelsAndPairsAreDecorrelated) {
   EXPECT_NE(a, c);
 }
 
+// Path splitting (PathTracer, "Splitting"): branch b of k continues sample
+// i as sample i·k + b from the split pair on, and keeps sample i's own
+// points before it.
+TEST(PixelSampler, ABranchContinuesAsTheSampleOfItsSubIndex) {
+  PixelSampler s(4), plain(4);
+  const std::uint32_t i = 13, k = 3, b = 2, pair = 2;
+  s.start(6, 1, i);
+  plain.start(6, 1, i);
+  EXPECT_EQ(s.next2D(), plain.next2D());
+  EXPECT_EQ(s.next2D(), plain.next2D());
+  ASSERT_EQ(s.pairsUsed(), pair);
+  s.next2D();  // what the branch's dimensions replace
+  s.branch(pair, b, k);
+  plain.start(6, 1, i * k + b);
+  for (std::uint32_t skip = 0; skip < pair; ++skip) plain.next2D();
+  EXPECT_EQ(s.next2D(), plain.next2D());
+  EXPECT_EQ(s.next1D(), plain.next1D());
+}
+
+// So the k branches of N samples are N·k points of one (0,2)-sequence in
+// every later pair: for N·k = 2^m each elementary interval holds exactly
+// one, and no branch repeats another's point.
+TEST(PixelSampler, TheBranchesOfAPixelsSamplesAreStratifiedTogether) {
+  const int m = 8, k = 2, n = (1 << m) / k;
+  PixelSampler s(9);
+  std::vector<Vec2> points;
+  for (int i = 0; i < n; ++i) {
+    s.start(2, 3, static_cast<std::uint32_t>(i));
+    s.next2D();
+    std::uint32_t pair = s.pairsUsed();
+    for (int b = 0; b < k; ++b) {
+      s.branch(pair, std::uint32_t(b), std::uint32_t(k));
+      points.push_back(s.next2D());
+    }
+  }
+  for (int a = 0; a <= m; ++a) {
+    int cx = 1 << a, cy = 1 << (m - a);
+    std::set<int> cells;
+    for (const Vec2& p : points) cells.insert(int(p.x * cx) * cy + int(p.y * cy));
+    EXPECT_EQ(cells.size(), points.size()) << "intervals " << cx << "x" << cy;
+  }
+}
+
 }  // namespace
 }  // namespace phosphor

@@ -141,7 +141,7 @@ const std::vector<ErrorCase> kCases = {
      "key 'dispersion' must be one of: mis, terminate (found 'ignore')"},
     {"ReuseBlockTooLarge", 'r', R"("reuse_block": 9)", 6, "reuse_block"},
     {"UnknownRenderKey", 'r', R"("sp": 4)", 6,
-     "unknown key 'sp' in render (expected one of: spp, max_depth, seed, integrator, reuse_block, wavelengths, cmis_epsilon, dispersion)"},
+     "unknown key 'sp' in render (expected one of: spp, max_depth, seed, integrator, reuse_block, branches, wavelengths, cmis_epsilon, dispersion)"},
 
     // ---- materials
     {"UnknownMaterialType", 'm', material(R"("type": "plastic")"), 3,

@@ -81,6 +81,10 @@ constexpr Exclusion kExclusions[] = {
     {"hard-tiny-light", true, false},            // a 0.1 mm sphere lamp
     {"hard-high-ior", true, false},              // a 5 cm disk lamp, seen in near-mirror spheres
     {"hard-bright-line-dim-lamp", true, true},   // a 5 cm sphere lamp with a 532 nm laser line
+    // The glow comes from a 6 cm UV sphere lamp, which BSDF sampling must hit:
+    // its lower-right quadrant's Z gives t = -5.6 to -6.2 on three of six
+    // seeds at 32 spp, unsplit as split, and +0.8 on a seed that hit it.
+    {"brightener-uv", true, false},
     {"hard-narrow-line", false, true},           // a line narrower than 1 nm
     {"laser-plane", false, true},                // a 532 nm laser line
     {"line-lamps", false, true},                 // low-pressure sodium and mercury lines
