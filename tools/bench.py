@@ -295,6 +295,27 @@ def reuse_table(rows, scenes):
     return "\n".join(lines) + "\n"
 
 
+def processor():
+    """The CPU's model and widest vector extension: ratios against a renderer
+    that compiles for the host (Mitsuba's LLVM back end) depend on both."""
+    model, flags = "an unknown CPU", set()
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                key, _, value = line.partition(":")
+                if key.strip() == "model name":
+                    model = value.strip()
+                elif key.strip() == "flags":
+                    flags = set(value.split())
+                if model != "an unknown CPU" and flags:
+                    break
+    except OSError:
+        pass
+    widest = next((name for flag, name in (("avx512f", "AVX-512"), ("avx2", "AVX2"), ("avx", "AVX"))
+                   if flag in flags), "SSE")
+    return f"{model}, {widest}"
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--quick", action="store_true", help="a small run (a minute or two on 2 cores)")
@@ -363,8 +384,8 @@ def main():
     if args.mitsuba:
         table += "\nAgainst Mitsuba 3 at equal spp (relMSE·t over Mitsuba's; below 1 is better):\n\n" + \
             mitsuba_table(rows, names, args.techniques)
-    machine = f"{os.cpu_count()} cores, resolution {config['resolution'][0]}x{config['resolution'][1]}, " \
-              f"reference {config['reference_spp']} spp cmis"
+    machine = f"{os.cpu_count()} cores of {processor()}, resolution {config['resolution'][0]}x" \
+              f"{config['resolution'][1]}, reference {config['reference_spp']} spp cmis"
     (args.out / "equal_time.md").write_text(f"Equal-time relMSE·t ratios against hero ({machine}).\n\n" + table)
     print(table)
     bad = [r for r in rows if not all(math.isfinite(r[k]) for k in METRICS) or r["nonFinite"] > 0]
