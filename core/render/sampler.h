@@ -23,6 +23,7 @@ class PixelSampler {
   // Starts sample `index` of a pixel; the dimension counter restarts at 0.
   void start(int x, int y, std::uint32_t index) {
     pixelKey_ = hash(seed_ ^ hash(static_cast<std::uint32_t>(x) ^ hash(static_cast<std::uint32_t>(y))));
+    sampleKey_ = pixelKey_;
     index_ = index;
     reversedIndex_ = reverseBits(index);
     pair_ = 0;
@@ -34,17 +35,22 @@ class PixelSampler {
   // standard errors for quasi-random samples (integrators/irradiance/).
   void start(int x, int y, std::uint32_t index, std::uint32_t batch) {
     start(x, y, index);
-    pixelKey_ = hash(pixelKey_ ^ hash(batch * 0x9e3779b9u + 0x2545f491u));
+    pixelKey_ = sampleKey_ = hash(pixelKey_ ^ hash(batch * 0x9e3779b9u + 0x2545f491u));
   }
 
   // Path splitting: branch b of k continues the current sample from pair
   // `pair` on as sample index·k + b of the same sequence. The branches of a
   // pixel's N samples are then N·k stratified points in every later pair,
   // and each branch alone is uniform (its dimensions are those of a valid
-  // sample). The pairs before `pair` keep the sample's own index.
+  // sample). The pairs before `pair` keep the sample's own index. Past
+  // 2^32 the sub-index's high bits choose another scramble, so a sample
+  // index beyond 2^32 / k does not repeat an earlier sample's branches.
   void branch(std::uint32_t pair, std::uint32_t b, std::uint32_t k) {
+    const std::uint64_t sub = std::uint64_t(index_) * k + b;
     pair_ = pair;
-    reversedIndex_ = reverseBits(index_ * k + b);
+    reversedIndex_ = reverseBits(static_cast<std::uint32_t>(sub));
+    const auto high = static_cast<std::uint32_t>(sub >> 32);
+    pixelKey_ = high == 0 ? sampleKey_ : hash(sampleKey_ ^ hash(high * 0x85ebca6bu + 0x1b873593u));
   }
   std::uint32_t pairsUsed() const { return pair_; }
 
@@ -67,7 +73,8 @@ class PixelSampler {
   std::uint32_t reversedShuffle(std::uint32_t key) const;
   std::uint32_t seed_;
   // The sample index enters every scramble bit-reversed: reversed once here.
-  std::uint32_t pixelKey_ = 0, index_ = 0, reversedIndex_ = 0, pair_ = 0;
+  std::uint32_t pixelKey_ = 0, reversedIndex_ = 0, pair_ = 0;
+  std::uint32_t sampleKey_ = 0, index_ = 0;  // the sample's own key and index, for branch()
 };
 
 }  // namespace phosphor

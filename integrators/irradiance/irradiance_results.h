@@ -53,7 +53,7 @@ struct IrradianceResults {
   double seconds = 0.0;
   std::string wavelengths;
   // The other settings that change the estimate; merge refuses parts that
-  // differ in any ("maxDepth", "dispersion", "technique", "cmisEpsilon").
+  // differ in any ("maxDepth", "branches", "dispersion", "technique", "cmisEpsilon").
   std::vector<std::pair<std::string, std::string>> settings;
   InputHashes inputs;  // the scene and the files it read (core/scene/scene_inputs.h)
 

@@ -9,9 +9,9 @@ namespace phosphor {
 
 struct PathSettings {
   int maxDepth = 16;  // scattering events: 1 = direct lighting (docs/scene-format.md, max_depth)
-  int russianRouletteDepth = 5;
+  int russianRouletteDepth = 5;  // first bounce at which paths may be terminated (README, "Russian roulette")
   // Continuations per first vertex (path_tracer.cpp, "Splitting"): 1 does not split.
-  int firstVertexBranches = kDefaultBranches;  // first bounce at which paths may be terminated (README, "Russian roulette")
+  int firstVertexBranches = kDefaultBranches;
   DispersionMode dispersion = DispersionMode::kMis;
   Technique technique = Technique::kMis;
 };

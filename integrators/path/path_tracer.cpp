@@ -184,6 +184,11 @@ LaneSpectrum PathTracer::trace(const PathStart& start, const WavelengthSample& l
   // of the mean of k unbiased continuations is the continuation's, so the
   // estimator stays unbiased; the indirect light, which carries most of
   // the error, gets k samples for one camera ray and one light sample.
+  // At the split vertex one light sample and k BSDF samples close the path
+  // on a lamp, so the balance heuristic counts them as such (Veach 1997,
+  // §9.2, with n_L = 1 and n_B = k): both denominators hold p_L + k p_B,
+  // the light sample's at the vertex, each branch's, divided by its 1/k
+  // share, where it hits the lamp.
   struct SplitVertex {
     const Material* material;
     ShadingPoint sp;
@@ -210,7 +215,7 @@ LaneSpectrum PathTracer::trace(const PathStart& start, const WavelengthSample& l
       sampler.branch(v.pair, branch, branches);
       Vec2 uBsdf = sampler.next2D();
       Vec2 uContinue = sampler.next2D();  // x: which BSDF lobe, y: roulette
-      VertexScattering scattering = v.material->scatter(v.sp, v.wo, nullptr, uBsdf, uContinue.x, lambda);
+      VertexScattering scattering = v.material->scatter(v.sp, v.wo, nullptr, uBsdf, uContinue.x, *tuple);
       if (!advance(scattering.sampled, v.frame, v.ng, v.here, uContinue.y, 0)) continue;
       firstDepth = 1;
     }
@@ -234,8 +239,11 @@ LaneSpectrum PathTracer::trace(const PathStart& start, const WavelengthSample& l
         LaneSpectrum le = lights.emittedRadiance(hit->light, cosLight, direction, powers);
         if (!le.isZero()) {
           LaneSpectrum denominator = pi;
+          // Right after a split, the light sample competes with k BSDF
+          // samples (the branches), each counting 1/k (below, "Splitting").
           if (lightSamplingCovers)
-            denominator += piBefore * lights.pdfOfHit(hit->light, hit->distance, cosLight, powers);
+            denominator += piBefore * lights.pdfOfHit(hit->light, hit->distance, cosLight, powers) *
+                           (depth == 1 && split ? 1.0 / branches : 1.0);
           double sum = denominator.sum();
           if (sum > 0.0) contribute(std::size_t(hit->light), beta * le * (1.0 / sum));
         }
@@ -249,19 +257,21 @@ LaneSpectrum PathTracer::trace(const PathStart& start, const WavelengthSample& l
       // The first vertex splits unless path reuse takes the path apart there,
       // the vertex re-emits (its tuple would change per branch) or it is
       // purely specular (one continuation is all there is).
-      const bool splits = depth == 0 && branches > 1 && !observer && !material.fluorescence() &&
-                          material.hasNonDeltaLobe();
+      const bool splitLayout = depth == 0 && branches > 1 && !observer;
+      const bool splits = splitLayout && !material.fluorescence() && material.hasNonDeltaLobe();
 
       // Draw this bounce's random numbers together, so that every path uses
       // the same dimensions for the same purpose (stratification); not before
       // the path is known to scatter here, since a path that escapes needs none.
-      // A split vertex draws its continuation's as branch 0 (sampler.h).
+      // With splitting on, every first vertex draws its continuation's as
+      // branch 0 (sampler.h), whether it splits or not: an unsplit sample i
+      // then goes on as sample i·k, and never repeats another's branch.
       Vec2 uLightPoint = sampler.next2D();
       Vec2 uBsdf;
       double uLight, uLobe, uRoulette;
       std::uint32_t branchPair = 0;
-      if (splits) {
-        uLight = sampler.next2D().x;
+      if (splitLayout) {
+        uLight = sampler.next2D().x;  // the pair's y is left unused: the lobe is a branch's choice
         branchPair = sampler.pairsUsed();
         sampler.branch(branchPair, 0, branches);
         uBsdf = sampler.next2D();
@@ -354,7 +364,8 @@ LaneSpectrum PathTracer::trace(const PathStart& start, const WavelengthSample& l
         ++stats.rays;
         if (scene_.visible(here, ls->target)) {
           LaneSpectrum pTechniques = ls->selection * ls->pdfSolidAngle;
-          if (!ls->delta && settings_.technique == Technique::kMis) pTechniques += material.pdf(sp, wo, wi, *tuple);
+          if (!ls->delta && settings_.technique == Technique::kMis)
+            pTechniques += material.pdf(sp, wo, wi, *tuple) * (splits ? double(branches) : 1.0);
           double sum = (pi * pTechniques).sum();
           if (sum > 0.0) contribute(ls->light, beta * scattering.fLight * ls->emitted * (1.0 / sum));
         }

@@ -82,6 +82,18 @@ TEST(PixelSampler, ABranchContinuesAsTheSampleOfItsSubIndex) {
   EXPECT_EQ(s.next1D(), plain.next1D());
 }
 
+// Sample indices past 2^32 / k do not wrap onto earlier samples' branches.
+TEST(PixelSampler, BranchesOfLateSamplesDoNotRepeatEarlyOnes) {
+  PixelSampler s(4);
+  const std::uint32_t k = 2, early = 5, late = early + (1u << 31);  // late·k + b ≡ early·k + b (mod 2^32)
+  s.start(1, 1, early);
+  s.branch(0, 1, k);
+  Vec2 a = s.next2D();
+  s.start(1, 1, late);
+  s.branch(0, 1, k);
+  EXPECT_NE(s.next2D(), a);
+}
+
 // So the k branches of N samples are N·k points of one (0,2)-sequence in
 // every later pair: for N·k = 2^m each elementary interval holds exactly
 // one, and no branch repeats another's point.
