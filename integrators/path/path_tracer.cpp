@@ -99,6 +99,46 @@ bool sameSide(const Vec3& wiWorld, const Vec3& ng, float wiLocalZ) {
   return (glm::dot(wiWorld, ng) > 0.0f) == (wiLocalZ > 0.0f);
 }
 
+// A vertex's random numbers, drawn together so that every path uses the
+// same dimensions for the same purpose (stratification).
+struct VertexNumbers {
+  Vec2 lightPoint{0.0f}, bsdf{0.0f};
+  double light = 0.0, lobe = 0.0, roulette = 0.0;
+};
+
+VertexNumbers drawVertex(PixelSampler& sampler) {
+  VertexNumbers u;
+  u.lightPoint = sampler.next2D();
+  u.bsdf = sampler.next2D();
+  Vec2 choices = sampler.next2D();  // x: which light, y: which BSDF lobe
+  u.light = choices.x;
+  u.lobe = choices.y;
+  u.roulette = sampler.next1D();
+  return u;
+}
+
+// What each branch of a split vertex draws for itself, from its own
+// sub-sequence (PixelSampler::branch): its direction, lobe and roulette.
+void drawContinuation(PixelSampler& sampler, VertexNumbers& u) {
+  u.bsdf = sampler.next2D();
+  Vec2 c = sampler.next2D();
+  u.lobe = c.x;
+  u.roulette = c.y;
+}
+
+// A first vertex with splitting on: the light sample's numbers are the
+// sample's own, the continuation's branch 0's; `branchPair` is where the
+// branches' dimensions start.
+VertexNumbers drawSplitVertex(PixelSampler& sampler, std::uint32_t branches, std::uint32_t& branchPair) {
+  VertexNumbers u;
+  u.lightPoint = sampler.next2D();
+  u.light = sampler.next2D().x;  // the pair's y is left unused: the lobe is a branch's choice
+  branchPair = sampler.pairsUsed();
+  sampler.branch(branchPair, 0, branches);
+  drawContinuation(sampler, u);
+  return u;
+}
+
 }  // namespace
 
 // Path reuse splits the path at its secondary vertex y (DESIGN.md §4): when
@@ -213,10 +253,10 @@ LaneSpectrum PathTracer::trace(const PathStart& start, const WavelengthSample& l
         lights.evaluate(lambda, scratch.powers);
       }
       sampler.branch(v.pair, branch, branches);
-      Vec2 uBsdf = sampler.next2D();
-      Vec2 uContinue = sampler.next2D();  // x: which BSDF lobe, y: roulette
-      VertexScattering scattering = v.material->scatter(v.sp, v.wo, nullptr, uBsdf, uContinue.x, *tuple);
-      if (!advance(scattering.sampled, v.frame, v.ng, v.here, uContinue.y, 0)) continue;
+      VertexNumbers u;
+      drawContinuation(sampler, u);
+      VertexScattering scattering = v.material->scatter(v.sp, v.wo, nullptr, u.bsdf, u.lobe, *tuple);
+      if (!advance(scattering.sampled, v.frame, v.ng, v.here, u.roulette, 0)) continue;
       firstDepth = 1;
     }
     for (int depth = firstDepth;; ++depth) {
@@ -260,31 +300,13 @@ LaneSpectrum PathTracer::trace(const PathStart& start, const WavelengthSample& l
       const bool splitLayout = depth == 0 && branches > 1 && !observer;
       const bool splits = splitLayout && !material.fluorescence() && material.hasNonDeltaLobe();
 
-      // Draw this bounce's random numbers together, so that every path uses
-      // the same dimensions for the same purpose (stratification); not before
-      // the path is known to scatter here, since a path that escapes needs none.
+      // This bounce's random numbers: not drawn before the path is known to
+      // scatter here, since a path that escapes needs none.
       // With splitting on, every first vertex draws its continuation's as
       // branch 0 (sampler.h), whether it splits or not: an unsplit sample i
       // then goes on as sample i·k, and never repeats another's branch.
-      Vec2 uLightPoint = sampler.next2D();
-      Vec2 uBsdf;
-      double uLight, uLobe, uRoulette;
       std::uint32_t branchPair = 0;
-      if (splitLayout) {
-        uLight = sampler.next2D().x;  // the pair's y is left unused: the lobe is a branch's choice
-        branchPair = sampler.pairsUsed();
-        sampler.branch(branchPair, 0, branches);
-        uBsdf = sampler.next2D();
-        Vec2 uContinue = sampler.next2D();
-        uLobe = uContinue.x;
-        uRoulette = uContinue.y;
-      } else {
-        uBsdf = sampler.next2D();
-        Vec2 uChoices = sampler.next2D();  // x: which light, y: which BSDF lobe
-        uLight = uChoices.x;
-        uLobe = uChoices.y;
-        uRoulette = sampler.next1D();
-      }
+      const VertexNumbers u = splitLayout ? drawSplitVertex(sampler, branches, branchPair) : drawVertex(sampler);
 
       Frame frame = Frame::fromNormal(hit->shadingNormal);
       Vec3 wo = frame.toLocal(-direction);
@@ -353,13 +375,13 @@ LaneSpectrum PathTracer::trace(const PathStart& start, const WavelengthSample& l
       std::optional<LightSample> ls;
       Vec3 wi(0.0f);
       if (material.hasNonDeltaLobe()) {
-        ls = lights.sample(hit->position, uLight, uLightPoint, powers);
+        ls = lights.sample(hit->position, u.light, u.lightPoint, powers);
         if (ls) wi = frame.toLocal(ls->wi);
         if (ls && !sameSide(ls->wi, ng, wi.z)) ls.reset();
         if (ls && !ls->delta && settings_.technique == Technique::kBsdf) ls.reset();
       }
-      VertexScattering scattering = reemits ? material.scatterReemission(wo, ls ? &wi : nullptr, uBsdf)
-                                            : material.scatter(sp, wo, ls ? &wi : nullptr, uBsdf, uLobe, *tuple);
+      VertexScattering scattering = reemits ? material.scatterReemission(wo, ls ? &wi : nullptr, u.bsdf)
+                                            : material.scatter(sp, wo, ls ? &wi : nullptr, u.bsdf, u.lobe, *tuple);
       if (ls && !scattering.fLight.isZero()) {
         ++stats.rays;
         if (scene_.visible(here, ls->target)) {
@@ -376,7 +398,7 @@ LaneSpectrum PathTracer::trace(const PathStart& start, const WavelengthSample& l
         split = SplitVertex{&material, sp, frame, wo, ng, here, beta, pi, branchPair};
         share = 1.0 / branches;
       }
-      if (!advance(scattering.sampled, frame, ng, here, uRoulette, depth)) break;
+      if (!advance(scattering.sampled, frame, ng, here, u.roulette, depth)) break;
     }
   }
 
