@@ -43,8 +43,8 @@ enum class Technique {
 inline constexpr double kDefaultCmisEpsilon = 0.05;
 
 // Measured (README, "Splitting at the first vertex"): on the Cornell boxes
-// 2 and 3 branches both cost 0.81–0.83 of the unsplit relMSE·t; 2 keeps a
-// pass, and so the time per spp, shorter.
+// 2 branches cost 0.81–0.85 of the unsplit relMSE·t and 3 cost 0.82–0.91;
+// 2 is as good or better everywhere, and keeps a pass shorter.
 inline constexpr int kDefaultBranches = 2;
 
 struct RenderSettings {
