@@ -196,6 +196,12 @@ gtest_discover_tests(phosphor_hot_path_tests PROPERTIES LABELS render DISCOVERY_
 add_test(NAME bench.quick
   COMMAND ${CMAKE_SOURCE_DIR}/tools/bench.py --quick --phosphor $<TARGET_FILE:phosphor>
           --out ${CMAKE_CURRENT_BINARY_DIR}/bench-quick --cache ${CMAKE_CURRENT_BINARY_DIR}/bench-cache)
+# Embree's packet and stream queries answer as rtcIntersect1 does on the
+# glossy box's wavefronts (the tool exits 2 otherwise); its timings are the
+# README's.
+add_test(NAME bench.ray_bench_methods_agree
+  COMMAND phosphor_ray_bench ${CMAKE_SOURCE_DIR}/data/scenes/cornell-glossy.json --resolution 32 32 --spp 2 --repeat 1)
+set_tests_properties(bench.ray_bench_methods_agree PROPERTIES LABELS bench)
 add_test(NAME bench.quick_outputs
   COMMAND ${CMAKE_SOURCE_DIR}/tools/check_bench_outputs.py ${CMAKE_CURRENT_BINARY_DIR}/bench-quick
           cornell-fl11 line-lamps)

@@ -33,3 +33,8 @@ target_link_libraries(phosphor_cli PUBLIC phosphor_integrators phosphor_output p
 add_executable(phosphor phosphor_main.cpp)
 target_link_libraries(phosphor PRIVATE phosphor_cli)
 install(TARGETS phosphor RUNTIME DESTINATION bin)
+
+# Embree's single-ray, stream and packet queries on a scene's wavefronts
+# (issue 19): a benchmark, not installed.
+add_executable(phosphor_ray_bench ray_bench.cpp)
+target_link_libraries(phosphor_ray_bench PRIVATE phosphor_cli embree)
