@@ -152,6 +152,8 @@ LaneSpectrum PathTracer::trace(const PathStart& start, const WavelengthSample& l
   const LightSet& lights = scene_.lights();
   lights.evaluate(lambda, scratch.powers);
   const LanePowers& powers = scratch.powers;
+  TupleReflectances& reflectances = scratch.reflectances;
+  reflectances.newTuple();
   // The tuple the path carries: the camera's, until a fluorescent shift.
   const WavelengthSample* tuple = &lambda;
   WavelengthSample shiftedTuple;
@@ -231,6 +233,7 @@ LaneSpectrum PathTracer::trace(const PathStart& start, const WavelengthSample& l
   // share, where it hits the lamp.
   struct SplitVertex {
     const Material* material;
+    int materialIndex;  // into the scene's materials (its reflectance at the tuple); −1 for a surface start
     ShadingPoint sp;
     Frame frame;
     Vec3 wo, ng;
@@ -247,15 +250,19 @@ LaneSpectrum PathTracer::trace(const PathStart& start, const WavelengthSample& l
       const SplitVertex& v = *split;
       beta = v.beta;
       pi = v.pi;
+      ShadingPoint sp = v.sp;
       if (shifted) {  // the last branch re-emitted: back to the camera's tuple
         shifted = false;
         tuple = &lambda;
         lights.evaluate(lambda, scratch.powers);
+        reflectances.newTuple();
+        const SpectrumTable* t = v.materialIndex >= 0 ? v.material->reflectanceTable() : nullptr;
+        sp.tableReflectance = t ? reflectances.at(std::size_t(v.materialIndex), *t, *tuple) : nullptr;
       }
       sampler.branch(v.pair, branch, branches);
       VertexNumbers u;
       drawContinuation(sampler, u);
-      VertexScattering scattering = v.material->scatter(v.sp, v.wo, nullptr, u.bsdf, u.lobe, *tuple);
+      VertexScattering scattering = v.material->scatter(sp, v.wo, nullptr, u.bsdf, u.lobe, *tuple);
       if (!advance(scattering.sampled, v.frame, v.ng, v.here, u.roulette, 0)) continue;
       firstDepth = 1;
     }
@@ -328,6 +335,10 @@ LaneSpectrum PathTracer::trace(const PathStart& start, const WavelengthSample& l
         }
       }
       ShadingPoint sp{hit->uv};
+      // A surface start's material is not the scene's (no index to keep its reflectance under).
+      const int materialIndex = depth == 0 && surface ? -1 : hit->material;
+      if (const SpectrumTable* t = materialIndex >= 0 ? material.reflectanceTable() : nullptr)
+        sp.tableReflectance = reflectances.at(std::size_t(materialIndex), *t, *tuple);
       const Vec3& ng = hit->geometricNormal;
       const SurfacePoint here = hit->point();
 
@@ -354,6 +365,8 @@ LaneSpectrum PathTracer::trace(const PathStart& start, const WavelengthSample& l
             shiftedTuple = next;
             tuple = &shiftedTuple;
             lights.evaluate(*tuple, scratch.powers);
+            reflectances.newTuple();
+            sp.tableReflectance = nullptr;  // it was the old tuple's
             beta = pi = LaneSpectrum(1.0);
             piBefore = LaneSpectrum(0.0);
             reemits = true;
@@ -395,7 +408,7 @@ LaneSpectrum PathTracer::trace(const PathStart& start, const WavelengthSample& l
 
       // Continue by BSDF sampling at the hero.
       if (splits) {
-        split = SplitVertex{&material, sp, frame, wo, ng, here, beta, pi, branchPair};
+        split = SplitVertex{&material, materialIndex, sp, frame, wo, ng, here, beta, pi, branchPair};
         share = 1.0 / branches;
       }
       if (!advance(scattering.sampled, frame, ng, here, u.roulette, depth)) break;

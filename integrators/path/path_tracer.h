@@ -35,12 +35,35 @@
 namespace phosphor {
 
 // Per-thread scratch, allocated once.
+// Each material's reflectance table at the lanes of the tuple a path
+// carries, looked up on the first vertex that needs it (a Cornell sample
+// visits 6–7 vertices on 3 materials). A new tuple (a path, a fluorescent
+// shift, a branch back to the camera's tuple) invalidates every entry.
+class TupleReflectances {
+ public:
+  explicit TupleReflectances(std::size_t materials) : value_(materials), tuple_(materials, 0) {}
+  void newTuple() { ++current_; }
+  const LaneSpectrum* at(std::size_t material, const SpectrumTable& table, const WavelengthSample& lambda) {
+    if (tuple_[material] != current_) {
+      for (int j = 0; j < kLanes; ++j) value_[material][j] = table.eval(lambda.lambda[j]);
+      tuple_[material] = current_;
+    }
+    return &value_[material];
+  }
+
+ private:
+  std::vector<LaneSpectrum> value_;
+  std::vector<std::uint64_t> tuple_;  // the tuple each value was looked up for
+  std::uint64_t current_ = 1;
+};
+
 struct PathScratch {
   LanePowers powers;
   // With two or more light groups, R_j of the last path per group (the
   // terms whose light is in group g); empty with one group, which then
   // costs nothing.
   std::vector<LaneSpectrum> groupRadiance;
+  TupleReflectances reflectances{0};
 };
 
 struct PathStats {
@@ -67,7 +90,8 @@ class PathTracer {
 
   PathScratch makeScratch() const {
     const LightSet& lights = scene_.lights();
-    return {lights.makeScratch(), std::vector<LaneSpectrum>(lights.groupCount() > 1 ? lights.groupCount() : 0)};
+    return {lights.makeScratch(), std::vector<LaneSpectrum>(lights.groupCount() > 1 ? lights.groupCount() : 0),
+            TupleReflectances(scene_.materials().size())};
   }
 
   // Returns R_j per lane for one path (never NaN or Inf: a non-finite

@@ -37,6 +37,11 @@ namespace phosphor {
 // What a material may look at besides directions and wavelengths.
 struct ShadingPoint {
   Vec2 uv{0.0f};  // surface parameterisation, for textures
+  // The material's reflectance table (Material::reflectanceTable) at the
+  // lanes of the call's tuple, when the integrator keeps it for the path
+  // (PathScratch): a path's vertices on one material then share one
+  // lookup per lane. Null otherwise: the material looks the table up.
+  const LaneSpectrum* tableReflectance = nullptr;
 };
 
 struct BsdfSample {

@@ -26,6 +26,7 @@ LaneSpectrum DiffuseMaterial::reflectance(const ShadingPoint& sp, const Waveleng
     for (int j = 0; j < kLanes; ++j) r[j] = basis_->reflectance(rgb, lambda.lambda[j]);
     return r;
   }
+  if (sp.tableReflectance) return *sp.tableReflectance;
   for (int j = 0; j < kLanes; ++j) r[j] = reflectance_.eval(lambda.lambda[j]);
   return r;
 }

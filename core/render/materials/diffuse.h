@@ -57,6 +57,8 @@ class DiffuseMaterial {
 
   // Null without a texture.
   const RgbTexture* texture() const { return texture_.get(); }
+  // The reflectance table; null with a texture, whose spectra vary with sp.
+  const SpectrumTable* table() const { return texture_ ? nullptr : &reflectance_; }
 
  private:
   SpectrumTable reflectance_;

@@ -52,6 +52,13 @@ class Material {
   VertexScattering scatter(const ShadingPoint& sp, Vec3 wo, const Vec3* wiLight, Vec2 u, double uLobe,
                            const WavelengthSample& lambda) const;
   bool hasNonDeltaLobe() const;
+  // The one table whose values at the lanes are all that its reflectance
+  // depends on (a diffuse model without a texture), for an integrator to
+  // look up once per tuple (ShadingPoint::tableReflectance); else null.
+  const SpectrumTable* reflectanceTable() const {
+    const auto* d = std::get_if<DiffuseMaterial>(&model_);
+    return d ? d->table() : nullptr;
+  }
   // Its scattering depends on λ in direction, not only in value: a
   // dielectric whose IOR varies with λ. DispersionMode::kTerminateSecondary
   // keeps only the hero lane from such a vertex on.
