@@ -7,32 +7,13 @@
 #include <variant>
 
 #include "core/render/frame.h"
+#include "integrators/path/path_walk.h"
 #include "integrators/wavelength_samplers.h"
 
 namespace phosphor {
 
-// The MIS bookkeeping (DESIGN.md §3, "Practicalities").
-//
-// Along the path we carry, per lane, two running products with a common
-// scale M:
-//
-//   beta[j] = F_j / M     F_j = f(x̄_prefix, λ_j): BSDF values and cosines so far
-//   pi[k]   = P_k / M     P_k = p(x̄_prefix | λ_k): the pdf with which hero λ_k
-//                          would have sampled the same prefix
-//
-// Equation (3.1) only ever needs F_j / Σ P_k, in which M cancels, so after
-// every bounce we rescale by M = max_k P_k: pi stays in [0, 1] and cannot
-// overflow however long the path, and a lane whose pdf underflows to zero
-// simply drops out of the denominator. The hero's own pi[0] is positive
-// because the hero sampled the path.
-//
-// At a vertex, a contribution closes the path with technique t ∈ {light
-// sample, BSDF sample}; its denominator is Σ_k pi[k] · (p_L(λ_k) + p_B(λ_k)),
-// with p_L the light selection probability at λ_k times the solid-angle pdf
-// of the point, and p_B the BSDF's pdf at λ_k. When a BSDF-sampled ray hits
-// an emitter, pi already contains p_B; the light-sampling term uses the pi
-// from before that bounce (piBefore, kept in the same scale). Delta events
-// (specular bounces, point lights) have no competing technique.
+// The path's state and the MIS arithmetic are PathWalk's (path_walk.h);
+// trace() below decides what happens at each vertex.
 //
 // Technique::kBsdf and kNee (diagnostics) drop one technique: its terms
 // leave every denominator, and the other stands alone where it can reach
@@ -45,15 +26,6 @@ namespace phosphor {
 // kTerminateSecondary instead kills the secondary lanes at the first vertex
 // whose material disperses (smooth or rough), the mainstream alternative, so
 // the two can be compared.
-
-// Fluorescence (docs/fluorescence.md §2). At a fluorescent vertex the path
-// takes the elastic term (the diffuse model, beta / P_e) or shifts: the
-// prefix closes with A_m = beta_m / ((1 − P_e) Σ pi), a tuple of excitation
-// wavelengths ν is drawn from the material's pdf g, and from then on every
-// contribution c (in the new lanes) reaches the camera lanes through
-// toCamera · c, with toCamera ← toCamera · diag(A) · K, K_mn = κ(ν_n → λ_m)
-// / g(ν_n). The bookkeeping restarts at beta = pi = 1, and the vertex's
-// re-emission lobe is a unit-albedo Lambertian (κ is in the map).
 
 PathTracer::PathTracer(const Scene& scene, const PathSettings& settings) : scene_(scene), settings_(settings) {
   for (const Material& m : scene_.materials()) {
@@ -75,29 +47,6 @@ const WavelengthDistribution* PathTracer::excitationSampler(const Material& mate
 }
 
 namespace {
-
-LaneSpectrum applied(const LaneMatrix& t, const LaneSpectrum& c) {
-  LaneSpectrum r(0.0);
-  for (int k = 0; k < kLanes; ++k)
-    for (int m = 0; m < kLanes; ++m) r[k] += t[k][m] * c[m];
-  return r;
-}
-
-LaneMatrix product(const LaneMatrix& a, const LaneMatrix& b) {
-  LaneMatrix r;
-  for (int k = 0; k < kLanes; ++k) {
-    r[k] = LaneSpectrum(0.0);
-    for (int m = 0; m < kLanes; ++m)
-      for (int n = 0; n < kLanes; ++n) r[k][n] += a[k][m] * b[m][n];
-  }
-  return r;
-}
-
-// A direction is usable only where the geometric and shading normals agree
-// on the side; otherwise light would leak through the surface.
-bool sameSide(const Vec3& wiWorld, const Vec3& ng, float wiLocalZ) {
-  return (glm::dot(wiWorld, ng) > 0.0f) == (wiLocalZ > 0.0f);
-}
 
 // A vertex's random numbers, drawn together so that every path uses the
 // same dimensions for the same purpose (stratification).
@@ -150,75 +99,14 @@ VertexNumbers drawSplitVertex(PixelSampler& sampler, std::uint32_t branches, std
 LaneSpectrum PathTracer::trace(const PathStart& start, const WavelengthSample& lambda, PixelSampler& sampler,
                                PathScratch& scratch, PathStats& stats, PathObserver* observer) const {
   const LightSet& lights = scene_.lights();
-  lights.evaluate(lambda, scratch.powers);
-  const LanePowers& powers = scratch.powers;
-  TupleReflectances& reflectances = scratch.reflectances;
-  reflectances.newTuple();
-  // The tuple the path carries: the camera's, until a fluorescent shift.
-  const WavelengthSample* tuple = &lambda;
-  WavelengthSample shiftedTuple;
-  bool shifted = false;
-  LaneMatrix toCamera;  // camera lane k's share of lane m's contributions, once shifted
-
-  LaneSpectrum beta(1.0), pi(1.0), piBefore(0.0), radiance(0.0);
-  LaneSpectrum* sink = &radiance;  // where contributions go: the pixel, or the reuse suffix
-  std::vector<LaneSpectrum>& groups = scratch.groupRadiance;  // empty with one light group
-  for (LaneSpectrum& g : groups) g = LaneSpectrum(0.0);
-  // Every term goes to the sink, and a pixel's also to its light's group.
-  double share = 1.0;  // a branch's weight, 1/k, once the path has split
-  auto contribute = [&](std::size_t light, const LaneSpectrum& term) {
-    LaneSpectrum camera = (shifted ? applied(toCamera, term) : term) * share;
-    *sink += camera;
-    if (!groups.empty() && sink == &radiance) groups[lights.groupOf(light)] += camera;
-  };
-  // The prefix's beta and pi, which a reuse suffix leaves out of its own.
-  LaneSpectrum prefixBeta(1.0), prefixPi(1.0);
-  bool lastDelta = true;  // the camera vertex: no light-sampling technique competes
+  PathWalk walk(lambda, lights, scratch);
   const SurfaceStart* surface = std::get_if<SurfaceStart>(&start);
-  Vec3 origin(0.0f), direction(0.0f);  // a surface start traces its first ray from its own vertex
   if (surface) {
-    direction = -surface->wo;
+    walk.startAlong(Vec3(0.0f), -surface->wo);  // the first vertex is the start's own: no ray
   } else {
-    origin = std::get<CameraRay>(start).origin;
-    direction = std::get<CameraRay>(start).direction;
+    walk.startAlong(std::get<CameraRay>(start).origin, std::get<CameraRay>(start).direction);
   }
   ++stats.paths;
-
-  // Continues the path from `here` along the sampled direction: the MIS
-  // bookkeeping, roulette and the next ray. False when the path ends.
-  auto advance = [&](const std::optional<BsdfSample>& bs, const Frame& frame, const Vec3& ng,
-                     const SurfacePoint& here, double uRoulette, int depth) {
-    if (!bs) return false;
-    Vec3 wiWorld = frame.toWorld(bs->wi);
-    if (!sameSide(wiWorld, ng, bs->wi.z)) return false;
-    piBefore = pi;
-    beta *= bs->f;
-    pi *= bs->pdf;
-    double scale = pi.max();
-    if (!(scale > 0.0) || !std::isfinite(scale)) return false;
-    beta *= 1.0 / scale;
-    pi *= 1.0 / scale;
-    piBefore *= 1.0 / scale;
-    lastDelta = bs->delta;
-
-    // Russian roulette on the largest per-lane estimator weight,
-    // m·beta_j / Σ pi with m the lanes still alive: the throughput a
-    // single-wavelength tracer would carry. A branch's share stays out of
-    // it: each branch is rouletted as the unsplit path would be.
-    if (depth + 1 >= settings_.russianRouletteDepth) {
-      int alive = 0;
-      for (int k = 0; k < kLanes; ++k) alive += pi[k] > 0.0;
-      // Shifted, the camera lanes' throughput is toCamera · beta.
-      double weight = shifted ? kLanes * (prefixBeta * applied(toCamera, beta)).max() / (prefixPi.max() * pi.sum())
-                              : alive * (prefixBeta * beta).max() / (prefixPi * pi).sum();
-      double survive = std::min(0.95, weight);
-      if (!(uRoulette < survive)) return false;
-      beta *= 1.0 / survive;
-    }
-    origin = offsetRayOrigin(here, wiWorld);
-    direction = glm::normalize(wiWorld);
-    return true;
-  };
 
   // Splitting at the first vertex (PathSettings::firstVertexBranches): the
   // vertex, its emission and its light sample are shared; each of k
@@ -243,27 +131,20 @@ LaneSpectrum PathTracer::trace(const PathStart& start, const WavelengthSample& l
   };
   std::optional<SplitVertex> split;
   const std::uint32_t branches = std::uint32_t(settings_.firstVertexBranches);
+  const int rouletteDepth = settings_.russianRouletteDepth;
 
   for (std::uint32_t branch = 0; branch == 0 || (split && branch < branches); ++branch) {
     int firstDepth = 0;
     if (branch > 0) {
       const SplitVertex& v = *split;
-      beta = v.beta;
-      pi = v.pi;
       ShadingPoint sp = v.sp;
-      if (shifted) {  // the last branch re-emitted: back to the camera's tuple
-        shifted = false;
-        tuple = &lambda;
-        lights.evaluate(lambda, scratch.powers);
-        reflectances.newTuple();
-        const SpectrumTable* t = v.materialIndex >= 0 ? v.material->reflectanceTable() : nullptr;
-        sp.tableReflectance = t ? reflectances.at(std::size_t(v.materialIndex), *t, *tuple) : nullptr;
-      }
+      // The last branch re-emitted: back in the camera's tuple, its reflectance too.
+      if (walk.restart(v.beta, v.pi)) sp.tableReflectance = walk.reflectance(*v.material, v.materialIndex);
       sampler.branch(v.pair, branch, branches);
       VertexNumbers u;
       drawContinuation(sampler, u);
-      VertexScattering scattering = v.material->scatter(sp, v.wo, nullptr, u.bsdf, u.lobe, *tuple);
-      if (!advance(scattering.sampled, v.frame, v.ng, v.here, u.roulette, 0)) continue;
+      VertexScattering scattering = v.material->scatter(sp, v.wo, nullptr, u.bsdf, u.lobe, walk.tuple());
+      if (!walk.advance(scattering.sampled, v.frame, v.ng, v.here, u.roulette, 0, rouletteDepth)) continue;
       firstDepth = 1;
     }
     for (int depth = firstDepth;; ++depth) {
@@ -272,7 +153,7 @@ LaneSpectrum PathTracer::trace(const PathStart& start, const WavelengthSample& l
         hit = surface->hit;
       } else {
         ++stats.rays;
-        hit = scene_.intersect(origin, direction);
+        hit = scene_.intersect(walk.origin(), walk.direction());
       }
       if (!hit) break;
 
@@ -280,21 +161,11 @@ LaneSpectrum PathTracer::trace(const PathStart& start, const WavelengthSample& l
       // Light sampling covers it unless the last bounce was a delta; without
       // light sampling (Technique::kBsdf) BSDF sampling stands alone, and
       // without BSDF sampling (kNee) only what light sampling cannot reach.
-      const bool lightSamplingCovers = !lastDelta && settings_.technique != Technique::kBsdf;
-      if (hit->light >= 0 && (lastDelta || settings_.technique != Technique::kNee)) {
-        float cosLight = -glm::dot(hit->geometricNormal, direction);
-        LaneSpectrum le = lights.emittedRadiance(hit->light, cosLight, direction, powers);
-        if (!le.isZero()) {
-          LaneSpectrum denominator = pi;
-          // Right after a split, the light sample competes with k BSDF
-          // samples (the branches), each counting 1/k (below, "Splitting").
-          if (lightSamplingCovers)
-            denominator += piBefore * lights.pdfOfHit(hit->light, hit->distance, cosLight, powers) *
-                           (depth == 1 && split ? 1.0 / branches : 1.0);
-          double sum = denominator.sum();
-          if (sum > 0.0) contribute(std::size_t(hit->light), beta * le * (1.0 / sum));
-        }
-      }
+      // Right after a split, the light sample competes with k BSDF samples
+      // (the branches), each counting 1/k (above, "Splitting").
+      if (hit->light >= 0 && (walk.lastDelta() || settings_.technique != Technique::kNee))
+        walk.addEmission(*hit, !walk.lastDelta() && settings_.technique != Technique::kBsdf,
+                         depth == 1 && split ? 1.0 / branches : 1.0);
       const Material* scatters = depth == 0 && surface ? surface->material
                                  : hit->material >= 0  ? &scene_.materials()[hit->material]
                                                        : nullptr;
@@ -316,59 +187,36 @@ LaneSpectrum PathTracer::trace(const PathStart& start, const WavelengthSample& l
       const VertexNumbers u = splitLayout ? drawSplitVertex(sampler, branches, branchPair) : drawVertex(sampler);
 
       Frame frame = Frame::fromNormal(hit->shadingNormal);
-      Vec3 wo = frame.toLocal(-direction);
-      if (observer && shifted) {
+      Vec3 wo = frame.toLocal(-walk.direction());
+      if (observer && walk.shifted()) {
         // Path reuse shares tuples between pixels: a shifted path is not offered.
       } else if (observer && depth == 0) {
-        observer->primary(*hit, material, -direction);
+        observer->primary(*hit, material, -walk.direction());
       } else if (observer && depth == 1) {
-        if (LaneSpectrum* suffix = observer->secondary(*hit, material)) {
-          // Roulette keeps deciding on the whole path's throughput, as it
-          // would without reuse (any survival probability is unbiased; this
-          // one keeps the path lengths, and so the cost, of the path tracer).
-          prefixBeta = beta;
-          prefixPi = pi;
-          beta = pi = LaneSpectrum(1.0);
-          piBefore = LaneSpectrum(0.0);
-          sink = suffix;
-          *sink = LaneSpectrum(0.0);
-        }
+        // Roulette keeps deciding on the whole path's throughput, as it
+        // would without reuse (any survival probability is unbiased; this
+        // one keeps the path lengths, and so the cost, of the path tracer).
+        if (LaneSpectrum* suffix = observer->secondary(*hit, material)) walk.takeSuffix(suffix);
       }
       ShadingPoint sp{hit->uv};
       // A surface start's material is not the scene's (no index to keep its reflectance under).
       const int materialIndex = depth == 0 && surface ? -1 : hit->material;
-      if (const SpectrumTable* t = materialIndex >= 0 ? material.reflectanceTable() : nullptr)
-        sp.tableReflectance = reflectances.at(std::size_t(materialIndex), *t, *tuple);
+      sp.tableReflectance = walk.reflectance(material, materialIndex);
       const Vec3& ng = hit->geometricNormal;
       const SurfacePoint here = hit->point();
 
-      // Fluorescence: the elastic term, or the shift (above). The pair of
-      // random numbers is drawn at every fluorescent vertex, whichever term.
+      // Fluorescence: the elastic term, or the shift (path_walk.h). The pair
+      // of random numbers is drawn at every fluorescent vertex, whichever term.
       bool reemits = false;
       if (material.fluorescence()) {
         Vec2 uTerm = sampler.next2D();  // x: which term, y: the excitation tuple
         if (const WavelengthDistribution* g = excitationSampler(material)) {
-          double elastic = material.elasticProbability(sp, *tuple);
+          double elastic = material.elasticProbability(sp, walk.tuple());
           if (uTerm.x < elastic) {
-            beta *= 1.0 / elastic;
+            walk.scaleBeta(1.0 / elastic);
           } else {
-            double sum = pi.sum();
-            if (!(sum > 0.0)) break;
-            WavelengthSample next = g->sampleTuple(uTerm.y);
-            double closing = 1.0 / ((1.0 - elastic) * sum);
-            LaneMatrix step;
-            material.fluorescence()->atLanes(next, *tuple, step);  // κ(ν_n → λ_m)
-            for (int m = 0; m < kLanes; ++m)
-              for (int n = 0; n < kLanes; ++n) step[m][n] *= beta[m] * closing / next.pdf[n];
-            toCamera = shifted ? product(toCamera, step) : step;
-            shifted = true;
-            shiftedTuple = next;
-            tuple = &shiftedTuple;
-            lights.evaluate(*tuple, scratch.powers);
-            reflectances.newTuple();
+            if (!walk.shift(g->sampleTuple(uTerm.y), *material.fluorescence(), elastic)) break;
             sp.tableReflectance = nullptr;  // it was the old tuple's
-            beta = pi = LaneSpectrum(1.0);
-            piBefore = LaneSpectrum(0.0);
             reemits = true;
           }
         }
@@ -379,52 +227,40 @@ LaneSpectrum PathTracer::trace(const PathStart& start, const WavelengthSample& l
       // next-event estimation so that both techniques at this vertex, and all
       // later ones, are weighted over the hero only (their weights still sum
       // to one).
-      if (settings_.dispersion == DispersionMode::kTerminateSecondary && material.isDispersive()) {
-        for (int k = 1; k < kLanes; ++k) beta[k] = pi[k] = piBefore[k] = 0.0;
-      }
+      if (settings_.dispersion == DispersionMode::kTerminateSecondary && material.isDispersive()) walk.keepHeroOnly();
 
       // Next-event estimation: a light sample, and the BSDF toward it
       // evaluated in the same call that samples the BSDF (Material::scatter).
       std::optional<LightSample> ls;
       Vec3 wi(0.0f);
       if (material.hasNonDeltaLobe()) {
-        ls = lights.sample(hit->position, u.light, u.lightPoint, powers);
+        ls = lights.sample(hit->position, u.light, u.lightPoint, walk.powers());
         if (ls) wi = frame.toLocal(ls->wi);
         if (ls && !sameSide(ls->wi, ng, wi.z)) ls.reset();
         if (ls && !ls->delta && settings_.technique == Technique::kBsdf) ls.reset();
       }
-      VertexScattering scattering = reemits ? material.scatterReemission(wo, ls ? &wi : nullptr, u.bsdf)
-                                            : material.scatter(sp, wo, ls ? &wi : nullptr, u.bsdf, u.lobe, *tuple);
+      VertexScattering scattering =
+          reemits ? material.scatterReemission(wo, ls ? &wi : nullptr, u.bsdf)
+                  : material.scatter(sp, wo, ls ? &wi : nullptr, u.bsdf, u.lobe, walk.tuple());
       if (ls && !scattering.fLight.isZero()) {
         ++stats.rays;
         if (scene_.visible(here, ls->target)) {
-          LaneSpectrum pTechniques = ls->selection * ls->pdfSolidAngle;
+          std::optional<LaneSpectrum> bsdfPdf;  // BSDF sampling competes: k samples at a split vertex
           if (!ls->delta && settings_.technique == Technique::kMis)
-            pTechniques += material.pdf(sp, wo, wi, *tuple) * (splits ? double(branches) : 1.0);
-          double sum = (pi * pTechniques).sum();
-          if (sum > 0.0) contribute(ls->light, beta * scattering.fLight * ls->emitted * (1.0 / sum));
+            bsdfPdf = material.pdf(sp, wo, wi, walk.tuple()) * (splits ? double(branches) : 1.0);
+          walk.addLightSample(*ls, scattering.fLight, bsdfPdf);
         }
       }
 
       // Continue by BSDF sampling at the hero.
       if (splits) {
-        split = SplitVertex{&material, materialIndex, sp, frame, wo, ng, here, beta, pi, branchPair};
-        share = 1.0 / branches;
+        split = SplitVertex{&material, materialIndex, sp, frame, wo, ng, here, walk.beta(), walk.pi(), branchPair};
+        walk.setShare(1.0 / branches);
       }
-      if (!advance(scattering.sampled, frame, ng, here, u.roulette, depth)) break;
+      if (!walk.advance(scattering.sampled, frame, ng, here, u.roulette, depth, rouletteDepth)) break;
     }
   }
-
-  if (sink != &radiance && !sink->isFinite()) {
-    ++stats.nonFinite;
-    *sink = LaneSpectrum(0.0);
-  }
-  if (!radiance.isFinite()) {
-    ++stats.nonFinite;
-    for (LaneSpectrum& g : groups) g = LaneSpectrum(0.0);
-    return LaneSpectrum(0.0);
-  }
-  return radiance;
+  return walk.finish(stats);
 }
 
 }  // namespace phosphor
