@@ -34,7 +34,6 @@
 
 namespace phosphor {
 
-// Per-thread scratch, allocated once.
 // Each material's reflectance table at the lanes of the tuple a path
 // carries, looked up on the first vertex that needs it (a Cornell sample
 // visits 6–7 vertices on 3 materials). A new tuple (a path, a fluorescent
@@ -57,6 +56,7 @@ class TupleReflectances {
   std::uint64_t current_ = 1;
 };
 
+// Per-thread scratch, allocated once.
 struct PathScratch {
   LanePowers powers;
   // With two or more light groups, R_j of the last path per group (the
