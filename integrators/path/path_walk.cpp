@@ -56,7 +56,8 @@ void PathWalk::addEmission(const SurfaceHit& hit, bool lightSampling, double lig
   if (sum > 0.0) contribute(std::size_t(hit.light), beta_ * le * (1.0 / sum));
 }
 
-void PathWalk::addLightSample(const LightSample& ls, const LaneSpectrum& f, const std::optional<LaneSpectrum>& bsdfPdf) {
+void PathWalk::addLightSample(const LightSample& ls, const LaneSpectrum& f,
+                              const std::optional<LaneSpectrum>& bsdfPdf) {
   LaneSpectrum pTechniques = ls.selection * ls.pdfSolidAngle;
   if (bsdfPdf) pTechniques += *bsdfPdf;
   double sum = (pi_ * pTechniques).sum();
