@@ -138,6 +138,19 @@ Wavefronts makeWavefronts(const Scene& scene, int width, int height, int spp) {
   return w;
 }
 
+// What a closest-hit query found: the mesh and its triangle, or nothing.
+std::uint64_t hitKey(unsigned geomID, unsigned primID) {
+  return geomID == RTC_INVALID_GEOMETRY_ID ? ~std::uint64_t(0) : (std::uint64_t(geomID) << 32) | primID;
+}
+
+// The fraction of rays on which two methods' answers agree.
+template <typename T>
+double fractionSame(const std::vector<T>& a, const std::vector<T>& b) {
+  std::size_t same = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) same += a[i] == b[i];
+  return a.empty() ? 1.0 : double(same) / double(a.size());
+}
+
 double seconds(const std::function<void()>& f, int repeat) {
   double best = 1e30;
   for (int r = 0; r < repeat; ++r) {
@@ -150,7 +163,7 @@ double seconds(const std::function<void()>& f, int repeat) {
 
 // Packets of N rays in wavefront order; the last one partly valid.
 template <int N, typename Packet, typename Fn>
-void tracePackets(const std::vector<RTCRayHit>& in, std::vector<unsigned>& geom, Fn trace) {
+void tracePackets(const std::vector<RTCRayHit>& in, std::vector<std::uint64_t>& hits, Fn trace) {
   alignas(64) Packet p;
   alignas(64) int valid[N];
   for (std::size_t base = 0; base < in.size(); base += N) {
@@ -166,7 +179,7 @@ void tracePackets(const std::vector<RTCRayHit>& in, std::vector<unsigned>& geom,
     }
     trace(valid, p);
     for (int k = 0; k < N && base + k < in.size(); ++k)
-      geom[base + k] = p.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID ? RTC_INVALID_GEOMETRY_ID : p.hit.primID[k];
+      hits[base + k] = hitKey(p.hit.geomID[k], p.hit.primID[k]);
   }
 }
 
@@ -179,14 +192,10 @@ struct Row {
 std::vector<Row> benchIntersect(RTCScene scene, const std::vector<Ray>& rays, int repeat) {
   std::vector<RTCRayHit> in(rays.size());
   std::transform(rays.begin(), rays.end(), in.begin(), toRayHit);
-  std::vector<unsigned> single(in.size()), other(in.size());
+  std::vector<std::uint64_t> single(in.size()), other(in.size());
   RTCIntersectContext ctx;
   std::vector<Row> rows;
-  auto agreement = [&] {
-    std::size_t same = 0;
-    for (std::size_t i = 0; i < in.size(); ++i) same += single[i] == other[i];
-    return in.empty() ? 1.0 : double(same) / double(in.size());
-  };
+  auto agreement = [&] { return fractionSame(single, other); };
   auto rate = [&](double s) { return double(in.size()) / s; };
   double t = seconds(
       [&] {
@@ -194,7 +203,7 @@ std::vector<Row> benchIntersect(RTCScene scene, const std::vector<Ray>& rays, in
         for (std::size_t i = 0; i < in.size(); ++i) {
           RTCRayHit rh = in[i];
           rtcIntersect1(scene, &ctx, &rh);
-          single[i] = rh.hit.geomID == RTC_INVALID_GEOMETRY_ID ? RTC_INVALID_GEOMETRY_ID : rh.hit.primID;
+          single[i] = hitKey(rh.hit.geomID, rh.hit.primID);
         }
       },
       repeat);
@@ -210,7 +219,7 @@ std::vector<Row> benchIntersect(RTCScene scene, const std::vector<Ray>& rays, in
         },
         repeat);
     for (std::size_t i = 0; i < in.size(); ++i)
-      other[i] = stream[i].hit.geomID == RTC_INVALID_GEOMETRY_ID ? RTC_INVALID_GEOMETRY_ID : stream[i].hit.primID;
+      other[i] = hitKey(stream[i].hit.geomID, stream[i].hit.primID);
     const bool coherent = flag == RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
     rows.push_back({coherent ? "rtcIntersect1M, coherent" : "rtcIntersect1M, incoherent", rate(t), agreement()});
   }
@@ -238,11 +247,7 @@ std::vector<Row> benchOccluded(RTCScene scene, const std::vector<Ray>& rays, int
   std::vector<char> single(in.size()), other(in.size());
   RTCIntersectContext ctx;
   std::vector<Row> rows;
-  auto agreement = [&] {
-    std::size_t same = 0;
-    for (std::size_t i = 0; i < in.size(); ++i) same += single[i] == other[i];
-    return in.empty() ? 1.0 : double(same) / double(in.size());
-  };
+  auto agreement = [&] { return fractionSame(single, other); };
   auto rate = [&](double s) { return double(in.size()) / s; };
   double t = seconds(
       [&] {
