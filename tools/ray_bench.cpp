@@ -7,10 +7,9 @@
 // (packets), on one thread, printing rays per second and the agreement of
 // the hits with rtcIntersect1's.
 //
-// A benchmark, not part of the renderer: it includes Embree itself, builds
-// the scene with the renderer's flags (ROBUST, high build quality; see
-// core/render/embree_scene.cpp) and leaves out the renderer's shadow-ray
-// filter, so that every method runs the same query.
+// A benchmark, not part of the renderer: it includes Embree itself and
+// queries the renderer's own Embree scene (EmbreeScene::handle), leaving out
+// the renderer's shadow-ray filter, so that every method runs the same query.
 
 #include <embree3/rtcore.h>
 #include <fmt/core.h>
@@ -28,6 +27,7 @@
 #include <vector>
 
 #include "builtin_catalog.h"
+#include "core/render/embree_scene.h"
 #include "core/render/frame.h"
 #include "core/render/materials/local_directions.h"
 #include "core/render/scene.h"
@@ -50,28 +50,6 @@ struct Rng {
     return static_cast<float>(static_cast<std::uint32_t>(state >> 40)) * 0x1.0p-24f;
   }
 };
-
-RTCScene buildScene(RTCDevice device, const std::vector<TriangleMesh>& meshes) {
-  RTCScene scene = rtcNewScene(device);
-  rtcSetSceneFlags(scene, RTC_SCENE_FLAG_ROBUST);
-  rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_HIGH);
-  for (std::size_t id = 0; id < meshes.size(); ++id) {
-    const TriangleMesh& m = meshes[id];
-    RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
-    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                                          3 * sizeof(float), m.positions.size()));
-    for (std::size_t i = 0; i < m.positions.size(); ++i)
-      for (int c = 0; c < 3; ++c) v[3 * i + c] = m.positions[i][c];
-    auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                                               3 * sizeof(unsigned), m.triangleCount()));
-    std::copy(m.indices.begin(), m.indices.end(), idx);
-    rtcCommitGeometry(g);
-    rtcAttachGeometryByID(scene, g, static_cast<unsigned>(id));
-    rtcReleaseGeometry(g);
-  }
-  rtcCommitScene(scene);
-  return scene;
-}
 
 RTCRayHit toRayHit(const Ray& r) {
   RTCRayHit rh;
@@ -316,8 +294,8 @@ int main(int argc, char** argv) {
     const SpectrumCatalog& catalog = builtinCatalog();
     Scene scene(parseSceneFile(file, catalog), catalog);
     Wavefronts w = makeWavefronts(scene, width, height, spp);
-    RTCDevice device = rtcNewDevice(nullptr);
-    RTCScene rtc = buildScene(device, scene.meshes());
+    EmbreeScene embree(scene.meshes());  // the renderer's own build: flags, quality, geometry IDs
+    auto rtc = static_cast<RTCScene>(embree.handle());
     fmt::print("{}: {} triangles, {}x{}, {} spp, one thread, Embree {}.{}.{}, best of {}\n\n", file,
                scene.triangleCount(), width, height, spp, RTC_VERSION_MAJOR, RTC_VERSION_MINOR, RTC_VERSION_PATCH,
                repeat);
@@ -335,8 +313,6 @@ int main(int argc, char** argv) {
     print("bounce 1", w.bounce1.size(), benchIntersect(rtc, w.bounce1, repeat));
     print("bounce 2", w.bounce2.size(), benchIntersect(rtc, w.bounce2, repeat));
     print("shadow", w.shadow.size(), benchOccluded(rtc, w.shadow, repeat));
-    rtcReleaseScene(rtc);
-    rtcReleaseDevice(device);
     // Every method runs the same query, so their answers must agree: a
     // speed-up with other hits would be a packet built wrong, not a gain.
     if (worst < 0.999) {

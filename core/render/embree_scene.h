@@ -1,6 +1,7 @@
 #pragma once
-// Ray queries through Embree 3. embree_scene.cpp is the only translation
-// unit that includes <embree3/rtcore.h>: the device, the scene (one triangle
+// Ray queries through Embree 3. embree_scene.cpp is the renderer's only
+// translation unit that includes <embree3/rtcore.h> (the benchmark
+// tools/ray_bench.cpp is the other): the device, the scene (one triangle
 // geometry per mesh, geometry ID = mesh index, RTC_SCENE_FLAG_ROBUST), and
 // per-thread rtcIntersect1 / rtcOccluded1.
 //
@@ -56,6 +57,10 @@ class EmbreeScene {
   // `ignoreB`; t in units of |direction|, which need not be unit.
   bool occluded(const Vec3& origin, const Vec3& direction, float tMax, PrimitiveRef ignoreA,
                 PrimitiveRef ignoreB) const;
+
+  // The committed RTCScene, for a tool that queries Embree itself
+  // (tools/ray_bench.cpp: packets and streams on the renderer's own scene).
+  void* handle() const { return scene_; }
 
  private:
   EmbreeDevice device_;
