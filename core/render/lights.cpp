@@ -106,13 +106,19 @@ void LightSet::evaluate(const WavelengthSample& lambda, LanePowers& out) const {
 
 std::optional<LightSample> LightSet::sample(const Vec3& p, double uLight, const Vec2& uPoint,
                                             const LanePowers& powers) const {
-  if (lights_.empty() || !(powers.total[0] > 0.0)) return std::nullopt;
+  LightSample s;
+  if (!sample(p, uLight, uPoint, powers, s)) return std::nullopt;
+  return s;
+}
+
+bool LightSet::sample(const Vec3& p, double uLight, const Vec2& uPoint, const LanePowers& powers,
+                      LightSample& s) const {
+  if (lights_.empty() || !(powers.total[0] > 0.0)) return false;
   double target = uLight * powers.heroCdf.back();
   auto it = std::upper_bound(powers.heroCdf.begin(), powers.heroCdf.end(), target);
   std::size_t l = std::min<std::size_t>(it - powers.heroCdf.begin(), lights_.size() - 1);
   while (l > 0 && powers.perLight[l][0] <= 0.0) --l;  // u at the very top
 
-  LightSample s;
   s.light = static_cast<std::uint32_t>(l);
   s.selection = safeDivide(powers.perLight[l], powers.total);
   const Light& light = lights_[l];
@@ -132,18 +138,19 @@ std::optional<LightSample> LightSet::sample(const Vec3& p, double uLight, const 
     const Vec3& n = a->triangleFrame[t].normal;
     Vec3 d = q - p;
     float dist2 = glm::dot(d, d);
-    if (!(dist2 > 0.0f)) return std::nullopt;
+    if (!(dist2 > 0.0f)) return false;
     s.distance = std::sqrt(dist2);
     s.wi = d / s.distance;
     float cosLight = -glm::dot(n, s.wi);
-    if (cosLight <= 0.0f && !a->twoSided) return std::nullopt;
+    if (cosLight <= 0.0f && !a->twoSided) return false;
     float c = std::abs(cosLight);
-    if (c < 1e-7f) return std::nullopt;
+    if (c < 1e-7f) return false;
+    s.delta = false;
     s.pdfSolidAngle = double(dist2) / (double(a->area) * c);
     s.emitted = powers.emission[l];
     if (a->table) s.emitted = a->photometricFactor(-s.wi, c) * s.emitted;
     s.target = {q, n, a->triangleFrame[t].error, {a->mesh, static_cast<std::uint32_t>(t)}};
-    return s;
+    return true;
   }
   // Point, spot and luminaire lights: a delta in position.
   const auto* spot = std::get_if<SpotLight>(&light);
@@ -151,7 +158,7 @@ std::optional<LightSample> LightSet::sample(const Vec3& p, double uLight, const 
   const Vec3 position = spot ? spot->position : luminaire ? luminaire->position : std::get<PointLight>(light).position;
   Vec3 d = position - p;
   float dist2 = glm::dot(d, d);
-  if (!(dist2 > 0.0f)) return std::nullopt;
+  if (!(dist2 > 0.0f)) return false;
   s.distance = std::sqrt(dist2);
   s.wi = d / s.distance;
   s.delta = true;
@@ -159,10 +166,10 @@ std::optional<LightSample> LightSet::sample(const Vec3& p, double uLight, const 
   float scale = 1.0f / dist2;
   if (spot) scale *= spot->falloff(-glm::dot(spot->frame.n, s.wi));
   if (luminaire) scale *= static_cast<float>(luminaire->candelaToward(-s.wi));
-  if (!(scale > 0.0f)) return std::nullopt;
+  if (!(scale > 0.0f)) return false;
   s.emitted = double(scale) * powers.emission[l];
   s.target = {position, Vec3(0.0f), coordinateError(position), {}};
-  return s;
+  return true;
 }
 
 LaneSpectrum LightSet::pdfOfHit(int l, float distance, float cosAtLight, const LanePowers& powers) const {

@@ -141,6 +141,12 @@ class LightSet {
   // scene has no light with power at λ_0.
   std::optional<LightSample> sample(const Vec3& p, double uLight, const Vec2& uPoint,
                                     const LanePowers& powers) const;
+  // The same into `out`, which it overwrites whole on success; false where
+  // the optional one is empty. The path tracer's form: a LightSample is
+  // about 150 bytes, and building one to copy it out of an optional cost
+  // more than the rest of the light sample (a zeroing and wide copies that
+  // stall on their own narrow stores).
+  bool sample(const Vec3& p, double uLight, const Vec2& uPoint, const LanePowers& powers, LightSample& out) const;
 
   // For a BSDF-sampled ray that hit area light `l` at distance d with
   // cos θ_l at the light: P(l | λ_k) · pdf_solid_angle, per lane.

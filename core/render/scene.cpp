@@ -186,13 +186,16 @@ std::size_t Scene::triangleCount() const {
 }
 
 std::optional<SurfaceHit> Scene::intersect(const Vec3& origin, const Vec3& direction, float tMax) const {
+  // One named result on every return, so that it is built in the caller's
+  // storage: copying a SurfaceHit out stalled on its own narrow stores.
+  std::optional<SurfaceHit> result;
   std::optional<RayHit> hit = embree_->intersect(origin, direction, tMax);
-  if (!hit) return std::nullopt;
+  if (!hit) return result;
   const TriangleMesh& m = meshes_[hit->mesh];
   std::uint32_t i0 = m.indices[3 * hit->triangle], i1 = m.indices[3 * hit->triangle + 1],
                 i2 = m.indices[3 * hit->triangle + 2];
   float b1 = hit->u, b2 = hit->v, b0 = 1.0f - b1 - b2;
-  SurfaceHit s;
+  SurfaceHit& s = result.emplace();
   // Interpolating the vertices is more accurate than origin + t·direction.
   s.position = b0 * m.positions[i0] + b1 * m.positions[i1] + b2 * m.positions[i2];
   s.geometricNormal = glm::normalize(glm::cross(m.positions[i1] - m.positions[i0], m.positions[i2] - m.positions[i0]));
@@ -209,7 +212,7 @@ std::optional<SurfaceHit> Scene::intersect(const Vec3& origin, const Vec3& direc
   s.distance = hit->t;
   s.material = meshMaterial_[hit->mesh];
   s.light = lights_.lightOfMesh(hit->mesh);
-  return s;
+  return result;
 }
 
 // A shadow ray from `from` to `to`, correct by construction at every scale:

@@ -130,6 +130,7 @@ LaneSpectrum PathTracer::trace(const PathStart& start, const WavelengthSample& l
     std::uint32_t pair;  // the sampler's first branch dimension
   };
   std::optional<SplitVertex> split;
+  LightSample lightSample;  // each vertex's, overwritten in place (LightSet::sample)
   const std::uint32_t branches = std::uint32_t(settings_.firstVertexBranches);
   const int rouletteDepth = settings_.russianRouletteDepth;
 
@@ -148,13 +149,10 @@ LaneSpectrum PathTracer::trace(const PathStart& start, const WavelengthSample& l
       firstDepth = 1;
     }
     for (int depth = firstDepth;; ++depth) {
-      std::optional<SurfaceHit> hit;
-      if (depth == 0 && surface) {
-        hit = surface->hit;
-      } else {
-        ++stats.rays;
-        hit = scene_.intersect(walk.origin(), walk.direction());
-      }
+      const bool atStart = depth == 0 && surface;  // the surface start's own vertex: no ray
+      if (!atStart) ++stats.rays;
+      const std::optional<SurfaceHit> hit =
+          atStart ? std::optional<SurfaceHit>(surface->hit) : scene_.intersect(walk.origin(), walk.direction());
       if (!hit) break;
 
       // Emission reached by the camera ray or a BSDF sample.
@@ -231,13 +229,13 @@ LaneSpectrum PathTracer::trace(const PathStart& start, const WavelengthSample& l
 
       // Next-event estimation: a light sample, and the BSDF toward it
       // evaluated in the same call that samples the BSDF (Material::scatter).
-      std::optional<LightSample> ls;
+      const LightSample* ls = nullptr;
       Vec3 wi(0.0f);
-      if (material.hasNonDeltaLobe()) {
-        ls = lights.sample(hit->position, u.light, u.lightPoint, walk.powers());
-        if (ls) wi = frame.toLocal(ls->wi);
-        if (ls && !sameSide(ls->wi, ng, wi.z)) ls.reset();
-        if (ls && !ls->delta && settings_.technique == Technique::kBsdf) ls.reset();
+      if (material.hasNonDeltaLobe() && lights.sample(hit->position, u.light, u.lightPoint, walk.powers(), lightSample)) {
+        ls = &lightSample;
+        wi = frame.toLocal(ls->wi);
+        if (!sameSide(ls->wi, ng, wi.z)) ls = nullptr;
+        if (ls && !ls->delta && settings_.technique == Technique::kBsdf) ls = nullptr;
       }
       VertexScattering scattering =
           reemits ? material.scatterReemission(wo, ls ? &wi : nullptr, u.bsdf)

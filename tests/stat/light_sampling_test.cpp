@@ -118,6 +118,48 @@ TEST(LightSampling, HitPdfMatchesTheSamplingPdf) {
   }
 }
 
+// The path tracer's in-place form reuses one LightSample for every vertex:
+// each call must overwrite all of it, whichever kind of light the last call
+// chose (an area sample after a point light must not stay "delta").
+TEST(LightSampling, InPlaceSampleOverwritesEveryField) {
+  std::vector<TriangleMesh> meshes = {twoRectangles()};
+  AreaLight a;
+  a.mesh = 0;
+  a.radiance = SpectrumTable({400, 700}, {1, 2}, "ramp");
+  PointLight other{{0, 0, 5}, SpectrumTable::constant(3.0, 400, 700, "flat")};
+  LightSet lights({a, other}, meshes);
+  LanePowers powers = lights.makeScratch();
+  lights.evaluate(lanes(410, 480, 560, 690), powers);
+  test::TestRng rng(14);
+  const Vec3 p(0.1f, -0.1f, 1.5f);
+  LightSample reused;
+  int kinds[2] = {0, 0};
+  for (int i = 0; i < 2000; ++i) {
+    double uLight = rng.uniform();
+    Vec2 uPoint(float(rng.uniform()), float(rng.uniform()));
+    std::optional<LightSample> fresh = lights.sample(p, uLight, uPoint, powers);
+    ASSERT_EQ(lights.sample(p, uLight, uPoint, powers, reused), fresh.has_value());
+    if (!fresh) continue;
+    ++kinds[fresh->delta];
+    EXPECT_EQ(reused.delta, fresh->delta);
+    EXPECT_EQ(reused.light, fresh->light);
+    EXPECT_EQ(reused.wi, fresh->wi);
+    EXPECT_EQ(reused.distance, fresh->distance);
+    EXPECT_EQ(reused.pdfSolidAngle, fresh->pdfSolidAngle);
+    EXPECT_EQ(reused.target.position, fresh->target.position);
+    EXPECT_EQ(reused.target.geometricNormal, fresh->target.geometricNormal);
+    EXPECT_EQ(reused.target.error, fresh->target.error);
+    EXPECT_EQ(reused.target.primitive.mesh, fresh->target.primitive.mesh);
+    EXPECT_EQ(reused.target.primitive.triangle, fresh->target.primitive.triangle);
+    for (int k = 0; k < kLanes; ++k) {
+      EXPECT_EQ(reused.emitted[k], fresh->emitted[k]);
+      EXPECT_EQ(reused.selection[k], fresh->selection[k]);
+    }
+  }
+  EXPECT_GT(kinds[0], 100);  // both kinds were drawn, and followed each other
+  EXPECT_GT(kinds[1], 100);
+}
+
 TEST(LightSampling, PowerFactorsAreClosedForms) {
   constexpr double pi = 3.14159265358979323846;
   AreaLight a;

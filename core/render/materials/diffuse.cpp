@@ -48,11 +48,10 @@ VertexScattering DiffuseMaterial::scatter(const ShadingPoint& sp, Vec3 wo, const
   LaneSpectrum r = reflectance(sp, lambda);
   if (lightLit) v.fLight = r * (static_cast<double>(wiLight->z) * kInvPiD);
   if (wi.z > 0.0f) {
-    BsdfSample s;
+    BsdfSample& s = v.sampled.emplace();  // in place: a copy stalls on its narrow stores
     s.wi = wi;
     s.f = r * (static_cast<double>(wi.z) * kInvPiD);
     s.pdf = pdf(sp, wo, wi, lambda);
-    v.sampled = s;
   }
   return v;
 }

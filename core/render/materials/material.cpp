@@ -56,17 +56,20 @@ VertexScattering Material::scatter(const ShadingPoint& sp, Vec3 wo, const Vec3* 
   return std::visit(
       [&](const auto& m) {
         using M = std::decay_t<decltype(m)>;
-        VertexScattering v;
         bool mirror = mirrorToFront(m, twoSided_, wo);
         Vec3 woM = mirror ? otherSide(wo) : wo;
         std::optional<Vec3> wiM;
         if (wiLight) wiM = mirror ? otherSide(*wiLight) : *wiLight;
-        if constexpr (std::is_same_v<M, DiffuseMaterial>) {
-          v = m.scatter(sp, woM, wiM ? &*wiM : nullptr, u, lambda);
-        } else {
-          if (wiM) v.fLight = m.eval(sp, woM, *wiM, lambda);
-          v.sampled = m.sample(sp, woM, u, uLobe, lambda);
-        }
+        // Built where it is returned, never assigned: copying ~110 bytes
+        // stalls on the narrow stores that wrote them.
+        VertexScattering v = [&] {
+          if constexpr (std::is_same_v<M, DiffuseMaterial>) {
+            return m.scatter(sp, woM, wiM ? &*wiM : nullptr, u, lambda);
+          } else {
+            return VertexScattering{wiM ? m.eval(sp, woM, *wiM, lambda) : LaneSpectrum(0.0),
+                                    m.sample(sp, woM, u, uLobe, lambda)};
+          }
+        }();
         if (mirror && v.sampled) v.sampled->wi = otherSide(v.sampled->wi);
         return v;
       },
@@ -94,11 +97,10 @@ VertexScattering Material::scatterReemission(Vec3 wo, const Vec3* wiLight, Vec2 
   if (wiLight && wiL.z > 0.0f) v.fLight = LaneSpectrum(static_cast<double>(wiL.z) * kInvPiD);
   Vec3 wi = toFloat(sampleCosineHemisphere(u.x, u.y));
   if (wi.z > 0.0f) {
-    BsdfSample s;
+    BsdfSample& s = v.sampled.emplace();
     s.wi = mirror ? otherSide(wi) : wi;
     s.f = LaneSpectrum(static_cast<double>(wi.z) * kInvPiD);
     s.pdf = LaneSpectrum(cosineHemispherePdf(wi.z));
-    v.sampled = s;
   }
   return v;
 }

@@ -37,10 +37,17 @@ struct LaneSpectrum {
   friend LaneSpectrum operator*(double s, LaneSpectrum a) { return a *= s; }
 
   // Lane-wise a / b with 0 where b == 0 (a lane with zero pdf contributes 0,
-  // never NaN: DESIGN.md §3).
+  // never NaN: DESIGN.md §3), for finite a. Written as arithmetic, a / b'
+  // times a 0-or-1 mask with b' = 1 where b = 0, so that the loop
+  // vectorises: a per-lane branch left scalar stores that the next
+  // whole-spectrum load stalled on (7 % of a Cornell-box sample). Where
+  // b ≠ 0 the result is a / b exactly.
   friend LaneSpectrum safeDivide(const LaneSpectrum& a, const LaneSpectrum& b) {
     LaneSpectrum r;
-    for (int j = 0; j < kLanes; ++j) r.v[j] = b.v[j] != 0.0 ? a.v[j] / b.v[j] : 0.0;
+    for (int j = 0; j < kLanes; ++j) {
+      const double keep = b.v[j] == 0.0 ? 0.0 : 1.0;
+      r.v[j] = a.v[j] / (b.v[j] + (1.0 - keep)) * keep;
+    }
     return r;
   }
 
