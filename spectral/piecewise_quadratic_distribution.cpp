@@ -32,6 +32,9 @@ PiecewiseQuadraticDistribution::PiecewiseQuadraticDistribution(
     if (s.c0 < 0.0) { s.c1 += s.c0; s.c0 = 0.0; }
     double end = s.c0 + s.c1 + s.c2;
     if (end < 0.0) s.c1 -= end;
+    s.halfC1 = 0.5 * s.c1;
+    s.thirdC2 = s.c2 / 3.0;
+    s.h = h;
     segment_.push_back(s);
     cdf_.push_back(cdf_.back() + segmentCdf(i, 1.0));
   }
@@ -72,8 +75,7 @@ PiecewiseQuadraticDistribution PiecewiseQuadraticDistribution::fromProduct(const
 
 double PiecewiseQuadraticDistribution::segmentCdf(std::size_t i, double t) const {
   const Segment& s = segment_[i];
-  double h = x_[i + 1] - x_[i];
-  return h * t * (s.c0 + t * (0.5 * s.c1 + t * (s.c2 / 3.0)));
+  return s.h * t * (s.c0 + t * (s.halfC1 + t * s.thirdC2));
 }
 
 std::size_t PiecewiseQuadraticDistribution::segmentIndex(double x) const {
@@ -123,42 +125,71 @@ std::size_t PiecewiseQuadraticDistribution::sampledSegment(double u) const {
   return i;
 }
 
-double PiecewiseQuadraticDistribution::sample(double u) const { return sampleIn(sampledSegment(u), u).x; }
+double PiecewiseQuadraticDistribution::sample(double u) const { return sampleWithPdf(u).x; }
 
 PiecewiseQuadraticDistribution::Sample PiecewiseQuadraticDistribution::sampleWithPdf(double u) const {
-  return sampleIn(sampledSegment(u), u);
+  Sample s;
+  sampleIn<1>(&u, &s);
+  return s;
 }
 
-PiecewiseQuadraticDistribution::Sample PiecewiseQuadraticDistribution::sampleIn(std::size_t i, double u) const {
-  double need = targetMass(u) - cdf_[i];
-  double mass = cdf_[i + 1] - cdf_[i];
+// The inversions of N values at once, in lockstep: each goes through
+// exactly the steps it would alone (so the results are the same bit for
+// bit), but their Newton iterations interleave, and the processor overlaps
+// N chains of dependent divisions instead of waiting on one.
+template <std::size_t N>
+void PiecewiseQuadraticDistribution::sampleIn(const double* u, Sample* out) const {
+  std::size_t seg[N];
+  double need[N], mass[N], lo[N], hi[N], t[N];
+  bool searching[N];
+  for (std::size_t j = 0; j < N; ++j) {
+    const std::size_t i = seg[j] = sampledSegment(u[j]);
+    need[j] = targetMass(u[j]) - cdf_[i];
+    mass[j] = cdf_[i + 1] - cdf_[i];
+    // Start from the exact inverse for the linear density through the
+    // segment's end values, c0 t + (f1 − c0) t²/2 = u (c0 + f1)/2, written
+    // in the form that is stable as f1 → c0: usually one or two Newton
+    // steps remain.
+    const Segment& s = segment_[i];
+    double f1 = std::max(0.0, s.c0 + s.c1 + s.c2);
+    double linearTarget = std::clamp(need[j] / mass[j], 0.0, 1.0) * 0.5 * (s.c0 + f1);
+    double a = 0.5 * (f1 - s.c0);
+    double root = std::sqrt(std::max(0.0, s.c0 * s.c0 + 4.0 * a * linearTarget));
+    t[j] = s.c0 + root > 0.0 ? std::clamp(2.0 * linearTarget / (s.c0 + root), 0.0, 1.0) : need[j] / mass[j];
+    lo[j] = 0.0, hi[j] = 1.0;
+    searching[j] = true;
+  }
   // Solve segmentCdf(i, t) = need for t in [0, 1]: a monotone cubic, so
   // Newton steps safeguarded by bisection. Stop once t is known to 1e-12 of
   // the interval (far below a wavelength's float resolution) or the CDF is
   // matched to 1e-13 of the interval's mass; near a zero of the density
   // (the foot of a line) Newton slows down and bisection carries on.
-  double lo = 0.0, hi = 1.0;
-  const Segment& s = segment_[i];
-  double h = x_[i + 1] - x_[i];
-  // Start from the exact inverse for the linear density through the
-  // segment's end values, c0 t + (f1 − c0) t²/2 = u (c0 + f1)/2, written in
-  // the form that is stable as f1 → c0: usually one or two Newton steps
-  // remain.
-  double f1 = std::max(0.0, s.c0 + s.c1 + s.c2);
-  double linearTarget = std::clamp(need / mass, 0.0, 1.0) * 0.5 * (s.c0 + f1);
-  double a = 0.5 * (f1 - s.c0);
-  double root = std::sqrt(std::max(0.0, s.c0 * s.c0 + 4.0 * a * linearTarget));
-  double t = s.c0 + root > 0.0 ? std::clamp(2.0 * linearTarget / (s.c0 + root), 0.0, 1.0) : need / mass;
   for (int iter = 0; iter < 64; ++iter) {
-    double g = segmentCdf(i, t) - need;
-    if (std::abs(g) <= 1e-13 * mass) break;
-    if (g > 0.0) hi = t; else lo = t;
-    if (hi - lo <= 1e-12) break;
-    double dg = h * (s.c0 + t * (s.c1 + t * s.c2));
-    double next = dg > 0.0 ? t - g / dg : 0.5 * (lo + hi);
-    t = next > lo && next < hi ? next : 0.5 * (lo + hi);
+    bool any = false;
+    for (std::size_t j = 0; j < N; ++j) {
+      if (!searching[j]) continue;
+      const Segment& s = segment_[seg[j]];
+      double g = segmentCdf(seg[j], t[j]) - need[j];
+      if (std::abs(g) <= 1e-13 * mass[j]) { searching[j] = false; continue; }
+      if (g > 0.0) hi[j] = t[j]; else lo[j] = t[j];
+      if (hi[j] - lo[j] <= 1e-12) { searching[j] = false; continue; }
+      double dg = s.h * (s.c0 + t[j] * (s.c1 + t[j] * s.c2));
+      double next = dg > 0.0 ? t[j] - g / dg : 0.5 * (lo[j] + hi[j]);
+      t[j] = next > lo[j] && next < hi[j] ? next : 0.5 * (lo[j] + hi[j]);
+      any = true;
+    }
+    if (!any) break;
   }
-  t = std::clamp(t, 0.0, 1.0);
+  for (std::size_t j = 0; j < N; ++j) out[j] = pointIn(seg[j], std::clamp(t[j], 0.0, 1.0));
+}
+
+template void PiecewiseQuadraticDistribution::sampleIn<1>(const double*, Sample*) const;
+#if PHOSPHOR_LANES != 1
+template void PiecewiseQuadraticDistribution::sampleIn<PHOSPHOR_LANES>(const double*, Sample*) const;
+#endif
+
+PiecewiseQuadraticDistribution::Sample PiecewiseQuadraticDistribution::pointIn(std::size_t i, double t) const {
+  const double h = segment_[i].h;
   double x = x_[i] + t * h;
   // The density of a segment with mass vanishes at most at its ends (the
   // foot of a line), and u = 0, or a u on a segment boundary, inverts to

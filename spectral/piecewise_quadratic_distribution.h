@@ -8,6 +8,7 @@
 // is any sum of such products. Nothing is resampled: a line 0.05 nm wide is
 // represented by its own breakpoints, wherever it sits.
 
+#include <array>
 #include <functional>
 #include <optional>
 #include <span>
@@ -41,6 +42,12 @@ class PiecewiseQuadraticDistribution {
     double x, pdf;
   };
   Sample sampleWithPdf(double u) const;
+  // The same for N values at once (N = 1 or the path's lanes, PHOSPHOR_LANES),
+  // each out[j] bit for bit sampleWithPdf(u[j]).
+  template <std::size_t N>
+  void sampleWithPdf(const std::array<double, N>& u, std::array<Sample, N>& out) const {
+    sampleIn<N>(u.data(), out.data());
+  }
   double cdf(double x) const;
   double minValue() const { return x_.front(); }
   double maxValue() const { return x_.back(); }
@@ -50,14 +57,23 @@ class PiecewiseQuadraticDistribution {
  private:
   // Density on interval i, local coordinate t = (x - x_i)/h_i in [0, 1]:
   // f = c0 + c1 t + c2 t², normalised by integral_.
-  struct Segment { double c0, c1, c2; };
+  // The CDF's coefficients c1 / 2 and c2 / 3 and the width h are kept as
+  // well: the inversion evaluates the CDF two or three times per sample, and
+  // the division by 3 was on its critical path. They are the same doubles
+  // the expression would compute, so every result is unchanged.
+  struct Segment {
+    double c0, c1, c2;
+    double halfC1 = 0.0, thirdC2 = 0.0, h = 0.0;
+  };
   std::size_t segmentIndex(double x) const;
   double segmentCdf(std::size_t i, double t) const;  // unnormalised, from x_i
   double density(std::size_t i, double x) const;     // pdf(x) for x in segment i
   // The segment sample(u) inverts in, and the point in it with its pdf.
   std::size_t sampledSegment(double u) const;
   double targetMass(double u) const;  // the unnormalised CDF value u asks for
-  Sample sampleIn(std::size_t i, double u) const;
+  template <std::size_t N>
+  void sampleIn(const double* u, Sample* out) const;  // N values' segments, inverted in lockstep
+  Sample pointIn(std::size_t i, double t) const;      // the point at t in segment i, with its pdf
 
   // guide_[k] is the segment search's answer for u = k / guide size (and the
   // last entry for u = 1): the answer for any u lies between the entries

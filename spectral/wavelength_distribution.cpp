@@ -43,16 +43,19 @@ WavelengthSample WavelengthDistribution::sampleTuple(double u) const {
   // One dispatch per path, not per lane.
   return std::visit(
       [u](const auto& d) {
-        WavelengthSample s;
+        std::array<double, kLanes> uj;
         for (int j = 0; j < kLanes; ++j) {
-          double uj = u + static_cast<double>(j) / kLanes;
-          if (uj >= 1.0) uj -= 1.0;
-          if constexpr (requires { d.sampleWithPdf(uj); }) {
-            auto [lambda, pdf] = d.sampleWithPdf(uj);
-            s.lambda[j] = lambda;
-            s.pdf[j] = pdf;
-          } else {
-            s.lambda[j] = d.sample(uj);
+          uj[j] = u + static_cast<double>(j) / kLanes;
+          if (uj[j] >= 1.0) uj[j] -= 1.0;
+        }
+        WavelengthSample s;
+        if constexpr (requires { d.sampleWithPdf(uj[0]); }) {
+          std::array<PiecewiseQuadraticDistribution::Sample, kLanes> lanes;
+          d.sampleWithPdf(uj, lanes);  // the lanes' inversions interleaved
+          for (int j = 0; j < kLanes; ++j) s.lambda[j] = lanes[j].x, s.pdf[j] = lanes[j].pdf;
+        } else {
+          for (int j = 0; j < kLanes; ++j) {
+            s.lambda[j] = d.sample(uj[j]);
             s.pdf[j] = d.pdf(s.lambda[j]);
           }
         }

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <stdexcept>
 #include <vector>
 
@@ -95,6 +97,41 @@ TEST(PiecewiseQuadraticDistribution, NeverReturnsAPointOfZeroDensity) {
       EXPECT_NEAR(d.cdf(l), u, 1e-12);
     }
   }
+}
+
+// A path's lanes are inverted in lockstep (WavelengthDistribution::
+// sampleTuple): a lane that converges first must stay where it stopped
+// while the others go on, so that each equals its own single inversion bit
+// for bit. The u values mix easy points with the feet of lines, where
+// bisection takes many more steps than Newton does elsewhere.
+TEST(PiecewiseQuadraticDistribution, LanesInvertedTogetherEqualEachAlone) {
+  SpectrumTable t = bumpy();
+  SpectrumTable extreme({588.0, 588.05, 588.1, 589.6, 590.6}, {0, 6.7e-20, 0, 1.2, 8e296}, "extreme");
+  SpectrumTable b({390, 500, 650}, {1, 0.2, 3}, "b");
+  test::TestRng rng(8);
+  int checked = 0;
+  for (const auto& d : {PiecewiseQuadraticDistribution::fromProduct(t, b),
+                        PiecewiseQuadraticDistribution::fromTable(extreme),
+                        PiecewiseQuadraticDistribution::fromProduct(t, t)}) {
+    std::vector<double> us;
+    for (double x : t.wavelengths()) us.push_back(d.cdf(x));
+    for (double x : extreme.wavelengths()) us.push_back(d.cdf(x));
+    for (int i = 0; i < 400; ++i) us.push_back(rng.uniform());
+    us.push_back(0.0);
+    for (std::size_t i = 0; i + 4 <= us.size(); ++i) {  // every window of four, so each u sits in every lane
+      std::array<double, 4> u{us[i], us[i + 1], us[i + 2], us[i + 3]};
+      for (double& x : u) x = std::min(x, 1.0 - 0x1p-32);
+      std::array<PiecewiseQuadraticDistribution::Sample, 4> lanes;
+      d.sampleWithPdf(u, lanes);
+      for (int j = 0; j < 4; ++j) {
+        auto alone = d.sampleWithPdf(u[j]);
+        ASSERT_EQ(lanes[j].x, alone.x) << "u = " << u[j] << " in lane " << j;
+        ASSERT_EQ(lanes[j].pdf, alone.pdf) << "u = " << u[j] << " in lane " << j;
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GT(checked, 4000);
 }
 
 TEST(PiecewiseQuadraticDistribution, RejectsDegenerateInput) {
