@@ -202,6 +202,9 @@ add_test(NAME bench.quick
 add_test(NAME bench.ray_bench_methods_agree
   COMMAND phosphor_ray_bench ${CMAKE_SOURCE_DIR}/data/scenes/cornell-glossy.json --resolution 32 32 --spp 2 --repeat 1)
 set_tests_properties(bench.ray_bench_methods_agree PROPERTIES LABELS bench)
+add_test(NAME bench.wavelength_bench_lockstep_agrees
+  COMMAND phosphor_wavelength_bench ${CMAKE_SOURCE_DIR}/data/scenes/line-lamps.json --tuples 20000 --repeat 1)
+set_tests_properties(bench.wavelength_bench_lockstep_agrees PROPERTIES LABELS bench)
 add_test(NAME bench.quick_outputs
   COMMAND ${CMAKE_SOURCE_DIR}/tools/check_bench_outputs.py ${CMAKE_CURRENT_BINARY_DIR}/bench-quick
           cornell-fl11 line-lamps)

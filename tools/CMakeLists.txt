@@ -38,3 +38,6 @@ install(TARGETS phosphor RUNTIME DESTINATION bin)
 # (issue 19): a benchmark, not installed.
 add_executable(phosphor_ray_bench ray_bench.cpp)
 target_link_libraries(phosphor_ray_bench PRIVATE phosphor_cli embree)
+# The cost of a path's wavelength tuple, one lane at a time or in lockstep.
+add_executable(phosphor_wavelength_bench wavelength_bench.cpp)
+target_link_libraries(phosphor_wavelength_bench PRIVATE phosphor_cli)
