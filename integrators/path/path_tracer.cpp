@@ -231,7 +231,8 @@ LaneSpectrum PathTracer::trace(const PathStart& start, const WavelengthSample& l
       // evaluated in the same call that samples the BSDF (Material::scatter).
       const LightSample* ls = nullptr;
       Vec3 wi(0.0f);
-      if (material.hasNonDeltaLobe() && lights.sample(hit->position, u.light, u.lightPoint, walk.powers(), lightSample)) {
+      if (material.hasNonDeltaLobe() &&
+          lights.sample(hit->position, u.light, u.lightPoint, walk.powers(), lightSample)) {
         ls = &lightSample;
         wi = frame.toLocal(ls->wi);
         if (!sameSide(ls->wi, ng, wi.z)) ls = nullptr;

@@ -97,16 +97,29 @@ TEST(LightSampling, SelectionFollowsPowerAtTheHero) {
   EXPECT_GT(r.pValue, test::kChiSquareAlpha) << r.describe();
 }
 
+// The two rectangles as one area light with a rising spectrum, and a point
+// light above them, with powers at four lanes. Not copyable: the light set
+// points at the meshes.
+struct AreaAndPointLights {
+  std::vector<TriangleMesh> meshes{twoRectangles()};
+  LightSet lights;
+  LanePowers powers;
+  AreaAndPointLights() {
+    AreaLight a;
+    a.mesh = 0;
+    a.radiance = SpectrumTable({400, 700}, {1, 2}, "ramp");
+    PointLight other{{0, 0, 5}, SpectrumTable::constant(3.0, 400, 700, "flat")};
+    lights = LightSet({a, other}, meshes);
+    powers = lights.makeScratch();
+    lights.evaluate(lanes(410, 480, 560, 690), powers);
+  }
+  AreaAndPointLights(const AreaAndPointLights&) = delete;
+};
+
 TEST(LightSampling, HitPdfMatchesTheSamplingPdf) {
-  std::vector<TriangleMesh> meshes = {twoRectangles()};
-  AreaLight a;
-  a.mesh = 0;
-  a.radiance = SpectrumTable({400, 700}, {1, 2}, "ramp");
-  PointLight other{{0, 0, 5}, SpectrumTable::constant(3.0, 400, 700, "flat")};
-  LightSet lights({a, other}, meshes);
-  LanePowers powers = lights.makeScratch();
-  WavelengthSample lambda = lanes(410, 480, 560, 690);
-  lights.evaluate(lambda, powers);
+  AreaAndPointLights scene;
+  const LightSet& lights = scene.lights;
+  const LanePowers& powers = scene.powers;
   test::TestRng rng(13);
   const Vec3 p(0.1f, -0.1f, 1.5f);
   for (int i = 0; i < 1000; ++i) {
@@ -122,14 +135,9 @@ TEST(LightSampling, HitPdfMatchesTheSamplingPdf) {
 // each call must overwrite all of it, whichever kind of light the last call
 // chose (an area sample after a point light must not stay "delta").
 TEST(LightSampling, InPlaceSampleOverwritesEveryField) {
-  std::vector<TriangleMesh> meshes = {twoRectangles()};
-  AreaLight a;
-  a.mesh = 0;
-  a.radiance = SpectrumTable({400, 700}, {1, 2}, "ramp");
-  PointLight other{{0, 0, 5}, SpectrumTable::constant(3.0, 400, 700, "flat")};
-  LightSet lights({a, other}, meshes);
-  LanePowers powers = lights.makeScratch();
-  lights.evaluate(lanes(410, 480, 560, 690), powers);
+  AreaAndPointLights scene;
+  const LightSet& lights = scene.lights;
+  const LanePowers& powers = scene.powers;
   test::TestRng rng(14);
   const Vec3 p(0.1f, -0.1f, 1.5f);
   LightSample reused;
