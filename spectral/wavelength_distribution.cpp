@@ -39,15 +39,20 @@ double VisibleWavelengths::cdf(double lambda) const {
   return (std::tanh(kScale * (lambda - kCentre)) - tanhLo_) / (tanhHi_ - tanhLo_);
 }
 
+std::array<double, kLanes> WavelengthDistribution::laneValues(double u) {
+  std::array<double, kLanes> uj;
+  for (int j = 0; j < kLanes; ++j) {
+    uj[j] = u + static_cast<double>(j) / kLanes;
+    if (uj[j] >= 1.0) uj[j] -= 1.0;
+  }
+  return uj;
+}
+
 WavelengthSample WavelengthDistribution::sampleTuple(double u) const {
   // One dispatch per path, not per lane.
   return std::visit(
       [u](const auto& d) {
-        std::array<double, kLanes> uj;
-        for (int j = 0; j < kLanes; ++j) {
-          uj[j] = u + static_cast<double>(j) / kLanes;
-          if (uj[j] >= 1.0) uj[j] -= 1.0;
-        }
+        const std::array<double, kLanes> uj = laneValues(u);
         WavelengthSample s;
         if constexpr (requires { d.sampleWithPdf(uj[0]); }) {
           std::array<PiecewiseQuadraticDistribution::Sample, kLanes> lanes;

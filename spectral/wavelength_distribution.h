@@ -76,6 +76,8 @@ class WavelengthDistribution {
   // Each lane has marginal density p and the hero is a uniformly random
   // member of the tuple, which is what the SMIS estimator needs.
   WavelengthSample sampleTuple(double u) const;
+  // The lanes' u values of that rotation, (u + j/n) mod 1.
+  static std::array<double, kLanes> laneValues(double u);
 
   const Variant& variant() const { return v_; }
 

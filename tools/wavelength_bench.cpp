@@ -23,16 +23,6 @@ namespace {
 
 using Tuple = std::array<PiecewiseQuadraticDistribution::Sample, kLanes>;
 
-// The sampler's tuple: lane j at u + j / kLanes, wrapped.
-std::array<double, kLanes> laneValues(double u) {
-  std::array<double, kLanes> uj;
-  for (int j = 0; j < kLanes; ++j) {
-    uj[j] = u + static_cast<double>(j) / kLanes;
-    if (uj[j] >= 1.0) uj[j] -= 1.0;
-  }
-  return uj;
-}
-
 // Best of `repeat` timings of `tuples` tuples, in ns per tuple; `draw`
 // fills one tuple from its lane values.
 template <typename Draw>
@@ -45,7 +35,7 @@ double timePerTuple(long tuples, int repeat, Draw draw) {
       u += 0.6180339887498949;  // golden-ratio steps: spread, and not a table's order
       if (u >= 1.0) u -= 1.0;
       Tuple t;
-      draw(laneValues(u), t);
+      draw(WavelengthDistribution::laneValues(u), t);
       checksum += t[0].pdf;
     }
     double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -80,7 +70,7 @@ int main(int argc, char** argv) {
     for (long i = 0; i < tuples; ++i) {
       u += 0.6180339887498949;
       if (u >= 1.0) u -= 1.0;
-      std::array<double, kLanes> uj = laneValues(u);
+      std::array<double, kLanes> uj = WavelengthDistribution::laneValues(u);
       Tuple together;
       d.sampleWithPdf(uj, together);
       for (int j = 0; j < kLanes; ++j) {
