@@ -40,8 +40,8 @@ struct LaneSpectrum {
   // never NaN: DESIGN.md §3), for finite a. Written as arithmetic, a / b'
   // times a 0-or-1 mask with b' = 1 where b = 0, so that the loop
   // vectorises: a per-lane branch left scalar stores that the next
-  // whole-spectrum load stalled on (7 % of a Cornell-box sample). Where
-  // b ≠ 0 the result is a / b exactly.
+  // whole-spectrum load stalled on (about 1.5 % of a Cornell-box render's
+  // time). Where b ≠ 0 the result is a / b exactly.
   friend LaneSpectrum safeDivide(const LaneSpectrum& a, const LaneSpectrum& b) {
     LaneSpectrum r;
     for (int j = 0; j < kLanes; ++j) {
