@@ -27,6 +27,7 @@ class PixelSampler {
     index_ = index;
     reversedIndex_ = reverseBits(index);
     pair_ = 0;
+    discardBlock();
   }
   // The same in one of several independent randomisations of the pixel's
   // sequence: each `batch` has its own scrambling keys (and so its own
@@ -51,13 +52,29 @@ class PixelSampler {
     reversedIndex_ = reverseBits(static_cast<std::uint32_t>(sub));
     const auto high = static_cast<std::uint32_t>(sub >> 32);
     pixelKey_ = high == 0 ? sampleKey_ : hash(sampleKey_ ^ hash(high * 0x85ebca6bu + 0x1b873593u));
+    discardBlock();
   }
   std::uint32_t pairsUsed() const { return pair_; }
 
   // A 2D point in [0, 1)²; consumes one dimension pair.
-  Vec2 next2D();
+  Vec2 next2D() {
+    const std::uint32_t k = nextInBlock();
+    return {toUnitFloat(block_.x[k]), toUnitFloat(block_.y[k])};
+  }
   // A value in [0, 1); consumes a whole pair (keeps stratification simple).
-  double next1D();
+  double next1D() { return static_cast<double>(block_.x[nextInBlock()]) * 0x1.0p-32; }
+
+  // Pairs first .. first + kPairBlock - 1 of the sample with this pixel key
+  // and bit-reversed index, as 32-bit coordinates (a point is their top
+  // bits). With AVX2 where the processor has it, else (or if `baseline`,
+  // for tests) in baseline x86-64 instructions: the same integers either way.
+  static constexpr std::uint32_t kPairBlock = 8;
+  struct PairBlock {
+    alignas(32) std::uint32_t x[kPairBlock];
+    alignas(32) std::uint32_t y[kPairBlock];
+  };
+  static void scramblePairs(std::uint32_t pixelKey, std::uint32_t reversedIndex, std::uint32_t first,
+                            PairBlock& out, bool baseline = false);
 
   static std::uint32_t hash(std::uint32_t x);
   static std::uint32_t reverseBits(std::uint32_t x) {
@@ -68,13 +85,27 @@ class PixelSampler {
   }
 
  private:
-  std::uint32_t pairKey();  // the next pair's scrambling key
-  // The bit-reversed shuffled index of the current pair (see sampler.cpp).
-  std::uint32_t reversedShuffle(std::uint32_t key) const;
+  static float toUnitFloat(std::uint32_t x) {
+    return static_cast<float>(x >> 8) * 0x1.0p-24f;  // exactly representable, < 1
+  }
+  // The current pair's place in block_, scrambling the next block first if
+  // the pair is not in this one.
+  std::uint32_t nextInBlock() {
+    if (pair_ - blockFirst_ >= kPairBlock) {  // unsigned: also below blockFirst_
+      scramblePairs(pixelKey_, reversedIndex_, pair_, block_);
+      blockFirst_ = pair_;
+    }
+    return pair_++ - blockFirst_;
+  }
+  void discardBlock() { blockFirst_ = pair_ - kPairBlock; }
+
   std::uint32_t seed_;
   // The sample index enters every scramble bit-reversed: reversed once here.
   std::uint32_t pixelKey_ = 0, reversedIndex_ = 0, pair_ = 0;
   std::uint32_t sampleKey_ = 0, index_ = 0;  // the sample's own key and index, for branch()
+  // Pairs blockFirst_ .. blockFirst_ + kPairBlock - 1 of the current key and index.
+  std::uint32_t blockFirst_ = 0u - kPairBlock;
+  PairBlock block_;
 };
 
 }  // namespace phosphor
