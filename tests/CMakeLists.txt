@@ -14,6 +14,7 @@ add_executable(phosphor_unit_tests
   unit/color_preview_test.cpp
   unit/colorimetry_test.cpp
   unit/dependencies_smoke_test.cpp
+  unit/disk_warp_test.cpp
   unit/emission_scale_test.cpp
   unit/exr_layers_test.cpp
   unit/exr_output_test.cpp
