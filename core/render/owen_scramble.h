@@ -13,7 +13,7 @@ namespace phosphor::owen {
 
 // "lowbias32" integer hash (C. Wellons, hash-prospector, 2018).
 template <class U>
-[[gnu::always_inline]] inline U lowbias32(U x) {
+[[gnu::always_inline]] constexpr inline U lowbias32(U x) {
   x ^= x >> 16;
   x *= 0x7feb352du;
   x ^= x >> 15;
@@ -26,7 +26,7 @@ template <class U>
 // (after Laine and Karras). Applied to a bit-reversed value it is a nested
 // uniform (Owen) scramble of the original: reverse(laineKarras(reverse(x))).
 template <class U>
-[[gnu::always_inline]] inline U laineKarras(U x, U seed) {
+[[gnu::always_inline]] constexpr inline U laineKarras(U x, U seed) {
   x += seed;
   x ^= x * 0x6c50b47cu;
   x ^= x * 0xb82f1e52u;
@@ -38,7 +38,7 @@ template <class U>
 // Bit reversal in five swap stages (a vector has no byte swap instruction
 // in its baseline form; the word form in sampler.h uses bswap for two).
 template <class U>
-[[gnu::always_inline]] inline U reverseBits(U x) {
+[[gnu::always_inline]] constexpr inline U reverseBits(U x) {
   x = ((x & 0x0000ffffu) << 16) | ((x >> 16) & 0x0000ffffu);
   x = ((x & 0x00ff00ffu) << 8) | ((x >> 8) & 0x00ff00ffu);
   x = ((x & 0x0f0f0f0fu) << 4) | ((x >> 4) & 0x0f0f0f0fu);
@@ -53,7 +53,7 @@ template <class U>
 // m's; that superset sum over the five index bits takes five shift-and-XOR
 // stages, without tables.
 template <class U>
-[[gnu::always_inline]] inline U sobolSecondReversed(U i) {
+[[gnu::always_inline]] constexpr inline U sobolSecondReversed(U i) {
   i ^= (i >> 1) & 0x55555555u;
   i ^= (i >> 2) & 0x33333333u;
   i ^= (i >> 4) & 0x0f0f0f0fu;
@@ -64,22 +64,23 @@ template <class U>
 
 // The pixel-independent half of a pair's key, hash(pair · φ + c).
 template <class U>
-[[gnu::always_inline]] inline U pairSalt(U pair) {
+[[gnu::always_inline]] constexpr inline U pairSalt(U pair) {
   return lowbias32(U(pair * 0x9e3779b9u + 0x632be5abu));
 }
 
 // Pair p of a sample as its two scrambled 32-bit coordinates, given the
 // pixel's key and the sample index bit-reversed:
-//   key = hash(pixelKey ^ salt(p));
+//   key = hash(pixelKey ^ pairSalt(p));
 //   i, the sample index shuffled by a nested scramble keyed by key;
 //   x and y, Sobol's first two dimensions of i, each nested-scrambled by
 //   its own key.
 // Sobol dimension 0 is reverse(i), so its scramble reverse(laineKarras(
 // reverse(reverse(i)))) takes one reversal, and dimension 1 enters its
 // scramble already reversed (sobolSecondReversed).
+// `salt` is pairSalt(pair).
 template <class U>
-[[gnu::always_inline]] inline void scrambledPair(U pixelKey, U reversedIndex, U pair, U& x, U& y) {
-  const U key = lowbias32(U(pixelKey ^ pairSalt(pair)));
+[[gnu::always_inline]] constexpr inline void scrambledPair(U pixelKey, U reversedIndex, U salt, U& x, U& y) {
+  const U key = lowbias32(U(pixelKey ^ salt));
   const U shuffled = reverseBits(laineKarras(reversedIndex, key));
   x = reverseBits(laineKarras(shuffled, lowbias32(U(key ^ 0xa511e9b3u))));
   y = reverseBits(laineKarras(sobolSecondReversed(shuffled), lowbias32(U(key ^ 0x63d83595u))));
