@@ -47,14 +47,11 @@ LightSet::LightSet(std::vector<Light> lights, const std::vector<TriangleMesh>& m
     if (auto* a = std::get_if<AreaLight>(&lights_[i])) {
       const TriangleMesh& m = meshes[a->mesh];
       a->triangleCdf.resize(m.triangleCount());
-      a->triangleFrame.resize(m.triangleCount());
+      a->triangleFrame = triangleFrames(m);
       double sum = 0.0;
       for (std::size_t t = 0; t < m.triangleCount(); ++t) {
         sum += m.triangleArea(t);
         a->triangleCdf[t] = static_cast<float>(sum);
-        const Vec3 &v0 = m.positions[m.indices[3 * t]], &v1 = m.positions[m.indices[3 * t + 1]],
-                   &v2 = m.positions[m.indices[3 * t + 2]];
-        a->triangleFrame[t] = {glm::normalize(glm::cross(v1 - v0, v2 - v0)), interpolationError(v0, v1, v2)};
       }
       for (float& c : a->triangleCdf) c = static_cast<float>(c / sum);
       a->triangleCdf.back() = 1.0f;

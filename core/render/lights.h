@@ -29,13 +29,7 @@ struct AreaLight {
   bool twoSided = false;
   float area = 0.0f;
   std::vector<float> triangleCdf;  // cumulative area fraction per triangle, last = 1
-  // Per triangle, what every light sample on it needs and that does not
-  // depend on the sample: its unit normal and its points' error bound.
-  struct TriangleFrame {
-    Vec3 normal;
-    float error;
-  };
-  std::vector<TriangleFrame> triangleFrame;
+  std::vector<TriangleFrame> triangleFrame;  // per triangle (triangle_mesh.h)
   // A measured luminaire's luminous opening (a planar shape), the near-
   // field model: the radiance toward ω leaving the front face is
   // radiance(λ) · candela(ω) / (area · cos θ), so that the whole opening

@@ -176,6 +176,8 @@ Scene::Scene(const SceneDescription& desc, const SpectrumCatalog& catalog)
   // One group: no per-light groups at all, so the hot path has nothing to look up.
   if (lightGroups_.size() == 1) groups.clear();
   lights_ = LightSet(std::move(lights), meshes_, std::move(groups));
+  frames_.reserve(meshes_.size());
+  for (const TriangleMesh& m : meshes_) frames_.push_back(triangleFrames(m));
   embree_ = std::make_unique<EmbreeScene>(meshes_);
 }
 
@@ -198,7 +200,8 @@ std::optional<SurfaceHit> Scene::intersect(const Vec3& origin, const Vec3& direc
   SurfaceHit& s = result.emplace();
   // Interpolating the vertices is more accurate than origin + t·direction.
   s.position = b0 * m.positions[i0] + b1 * m.positions[i1] + b2 * m.positions[i2];
-  s.geometricNormal = glm::normalize(glm::cross(m.positions[i1] - m.positions[i0], m.positions[i2] - m.positions[i0]));
+  const TriangleFrame& frame = frames_[hit->mesh][hit->triangle];
+  s.geometricNormal = frame.normal;
   s.shadingNormal = s.geometricNormal;
   if (!m.normals.empty()) {
     Vec3 n = b0 * m.normals[i0] + b1 * m.normals[i1] + b2 * m.normals[i2];
@@ -207,7 +210,7 @@ std::optional<SurfaceHit> Scene::intersect(const Vec3& origin, const Vec3& direc
     if (glm::dot(s.shadingNormal, s.geometricNormal) < 0.0f) s.shadingNormal = -s.shadingNormal;
   }
   s.uv = m.uvs.empty() ? Vec2(b1, b2) : b0 * m.uvs[i0] + b1 * m.uvs[i1] + b2 * m.uvs[i2];
-  s.positionError = interpolationError(m.positions[i0], m.positions[i1], m.positions[i2]);
+  s.positionError = frame.error;
   s.primitive = {hit->mesh, hit->triangle};
   s.distance = hit->t;
   s.material = meshMaterial_[hit->mesh];

@@ -67,6 +67,7 @@ class Scene {
 
  private:
   std::vector<TriangleMesh> meshes_;
+  std::vector<std::vector<TriangleFrame>> frames_;  // per mesh, per triangle
   std::vector<int> meshMaterial_;
   std::vector<Material> materials_;
   LightSet lights_;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/math.h"
+#include "core/render/surface_point.h"
 
 namespace phosphor {
 
@@ -22,5 +23,24 @@ struct TriangleMesh {
                                          positions[indices[3 * t + 2]] - a));
   }
 };
+
+// What every point of a triangle shares: its unit geometric normal (front
+// counter-clockwise) and the error bound of a point interpolated on it
+// (surface_point.h). Kept per triangle for hits and lamp samples, since a
+// hit waited on the normalisation (perf).
+struct TriangleFrame {
+  Vec3 normal;
+  float error;
+};
+inline TriangleFrame triangleFrame(const TriangleMesh& m, std::size_t t) {
+  const Vec3 &v0 = m.positions[m.indices[3 * t]], &v1 = m.positions[m.indices[3 * t + 1]],
+             &v2 = m.positions[m.indices[3 * t + 2]];
+  return {glm::normalize(glm::cross(v1 - v0, v2 - v0)), interpolationError(v0, v1, v2)};
+}
+inline std::vector<TriangleFrame> triangleFrames(const TriangleMesh& m) {
+  std::vector<TriangleFrame> frames(m.triangleCount());
+  for (std::size_t t = 0; t < frames.size(); ++t) frames[t] = triangleFrame(m, t);
+  return frames;
+}
 
 }  // namespace phosphor
