@@ -37,9 +37,10 @@ TEST(DiskWarp, ConcentricMapMatchesItsAngleFormula) {
         if (std::abs(a) > std::abs(b)) r = a, phi = 0.25 * kPiD * (b / a);
         else r = b, phi = 0.5 * kPiD - 0.25 * kPiD * (a / b);
       }
-      double x, y;
-      sampleConcentricDisk(u1, u2, x, y);
-      worst = std::max({worst, std::abs(x - r * std::cos(phi)), std::abs(y - r * std::sin(phi))});
+      double x, y, radius;
+      sampleConcentricDisk(u1, u2, x, y, radius);
+      worst = std::max({worst, std::abs(x - r * std::cos(phi)), std::abs(y - r * std::sin(phi)),
+                        std::abs(radius - std::hypot(x, y))});
       ASSERT_LE(x * x + y * y, 1.0 + 1e-12) << u1 << ", " << u2;
     }
   EXPECT_LT(worst, 1e-11);

@@ -28,11 +28,12 @@ inline void sinCosOfOctant(double t, double& s, double& c) {
 // ("A Low Distortion Map Between Disk and Square", JGT 2(3), 1997). Its
 // angle is π/4 · b/a in the octants around the x axis and π/2 − π/4 · a/b
 // around the y axis, whose cosine and sine are the sine and cosine of
-// π/4 · a/b: only angles in [−π/4, π/4] are needed.
-inline void sampleConcentricDisk(double u1, double u2, double& x, double& y) {
+// π/4 · a/b: only angles in [−π/4, π/4] are needed. `radius` is the
+// point's distance from the centre, max(|a|, |b|), known before the angle.
+inline void sampleConcentricDisk(double u1, double u2, double& x, double& y, double& radius) {
   double a = 2.0 * u1 - 1.0, b = 2.0 * u2 - 1.0;
   if (a == 0.0 && b == 0.0) {
-    x = y = 0.0;
+    x = y = radius = 0.0;
     return;
   }
   double s, c;
@@ -40,19 +41,23 @@ inline void sampleConcentricDisk(double u1, double u2, double& x, double& y) {
     sinCosOfOctant(0.25 * kPiD * (b / a), s, c);
     x = a * c;
     y = a * s;
+    radius = std::abs(a);
   } else {
     sinCosOfOctant(0.25 * kPiD * (a / b), s, c);
     x = b * s;
     y = b * c;
+    radius = std::abs(b);
   }
 }
 
 // Cosine-weighted direction on the z > 0 hemisphere (Malley's method: the
-// disk sample lifted to the hemisphere); pdf cos θ / π.
+// disk sample lifted to the hemisphere); pdf cos θ / π. z comes from the
+// disk radius rather than from x and y, so its square root does not wait
+// for the angle's series.
 inline DVec3 sampleCosineHemisphere(double u1, double u2) {
-  double x, y;
-  sampleConcentricDisk(u1, u2, x, y);
-  double z = std::sqrt(std::max(0.0, 1.0 - x * x - y * y));
+  double x, y, r;
+  sampleConcentricDisk(u1, u2, x, y, r);
+  double z = std::sqrt(std::max(0.0, 1.0 - r * r));
   return {x, y, z};
 }
 inline double cosineHemispherePdf(double cosTheta) {
