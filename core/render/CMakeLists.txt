@@ -28,6 +28,10 @@ add_library(phosphor_core STATIC
   scene.cpp
   shape_builder.cpp
 )
+# GCC and Clang warn that a 256-bit vector argument is passed differently
+# without AVX. No call in the sampler passes one: every function taking one
+# is always inlined into the function of its instruction set.
+set_source_files_properties(sampler.cpp PROPERTIES COMPILE_OPTIONS -Wno-psabi)
 target_include_directories(phosphor_core PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(phosphor_core
   PUBLIC phosphor_scene phosphor_spectral phosphor_warnings glm::glm TBB::tbb

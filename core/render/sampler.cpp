@@ -2,12 +2,6 @@
 
 #include <cstring>
 
-// GCC warns that a 256-bit vector argument is passed differently without
-// AVX; no call here passes one, since every function taking one is always
-// inlined into the function of its instruction set.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic ignored "-Wpsabi"
-#endif
 #include "owen_scramble.h"
 
 namespace phosphor {
