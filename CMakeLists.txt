@@ -9,6 +9,9 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+# Nothing reads errno after a math function, and without this every
+# std::sqrt carries a branch to a libm call for negative arguments.
+add_compile_options(-fno-math-errno)
 
 option(PHOSPHOR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(PHOSPHOR_BUILD_TESTS "Build the GoogleTest suite" ON)
