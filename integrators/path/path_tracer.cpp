@@ -130,7 +130,7 @@ LaneSpectrum PathTracer::trace(const PathStart& start, const WavelengthSample& l
     std::uint32_t pair;  // the sampler's first branch dimension
   };
   std::optional<SplitVertex> split;
-  LightSample lightSample;  // each vertex's, overwritten in place (LightSet::sample)
+  LightSample& lightSample = scratch.lightSample;
   const std::uint32_t branches = std::uint32_t(settings_.firstVertexBranches);
   const int rouletteDepth = settings_.russianRouletteDepth;
 

@@ -64,6 +64,9 @@ struct PathScratch {
   // costs nothing.
   std::vector<LaneSpectrum> groupRadiance;
   TupleReflectances reflectances{0};
+  // Each vertex's light sample, overwritten in place (LightSet::sample):
+  // kept here so that a path does not zero its 150 bytes first.
+  LightSample lightSample;
 };
 
 struct PathStats {
