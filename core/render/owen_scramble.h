@@ -69,7 +69,8 @@ template <class U>
 }
 
 // Pair p of a sample as its two scrambled 32-bit coordinates, given the
-// pixel's key and the sample index bit-reversed:
+// pixel's key, the sample index bit-reversed and the pair's salt
+// pairSalt(p) (a table lookup for the first pairs, sampler.cpp):
 //   key = hash(pixelKey ^ pairSalt(p));
 //   i, the sample index shuffled by a nested scramble keyed by key;
 //   x and y, Sobol's first two dimensions of i, each nested-scrambled by
@@ -77,7 +78,6 @@ template <class U>
 // Sobol dimension 0 is reverse(i), so its scramble reverse(laineKarras(
 // reverse(reverse(i)))) takes one reversal, and dimension 1 enters its
 // scramble already reversed (sobolSecondReversed).
-// `salt` is pairSalt(pair).
 template <class U>
 [[gnu::always_inline]] constexpr inline void scrambledPair(U pixelKey, U reversedIndex, U salt, U& x, U& y) {
   const U key = lowbias32(U(pixelKey ^ salt));
