@@ -36,3 +36,7 @@ target_compile_definitions(phosphor_spectral PRIVATE
   PHOSPHOR_SOURCE_DATA_DIR="${PHOSPHOR_SOURCE_DATA_DIR}")
 target_compile_definitions(phosphor_spectral PUBLIC PHOSPHOR_LANES=${PHOSPHOR_LANES})
 target_link_libraries(phosphor_spectral PUBLIC phosphor_warnings)
+# The lanes' inversion passes 32-byte vectors between always-inlined
+# helpers; GCC's note on their ABI (which changes nothing here) is not an
+# error.
+set_source_files_properties(piecewise_quadratic_distribution.cpp PROPERTIES COMPILE_OPTIONS -Wno-psabi)

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "segment_cdf_inverse.h"
 #include "spectrum_integral.h"
 
 namespace phosphor {
@@ -133,53 +134,66 @@ PiecewiseQuadraticDistribution::Sample PiecewiseQuadraticDistribution::sampleWit
   return s;
 }
 
-// The inversions of N values at once, in lockstep: each goes through
-// exactly the steps it would alone (so the results are the same bit for
-// bit), but their Newton iterations interleave, and the processor overlaps
-// N chains of dependent divisions instead of waiting on one.
+namespace {
+
+// The cubics of N lanes, one column per coefficient.
+template <std::size_t N>
+struct CubicColumns {
+  alignas(32) double c0[N], c1[N], c2[N], halfC1[N], thirdC2[N], h[N], need[N], mass[N];
+};
+
+// Lanes [0, N) solved W at a time.
+template <std::size_t W, std::size_t N>
+[[gnu::always_inline]] inline void solveInGroups(const CubicColumns<N>& in, double* t) {
+  using V = segment_inverse::Lanes<W>;
+  static_assert(sizeof(V) == W * sizeof(double) && N % W == 0);
+  using segment_inverse::load;
+  for (std::size_t f = 0; f < N; f += W) {
+    const segment_inverse::SegmentCdf<V> cubic{
+        load<V>(in.c0 + f),      load<V>(in.c1 + f), load<V>(in.c2 + f),   load<V>(in.halfC1 + f),
+        load<V>(in.thirdC2 + f), load<V>(in.h + f),  load<V>(in.need + f), load<V>(in.mass + f)};
+    segment_inverse::store(segment_inverse::solve(cubic), t + f);
+  }
+}
+
+// Four lanes in one 256-bit vector where the processor has AVX; two
+// 128-bit ones (SSE2, the baseline) otherwise. Without AVX a four-wide
+// vector's selects compile to scalar branches.
+[[gnu::target("avx2")]] void solveFourAvx2(const CubicColumns<4>& in, double* t) { solveInGroups<4>(in, t); }
+void solveFourBaseline(const CubicColumns<4>& in, double* t) { solveInGroups<2>(in, t); }
+
+template <std::size_t N>
+void solveLanes(const CubicColumns<N>& in, double* t) {
+  if constexpr (N == 4) {
+    static const bool avx2 = __builtin_cpu_supports("avx2");
+    if (avx2) solveFourAvx2(in, t);
+    else solveFourBaseline(in, t);
+  } else if constexpr (N % 2 == 0) {
+    solveInGroups<2>(in, t);
+  } else {
+    solveInGroups<1>(in, t);
+  }
+}
+
+}  // namespace
+
+// The inversions of N values at once: each lane's segment is found on its
+// own, then the cubics of all N are solved side by side in vector lanes
+// (segment_cdf_inverse.h), each lane bit for bit as it would be alone.
 template <std::size_t N>
 void PiecewiseQuadraticDistribution::sampleIn(const double* u, Sample* out) const {
   std::size_t seg[N];
-  double need[N], mass[N], lo[N], hi[N], t[N];
-  bool searching[N];
+  CubicColumns<N> cubic;
   for (std::size_t j = 0; j < N; ++j) {
     const std::size_t i = seg[j] = sampledSegment(u[j]);
-    need[j] = targetMass(u[j]) - cdf_[i];
-    mass[j] = cdf_[i + 1] - cdf_[i];
-    // Start from the exact inverse for the linear density through the
-    // segment's end values, c0 t + (f1 − c0) t²/2 = u (c0 + f1)/2, written
-    // in the form that is stable as f1 → c0: usually one or two Newton
-    // steps remain.
     const Segment& s = segment_[i];
-    double f1 = std::max(0.0, s.c0 + s.c1 + s.c2);
-    double linearTarget = std::clamp(need[j] / mass[j], 0.0, 1.0) * 0.5 * (s.c0 + f1);
-    double a = 0.5 * (f1 - s.c0);
-    double root = std::sqrt(std::max(0.0, s.c0 * s.c0 + 4.0 * a * linearTarget));
-    t[j] = s.c0 + root > 0.0 ? std::clamp(2.0 * linearTarget / (s.c0 + root), 0.0, 1.0) : need[j] / mass[j];
-    lo[j] = 0.0, hi[j] = 1.0;
-    searching[j] = true;
+    cubic.c0[j] = s.c0, cubic.c1[j] = s.c1, cubic.c2[j] = s.c2;
+    cubic.halfC1[j] = s.halfC1, cubic.thirdC2[j] = s.thirdC2, cubic.h[j] = s.h;
+    cubic.need[j] = targetMass(u[j]) - cdf_[i];
+    cubic.mass[j] = cdf_[i + 1] - cdf_[i];
   }
-  // Solve segmentCdf(i, t) = need for t in [0, 1]: a monotone cubic, so
-  // Newton steps safeguarded by bisection. Stop once t is known to 1e-12 of
-  // the interval (far below a wavelength's float resolution) or the CDF is
-  // matched to 1e-13 of the interval's mass; near a zero of the density
-  // (the foot of a line) Newton slows down and bisection carries on.
-  for (int iter = 0; iter < 64; ++iter) {
-    bool any = false;
-    for (std::size_t j = 0; j < N; ++j) {
-      if (!searching[j]) continue;
-      const Segment& s = segment_[seg[j]];
-      double g = segmentCdf(seg[j], t[j]) - need[j];
-      if (std::abs(g) <= 1e-13 * mass[j]) { searching[j] = false; continue; }
-      if (g > 0.0) hi[j] = t[j]; else lo[j] = t[j];
-      if (hi[j] - lo[j] <= 1e-12) { searching[j] = false; continue; }
-      double dg = s.h * (s.c0 + t[j] * (s.c1 + t[j] * s.c2));
-      double next = dg > 0.0 ? t[j] - g / dg : 0.5 * (lo[j] + hi[j]);
-      t[j] = next > lo[j] && next < hi[j] ? next : 0.5 * (lo[j] + hi[j]);
-      any = true;
-    }
-    if (!any) break;
-  }
+  alignas(32) double t[N];
+  solveLanes(cubic, t);
   for (std::size_t j = 0; j < N; ++j) out[j] = pointIn(seg[j], std::clamp(t[j], 0.0, 1.0));
 }
 

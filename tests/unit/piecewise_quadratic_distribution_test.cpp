@@ -7,10 +7,13 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <type_traits>
 #include <stdexcept>
 #include <vector>
 
 #include "spectral/piecewise_quadratic_distribution.h"
+#include "spectral/segment_cdf_inverse.h"
 #include "support/chi_square.h"
 
 namespace phosphor {
@@ -132,6 +135,63 @@ TEST(PiecewiseQuadraticDistribution, LanesInvertedTogetherEqualEachAlone) {
     }
   }
   EXPECT_GT(checked, 4000);
+}
+
+// The lanes' cubics are solved in vectors of four where the processor has
+// AVX2 and in pairs where it does not (the baseline x86-64 build); the test
+// above sees only the first on a machine with AVX2. So the solver itself is
+// run at every width on the same cubics: steep and flat, a density that
+// vanishes at one end (a line's foot), tiny and huge masses, and targets at
+// 0, the mass and in between. Every width must give the double's answer.
+TEST(PiecewiseQuadraticDistribution, SegmentSolverGivesTheSameBitsAtEveryWidth) {
+  using segment_inverse::Lanes;
+  using segment_inverse::SegmentCdf;
+  test::TestRng rng(21);
+  constexpr std::size_t kCount = 4000;
+  std::vector<SegmentCdf<double>> cubic;
+  for (std::size_t k = 0; k < kCount; ++k) {
+    // The density through its values at t = 0, 1/2, 1, some of them zero.
+    double scale = std::ldexp(1.0, static_cast<int>(rng.uniform() * 120.0) - 60);
+    double d0 = k % 5 == 0 ? 0.0 : rng.uniform() * scale, d1 = k % 7 == 0 ? 0.0 : rng.uniform() * scale;
+    double dm = 0.5 * (d0 + d1) * (0.6 + 0.8 * rng.uniform());
+    SegmentCdf<double> c;
+    c.c0 = d0, c.c1 = 4.0 * dm - 3.0 * d0 - d1, c.c2 = 2.0 * d0 + 2.0 * d1 - 4.0 * dm;
+    c.halfC1 = 0.5 * c.c1, c.thirdC2 = c.c2 / 3.0;
+    c.h = k % 3 == 0 ? 0.05 : 1.0 + 10.0 * rng.uniform();
+    c.mass = c.h * (c.c0 + c.halfC1 + c.thirdC2);
+    if (!(c.mass > 0.0)) continue;
+    double u = k % 11 == 0 ? 0.0 : k % 13 == 0 ? 1.0 : rng.uniform();
+    c.need = u * c.mass;
+    cubic.push_back(c);
+  }
+  cubic.resize(cubic.size() / 4 * 4);
+  std::vector<double> alone(cubic.size());
+  for (std::size_t k = 0; k < cubic.size(); ++k) alone[k] = segment_inverse::solve(cubic[k]);
+  auto widthOf = [&]<std::size_t W>(std::integral_constant<std::size_t, W>) {
+    std::vector<double> t(cubic.size());
+    for (std::size_t f = 0; f < cubic.size(); f += W) {
+      double col[8][W];
+      for (std::size_t j = 0; j < W; ++j) {
+        const SegmentCdf<double>& c = cubic[f + j];
+        double fields[8] = {c.c0, c.c1, c.c2, c.halfC1, c.thirdC2, c.h, c.need, c.mass};
+        for (int m = 0; m < 8; ++m) col[m][j] = fields[m];
+      }
+      using V = Lanes<W>;
+      using segment_inverse::load;
+      SegmentCdf<V> v{load<V>(col[0]), load<V>(col[1]), load<V>(col[2]), load<V>(col[3]),
+                      load<V>(col[4]), load<V>(col[5]), load<V>(col[6]), load<V>(col[7])};
+      segment_inverse::store(segment_inverse::solve(v), t.data() + f);
+    }
+    return t;
+  };
+  const std::vector<double> pairs = widthOf(std::integral_constant<std::size_t, 2>{});
+  const std::vector<double> fours = widthOf(std::integral_constant<std::size_t, 4>{});
+  for (std::size_t k = 0; k < cubic.size(); ++k) {
+    ASSERT_EQ(pairs[k], alone[k]) << "cubic " << k << ", in pairs";
+    ASSERT_EQ(fours[k], alone[k]) << "cubic " << k << ", in fours";
+    ASSERT_TRUE(alone[k] >= 0.0 && alone[k] <= 1.0) << "cubic " << k;
+  }
+  EXPECT_GT(cubic.size(), 3000u);
 }
 
 TEST(PiecewiseQuadraticDistribution, RejectsDegenerateInput) {
