@@ -94,7 +94,7 @@ class PathTracer {
   PathScratch makeScratch() const {
     const LightSet& lights = scene_.lights();
     return {lights.makeScratch(), std::vector<LaneSpectrum>(lights.groupCount() > 1 ? lights.groupCount() : 0),
-            TupleReflectances(scene_.materials().size())};
+            TupleReflectances(scene_.materials().size()), LightSample{}};
   }
 
   // Returns R_j per lane for one path (never NaN or Inf: a non-finite
