@@ -40,6 +40,7 @@ endif()
 
 include(cmake/warnings.cmake)
 include(cmake/dependencies.cmake)
+include(cmake/link_time_optimisation.cmake)
 
 # Where the binary looks for data/ when neither $PHOSPHOR_DATA nor an installed
 # share/phosphor is found (see spectral/data_directory.h).

@@ -8,7 +8,12 @@
 namespace phosphor {
 
 std::filesystem::path temporaryPathFor(const std::filesystem::path& path) {
-  std::filesystem::path name = "." + path.filename().string() + ".tmp-" + std::to_string(::getpid());
+  // Appended, not `"." + ...`: GCC 12 reports a false -Wrestrict in
+  // std::string's operator+ at -O3 (GCC bugzilla 105329 and duplicates).
+  std::string name = ".";
+  name += path.filename().string();
+  name += ".tmp-";
+  name += std::to_string(::getpid());
   return path.parent_path() / name;
 }
 

@@ -32,6 +32,7 @@ target_link_libraries(phosphor_cli PUBLIC phosphor_integrators phosphor_output p
   PRIVATE OpenEXR::OpenEXR)
 add_executable(phosphor phosphor_main.cpp)
 target_link_libraries(phosphor PRIVATE phosphor_cli)
+phosphor_link_optimised(phosphor)
 install(TARGETS phosphor RUNTIME DESTINATION bin)
 
 # Embree's single-ray, stream and packet queries on a scene's wavefronts

@@ -146,7 +146,7 @@ std::string safeFileName(std::string_view name, std::size_t maxBytes) {
     out += k;
   }
   if (out.size() > maxBytes) out.resize(maxBytes);
-  if (out.empty()) out = "_";
+  if (out.empty()) out.push_back('_');  // not `= "_"`: GCC 12's false -Wrestrict, bugzilla 105329
   return out;
 }
 
