@@ -1,7 +1,8 @@
 # Link-time optimisation of the renderer (GCC Release builds). Inlining
 # across files (the path tracer into the materials, lights, scene and
-# sampler) takes about 4 % off a sample's instructions and its time
-# (docs/performance.md, "Link-time optimisation"); images are bit-identical,
+# sampler) takes 4 % off a sample's instructions and 3–5 % off its
+# fastest wall time (docs/performance.md, "Link-time optimisation");
+# images are bit-identical,
 # since without -ffast-math and FMA the arithmetic is the same.
 #
 # Every object carries both its intermediate code and machine code

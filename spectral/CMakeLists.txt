@@ -38,5 +38,7 @@ target_compile_definitions(phosphor_spectral PUBLIC PHOSPHOR_LANES=${PHOSPHOR_LA
 target_link_libraries(phosphor_spectral PUBLIC phosphor_warnings)
 # The lanes' inversion passes 32-byte vectors between always-inlined
 # helpers; GCC's note on their ABI (which changes nothing here) is not an
-# error.
-set_source_files_properties(piecewise_quadratic_distribution.cpp PROPERTIES COMPILE_OPTIONS -Wno-psabi)
+# error. Its lanes must equal a lone double bit for bit, so no multiply and
+# add may fuse, whatever instruction set a function is compiled for.
+set_source_files_properties(piecewise_quadratic_distribution.cpp PROPERTIES
+  COMPILE_OPTIONS "-Wno-psabi;-ffp-contract=off")

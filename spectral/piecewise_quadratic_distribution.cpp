@@ -130,7 +130,7 @@ double PiecewiseQuadraticDistribution::sample(double u) const { return sampleWit
 
 PiecewiseQuadraticDistribution::Sample PiecewiseQuadraticDistribution::sampleWithPdf(double u) const {
   Sample s;
-  sampleIn<1>(&u, &s);
+  sampleIn<1>(&u, &s, false);
   return s;
 }
 
@@ -156,17 +156,22 @@ template <std::size_t W, std::size_t N>
   }
 }
 
-// Four lanes in one 256-bit vector where the processor has AVX; two
-// 128-bit ones (SSE2, the baseline) otherwise. Without AVX a four-wide
-// vector's selects compile to scalar branches.
-[[gnu::target("avx2")]] void solveFourAvx2(const CubicColumns<4>& in, double* t) { solveInGroups<4>(in, t); }
-void solveFourBaseline(const CubicColumns<4>& in, double* t) { solveInGroups<2>(in, t); }
+// Four lanes in one 256-bit vector where the processor has AVX2; two
+// 128-bit ones (SSE2, the baseline) otherwise. Without AVX2 a four-wide
+// vector's selects compile to scalar branches. The vectors stay inside
+// solveInGroups, which has no target of its own: clang rejects a call
+// that returns a 256-bit vector from a function of another target.
+// Unused where a path has other than four lanes (PHOSPHOR_LANES).
+[[gnu::target("avx2"), maybe_unused]] void solveFourAvx2(const CubicColumns<4>& in, double* t) {
+  solveInGroups<4>(in, t);
+}
+[[maybe_unused]] void solveFourBaseline(const CubicColumns<4>& in, double* t) { solveInGroups<2>(in, t); }
 
 template <std::size_t N>
-void solveLanes(const CubicColumns<N>& in, double* t) {
+void solveLanes(const CubicColumns<N>& in, double* t, bool baseline) {
   if constexpr (N == 4) {
     static const bool avx2 = __builtin_cpu_supports("avx2");
-    if (avx2) solveFourAvx2(in, t);
+    if (avx2 && !baseline) solveFourAvx2(in, t);
     else solveFourBaseline(in, t);
   } else if constexpr (N % 2 == 0) {
     solveInGroups<2>(in, t);
@@ -181,7 +186,7 @@ void solveLanes(const CubicColumns<N>& in, double* t) {
 // own, then the cubics of all N are solved side by side in vector lanes
 // (segment_cdf_inverse.h), each lane bit for bit as it would be alone.
 template <std::size_t N>
-void PiecewiseQuadraticDistribution::sampleIn(const double* u, Sample* out) const {
+void PiecewiseQuadraticDistribution::sampleIn(const double* u, Sample* out, bool baseline) const {
   std::size_t seg[N];
   CubicColumns<N> cubic;
   for (std::size_t j = 0; j < N; ++j) {
@@ -193,13 +198,13 @@ void PiecewiseQuadraticDistribution::sampleIn(const double* u, Sample* out) cons
     cubic.mass[j] = cdf_[i + 1] - cdf_[i];
   }
   alignas(32) double t[N];
-  solveLanes(cubic, t);
+  solveLanes(cubic, t, baseline);
   for (std::size_t j = 0; j < N; ++j) out[j] = pointIn(seg[j], std::clamp(t[j], 0.0, 1.0));
 }
 
-template void PiecewiseQuadraticDistribution::sampleIn<1>(const double*, Sample*) const;
+template void PiecewiseQuadraticDistribution::sampleIn<1>(const double*, Sample*, bool) const;
 #if PHOSPHOR_LANES != 1
-template void PiecewiseQuadraticDistribution::sampleIn<PHOSPHOR_LANES>(const double*, Sample*) const;
+template void PiecewiseQuadraticDistribution::sampleIn<PHOSPHOR_LANES>(const double*, Sample*, bool) const;
 #endif
 
 PiecewiseQuadraticDistribution::Sample PiecewiseQuadraticDistribution::pointIn(std::size_t i, double t) const {

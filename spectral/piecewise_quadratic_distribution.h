@@ -44,9 +44,11 @@ class PiecewiseQuadraticDistribution {
   Sample sampleWithPdf(double u) const;
   // The same for N values at once (N = 1 or the path's lanes, PHOSPHOR_LANES),
   // each out[j] bit for bit sampleWithPdf(u[j]).
+  // With baseline, the lanes' cubics are solved by the code for processors
+  // without AVX2 even where there is AVX2, so that tests see both.
   template <std::size_t N>
-  void sampleWithPdf(const std::array<double, N>& u, std::array<Sample, N>& out) const {
-    sampleIn<N>(u.data(), out.data());
+  void sampleWithPdf(const std::array<double, N>& u, std::array<Sample, N>& out, bool baseline = false) const {
+    sampleIn<N>(u.data(), out.data(), baseline);
   }
   double cdf(double x) const;
   double minValue() const { return x_.front(); }
@@ -72,7 +74,7 @@ class PiecewiseQuadraticDistribution {
   std::size_t sampledSegment(double u) const;
   double targetMass(double u) const;  // the unnormalised CDF value u asks for
   template <std::size_t N>
-  void sampleIn(const double* u, Sample* out) const;  // N values' segments, inverted in lockstep
+  void sampleIn(const double* u, Sample* out, bool baseline) const;  // N values' segments, inverted in lockstep
   Sample pointIn(std::size_t i, double t) const;      // the point at t in segment i, with its pdf
 
   // guide_[k] is the segment search's answer for u = k / guide size (and the

@@ -3,7 +3,8 @@
 // double and for a vector of them (GCC and Clang vector extensions), so a
 // path's lanes are inverted side by side in vector registers. Each step is
 // an IEEE operation that is correctly rounded however wide (+, −, ×, ÷, √,
-// comparisons), nothing is contracted into a fused multiply-add, and a lane
+// comparisons), nothing is contracted into a fused multiply-add (the files
+// that include this are compiled with -ffp-contract=off), and a lane
 // that has converged keeps its value while the others go on: every lane gets
 // bit for bit what the single double would.
 

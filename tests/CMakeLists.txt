@@ -43,8 +43,10 @@ target_link_libraries(phosphor_unit_tests PRIVATE phosphor_output phosphor_core 
 target_compile_definitions(phosphor_unit_tests PRIVATE
   PHOSPHOR_SOURCE_DATA_DIR="${PHOSPHOR_SOURCE_DATA_DIR}")
 gtest_discover_tests(phosphor_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
-# The segment solver's four-wide vectors, compiled without AVX (GCC's ABI note).
-set_source_files_properties(unit/piecewise_quadratic_distribution_test.cpp PROPERTIES COMPILE_OPTIONS -Wno-psabi)
+# The segment solver's four-wide vectors, compiled without AVX (GCC's ABI
+# note), and without fused multiply-adds, as in the library.
+set_source_files_properties(unit/piecewise_quadratic_distribution_test.cpp PROPERTIES
+  COMPILE_OPTIONS "-Wno-psabi;-ffp-contract=off")
 
 # Unit tests of the scene reader and its spectral inputs (blackbody, RGB
 # upsampling). A separate binary because it does not load Embree, OIIO or

@@ -3,7 +3,7 @@
 // only EXRs of its own kind (scanline or tiled, one part, float or half
 // channels); going through OpenEXR rather than OpenImageIO keeps the 260
 // shared libraries behind OpenImageIO out of every render's start-up
-// (README, "Making it fast").
+// (README, "Start-up").
 //
 // The header is held as Phosphor's typed metadata (image_metadata.h):
 // strings, ints, floats, doubles and 4x4 matrices, which is all it writes;

@@ -42,7 +42,7 @@ enum class Technique {
 // defensive share at that small price.
 inline constexpr double kDefaultCmisEpsilon = 0.05;
 
-// Measured (README, "Splitting at the first vertex"): on the Cornell boxes
+// Measured (docs/performance.md, "Splitting at the first vertex"): on the Cornell boxes
 // 2 branches cost 0.81–0.85 of the unsplit relMSE·t and 3 cost 0.82–0.91;
 // 2 is as good or better everywhere, and keeps a pass shorter.
 inline constexpr int kDefaultBranches = 2;

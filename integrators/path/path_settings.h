@@ -9,7 +9,7 @@ namespace phosphor {
 
 struct PathSettings {
   int maxDepth = 16;  // scattering events: 1 = direct lighting (docs/scene-format.md, max_depth)
-  int russianRouletteDepth = 5;  // first bounce at which paths may be terminated (README, "Russian roulette")
+  int russianRouletteDepth = 5;  // first bounce at which paths may be terminated (docs/performance.md, "Russian roulette from the fifth vertex")
   // Continuations per first vertex (path_tracer.cpp, "Splitting"): 1 does not split.
   int firstVertexBranches = kDefaultBranches;
   DispersionMode dispersion = DispersionMode::kMis;

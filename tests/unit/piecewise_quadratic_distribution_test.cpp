@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <type_traits>
 #include <stdexcept>
@@ -18,6 +20,9 @@
 
 namespace phosphor {
 namespace {
+
+// The bits of a double: "the same bits" tells 0 from -0, as == does not.
+std::uint64_t bits(double x) { return std::bit_cast<std::uint64_t>(x); }
 
 SpectrumTable bumpy() {
   return SpectrumTable({380, 400, 401, 450, 451, 600, 700}, {0, 2, 0, 0, 5, 1, 0}, "bumpy");
@@ -124,23 +129,26 @@ TEST(PiecewiseQuadraticDistribution, LanesInvertedTogetherEqualEachAlone) {
     for (std::size_t i = 0; i + 4 <= us.size(); ++i) {  // every window of four, so each u sits in every lane
       std::array<double, 4> u{us[i], us[i + 1], us[i + 2], us[i + 3]};
       for (double& x : u) x = std::min(x, 1.0 - 0x1p-32);
-      std::array<PiecewiseQuadraticDistribution::Sample, 4> lanes;
-      d.sampleWithPdf(u, lanes);
-      for (int j = 0; j < 4; ++j) {
-        auto alone = d.sampleWithPdf(u[j]);
-        ASSERT_EQ(lanes[j].x, alone.x) << "u = " << u[j] << " in lane " << j;
-        ASSERT_EQ(lanes[j].pdf, alone.pdf) << "u = " << u[j] << " in lane " << j;
-        ++checked;
+      // Dispatched (AVX2 where present) and the baseline SSE2 pairs.
+      for (bool baseline : {false, true}) {
+        std::array<PiecewiseQuadraticDistribution::Sample, 4> lanes;
+        d.sampleWithPdf(u, lanes, baseline);
+        for (int j = 0; j < 4; ++j) {
+          auto alone = d.sampleWithPdf(u[j]);
+          ASSERT_EQ(bits(lanes[j].x), bits(alone.x)) << "u = " << u[j] << " in lane " << j << ", baseline " << baseline;
+          ASSERT_EQ(bits(lanes[j].pdf), bits(alone.pdf)) << "u = " << u[j] << " in lane " << j << ", baseline " << baseline;
+          ++checked;
+        }
       }
     }
   }
-  EXPECT_GT(checked, 4000);
+  EXPECT_GT(checked, 8000);
 }
 
 // The lanes' cubics are solved in vectors of four where the processor has
 // AVX2 and in pairs where it does not (the baseline x86-64 build); the test
-// above sees only the first on a machine with AVX2. So the solver itself is
-// run at every width on the same cubics: steep and flat, a density that
+// above runs both through the distribution. Here the solver itself is run
+// at every width, compiled for this file's target, on the same cubics: steep and flat, a density that
 // vanishes at one end (a line's foot), tiny and huge masses, and targets at
 // 0, the mass and in between. Every width must give the double's answer.
 TEST(PiecewiseQuadraticDistribution, SegmentSolverGivesTheSameBitsAtEveryWidth) {
@@ -187,8 +195,8 @@ TEST(PiecewiseQuadraticDistribution, SegmentSolverGivesTheSameBitsAtEveryWidth) 
   const std::vector<double> pairs = widthOf(std::integral_constant<std::size_t, 2>{});
   const std::vector<double> fours = widthOf(std::integral_constant<std::size_t, 4>{});
   for (std::size_t k = 0; k < cubic.size(); ++k) {
-    ASSERT_EQ(pairs[k], alone[k]) << "cubic " << k << ", in pairs";
-    ASSERT_EQ(fours[k], alone[k]) << "cubic " << k << ", in fours";
+    ASSERT_EQ(bits(pairs[k]), bits(alone[k])) << "cubic " << k << ", in pairs";
+    ASSERT_EQ(bits(fours[k]), bits(alone[k])) << "cubic " << k << ", in fours";
     ASSERT_TRUE(alone[k] >= 0.0 && alone[k] <= 1.0) << "cubic " << k;
   }
   EXPECT_GT(cubic.size(), 3000u);

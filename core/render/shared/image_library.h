@@ -4,8 +4,8 @@
 // live in a module, libphosphor_oiio.so beside the executable, loaded the
 // first time one is needed: OpenImageIO brings 260 shared libraries whose
 // loading took 0.3 s of every start, and a render without textures, a
-// false-colour image or a grid image needs none of them (README, "Making
-// it fast"). EXRs and PNGs go through OpenEXR and libpng directly.
+// false-colour image or a grid image needs none of them (README,
+// "Start-up"). EXRs and PNGs go through OpenEXR and libpng directly.
 //
 // The interface passes plain buffers only, so the module holds nothing of
 // Phosphor but its OpenImageIO calls.
