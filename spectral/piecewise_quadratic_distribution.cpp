@@ -76,7 +76,7 @@ PiecewiseQuadraticDistribution PiecewiseQuadraticDistribution::fromProduct(const
 
 double PiecewiseQuadraticDistribution::segmentCdf(std::size_t i, double t) const {
   const Segment& s = segment_[i];
-  return s.h * t * (s.c0 + t * (s.halfC1 + t * s.thirdC2));
+  return segment_inverse::cdfAt(s.h, s.c0, s.halfC1, s.thirdC2, t);
 }
 
 std::size_t PiecewiseQuadraticDistribution::segmentIndex(double x) const {

@@ -102,6 +102,13 @@ template <class M>
   return a & ~b;
 }
 
+// The segment's unnormalised CDF from its start to t: the distribution's
+// cumulative table (cdf()) and the solve below evaluate the same expression.
+template <class V>
+[[gnu::always_inline]] inline V cdfAt(V h, V c0, V halfC1, V thirdC2, V t) {
+  return h * t * (c0 + t * (halfC1 + t * thirdC2));
+}
+
 // t ∈ [0, 1] with h · t · (c0 + t (c1/2 + t c2/3)) = need: a monotone cubic,
 // solved by Newton's method safeguarded by bisection.
 template <class V>
@@ -124,7 +131,7 @@ template <class V>
   const V tolerance = 1e-13 * s.mass;
   auto searching = lo < hi;  // every lane
   for (int iter = 0; iter < 64; ++iter) {
-    const V g = s.h * t * (s.c0 + t * (s.halfC1 + t * s.thirdC2)) - s.need;
+    const V g = cdfAt(s.h, s.c0, s.halfC1, s.thirdC2, t) - s.need;
     searching = butNot(searching, magnitude(g) <= tolerance);
     const auto above = g > 0.0;
     hi = both(searching, above) ? t : hi;
