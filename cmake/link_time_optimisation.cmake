@@ -27,6 +27,11 @@ if(PHOSPHOR_LTO AND CMAKE_BUILD_TYPE STREQUAL "Release" AND CMAKE_CXX_COMPILER_I
   else()
     message(STATUS "Link-time optimisation not supported here: ${ipo_output}")
   endif()
+elseif(PHOSPHOR_LTO)
+  # Said, so that a timing taken from such a build is not mistaken for the
+  # shipped binary's.
+  message(STATUS "PHOSPHOR_LTO is on but inactive: it applies to GCC Release builds without sanitizers "
+                 "(here ${CMAKE_CXX_COMPILER_ID} ${CMAKE_BUILD_TYPE})")
 endif()
 
 # GCC 12 reports false -Wrestrict warnings inside std::string once it

@@ -35,19 +35,33 @@ struct SensorLaneWeights {
   void set(const Sensor& sensor, const WavelengthSample& lambda, double exposure) {
     channels = sensor.size();
     const std::vector<SensorChannel>& ch = sensor.channels();
+    // A lane outside the pdf's support weighs 0 on every channel; its pdf
+    // is replaced by 1 so that the channel loops never divide by zero.
+    std::array<double, kLanes> p;
+    std::array<bool, kLanes> live;
     for (int j = 0; j < kLanes; ++j) {
-      double p = lambda.pdf[j];
-      if (!(p > 0.0)) {
-        for (std::size_t c = 0; c < channels; ++c) weight[c][j] = 0.0;
-        continue;
-      }
-      SpectrumTable::Position at = sensor.sharedGrid() ? ch[0].response.locate(lambda.lambda[j])
-                                                       : SpectrumTable::Position{};
+      live[j] = lambda.pdf[j] > 0.0;
+      p[j] = live[j] ? lambda.pdf[j] : 1.0;
+    }
+    if (sensor.sharedGrid()) {
+      // One interval search per lane serves every channel (X, Y, Z); the
+      // loops run channel by channel, so that each table is read once. A
+      // lane outside the support has no position, so its value is 0 and,
+      // with k finite and p = 1, so is its weight.
+      std::array<SpectrumTable::Position, kLanes> at;
+      for (int j = 0; j < kLanes; ++j)
+        at[j] = live[j] ? ch[0].response.locate(lambda.lambda[j]) : SpectrumTable::Position{};
       for (std::size_t c = 0; c < channels; ++c) {
-        double k = exposure * sensor.scale() * ch[c].scale;
-        double s = sensor.sharedGrid() ? ch[c].response.value(at) : ch[c].response.eval(lambda.lambda[j]);
-        weight[c][j] = k * s / p;
+        const SpectrumTable& response = ch[c].response;
+        const double k = exposure * sensor.scale() * ch[c].scale;
+        for (int j = 0; j < kLanes; ++j) weight[c][j] = k * response.value(at[j]) / p[j];
       }
+      return;
+    }
+    for (std::size_t c = 0; c < channels; ++c) {
+      const SpectrumTable& response = ch[c].response;
+      const double k = exposure * sensor.scale() * ch[c].scale;
+      for (int j = 0; j < kLanes; ++j) weight[c][j] = live[j] ? k * response.eval(lambda.lambda[j]) / p[j] : 0.0;
     }
   }
 
