@@ -36,6 +36,16 @@ nlohmann::json::json_pointer pointerOf(const std::string& key) {
   return nlohmann::json::json_pointer(p);
 }
 
+// Whether the scene has the key. nlohmann::json::contains throws instead
+// of answering for an array index beyond size_t (shapes[88888888888888888888]).
+bool baseHas(const nlohmann::json& scene, const nlohmann::json::json_pointer& key) {
+  try {
+    return scene.contains(key);
+  } catch (const nlohmann::json::exception&) {
+    return false;
+  }
+}
+
 std::string slug(const nlohmann::json& v) {
   std::string text = v.is_string() ? v.get<std::string>() : v.dump();
   if (v.is_string()) {
@@ -165,7 +175,7 @@ BatchManifest readBatchManifest(const std::filesystem::path& path) {
       if (seen == bp.name)
         p.require("name").fail("parameter name '" + bp.name + "' is already used on line " + std::to_string(line));
     namesSeen.push_back({bp.name, p.require("name").line()});
-    if (!m.base.contains(pointerOf(bp.key)))
+    if (!baseHas(m.base, pointerOf(bp.key)))
       key.fail("the base scene has no '" + bp.key + "' (" + m.baseScene.filename().string() + ")");
     ParamValue values = p.require("values");
     if (values.size() == 0) values.fail("parameter '" + bp.name + "' has no values (an empty sweep)");
