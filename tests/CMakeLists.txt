@@ -394,6 +394,12 @@ set_tests_properties(cli.crop_is_the_data_window cli.cropped_renders_resume_and_
 # test's 174 s under ASan; validation.mitsuba's 156 s).
 set_tests_properties(cli.resume_equals_the_uninterrupted_render cli.cropped_renders_resume_and_merge
   slurm.four_task_array_then_merge PROPERTIES COST 1000)
+# Under the sanitizers they render a fifth of the samples (render_checks.sh,
+# spp): at full counts they took 218 s and 124 s of the ASan stage's 398 s.
+if(PHOSPHOR_SANITIZE)
+  set_tests_properties(cli.resume_equals_the_uninterrupted_render cli.cropped_renders_resume_and_merge
+    PROPERTIES ENVIRONMENT PHOSPHOR_TEST_SPP_DIVISOR=5)
+endif()
 if(NOT PHOSPHOR_SANITIZE)
   set_tests_properties(validation.mitsuba PROPERTIES COST 2000)
 endif()

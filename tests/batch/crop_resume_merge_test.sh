@@ -16,29 +16,31 @@ fail() { echo "FAIL: $*"; exit 1; }
 # 160x120 pixels, the crop [37, 21, 141, 99]: 104x78, off the tile grid.
 python3 "$here/../render/crop_scenes.py" "$data" . 160 120 37 21 141 99
 common=(-q --seed 4)
+full=$(spp 120) part=$(spp 30) first=$(spp 50)
+rest=$((full - first))
 windows() {  # the crop's windows, as OpenImageIO reads them
   oiiotool --info -v "$1" > "$1.info"
   grep -q "$1 *: *104 x *78," "$1.info" && grep -q 'pixel data origin: x=37, y=21' "$1.info" &&
     grep -q 'full/display size: 160 x 120' "$1.info" || { cat "$1.info"; fail "$1: not the crop's windows"; }
 }
-"$phosphor" render crop.json -o whole.exr --spp 120 "${common[@]}"
+"$phosphor" render crop.json -o whole.exr --spp "$full" "${common[@]}"
 windows whole.exr
 
 # A shorter render continued.
-"$phosphor" render crop.json -o short.exr --spp 30 "${common[@]}"
-"$phosphor" render crop.json -o short.exr --spp 120 --resume "${common[@]}"
+"$phosphor" render crop.json -o short.exr --spp "$part" "${common[@]}"
+"$phosphor" render crop.json -o short.exr --spp "$full" --resume "${common[@]}"
 windows short.exr
 same short.exr whole.exr
 
-interrupt 0.4 cut.exr crop.json --spp 120 "${common[@]}"
+interrupt 0.4 cut.exr crop.json --spp "$full" "${common[@]}"
 [[ $rc -eq 130 ]] || echo "note: the render finished before the interrupt (rc $rc)"
 windows cut.exr
-"$phosphor" render crop.json -o cut.exr --spp 120 --resume "${common[@]}"
+"$phosphor" render crop.json -o cut.exr --spp "$full" --resume "${common[@]}"
 same cut.exr whole.exr
 
 # Parts of the cropped render merged.
-"$phosphor" render crop.json -o part1.exr --spp 50 "${common[@]}"
-"$phosphor" render crop.json -o part2.exr --spp 70 --first-sample 50 "${common[@]}"
+"$phosphor" render crop.json -o part1.exr --spp "$first" "${common[@]}"
+"$phosphor" render crop.json -o part2.exr --spp "$rest" --first-sample "$first" "${common[@]}"
 "$phosphor" merge part2.exr part1.exr -o merged.exr -q
 windows merged.exr
 same merged.exr whole.exr

@@ -1,6 +1,15 @@
 # Sourced by the render tests of this folder (resume, crop): the checks they
 # share. They expect $phosphor to name the executable.
 
+# spp N: N samples, or a fifth of N (at least 2) where PHOSPHOR_TEST_SPP_DIVISOR=5
+# (the sanitizer build, set by tests/CMakeLists.txt). ASan renders about
+# eight times slower; these tests check that renders resume and merge
+# exactly, which does not depend on how many samples a pixel has.
+spp() {
+  local d=${PHOSPHOR_TEST_SPP_DIVISOR:-1}
+  echo $(( $1 / d > 2 ? $1 / d : 2 ))
+}
+
 # same A.exr B.exr: every channel equal to float rounding (relative MSE < 1e-12).
 same() {
   "$phosphor" compare "$1" "$2" --json | python3 -c '
