@@ -18,6 +18,7 @@
 
 #include "core/render/shared/lane_spectrum.h"
 #include "spectral/sensor.h"
+#include "spectral/spectrum_table_lanes.h"
 #include "spectral/wavelength_distribution.h"
 
 namespace phosphor {
@@ -48,13 +49,13 @@ struct SensorLaneWeights {
       // loops run channel by channel, so that each table is read once. A
       // lane outside the support has no position, so its value is 0 and,
       // with k finite and p = 1, so is its weight.
-      std::array<SpectrumTable::Position, kLanes> at;
-      for (int j = 0; j < kLanes; ++j)
-        at[j] = live[j] ? ch[0].response.locate(lambda.lambda[j]) : SpectrumTable::Position{};
+      LanePositions at;
+      locateLanes(ch[0].response, lambda.lambda, live, at);
       for (std::size_t c = 0; c < channels; ++c) {
-        const SpectrumTable& response = ch[c].response;
         const double k = exposure * sensor.scale() * ch[c].scale;
-        for (int j = 0; j < kLanes; ++j) weight[c][j] = k * response.value(at[j]) / p[j];
+        std::array<double, kLanes> value;
+        valueLanes(ch[c].response, at, value);
+        for (int j = 0; j < kLanes; ++j) weight[c][j] = k * value[j] / p[j];
       }
       return;
     }

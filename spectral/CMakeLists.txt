@@ -24,6 +24,7 @@ add_library(phosphor_spectral STATIC
   spectrum_csv.cpp
   spectrum_integral.cpp
   spectrum_table.cpp
+  spectrum_table_lanes.cpp
   reradiation_matrix.cpp
   stokes_emission.cpp
   table_rules.cpp
@@ -40,5 +41,5 @@ target_link_libraries(phosphor_spectral PUBLIC phosphor_warnings)
 # helpers; GCC's note on their ABI (which changes nothing here) is not an
 # error. Its lanes must equal a lone double bit for bit, so no multiply and
 # add may fuse, whatever instruction set a function is compiled for.
-set_source_files_properties(piecewise_quadratic_distribution.cpp PROPERTIES
+set_source_files_properties(piecewise_quadratic_distribution.cpp spectrum_table_lanes.cpp PROPERTIES
   COMPILE_OPTIONS "-Wno-psabi;-ffp-contract=off")

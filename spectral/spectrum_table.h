@@ -59,6 +59,10 @@ class SpectrumTable {
     return p.i == 0 ? 0.0 : value_[p.i - 1] + p.t * (value_[p.i] - value_[p.i - 1]);
   }
 
+  // The grid's shape, for the lanes' lookups (spectrum_table_lanes.h).
+  bool uniformGrid() const { return uniform_; }
+  double inverseStep() const { return inverseStep_; }
+
   double minLambda() const { return lambda_.front(); }
   double maxLambda() const { return lambda_.back(); }
   std::size_t size() const { return lambda_.size(); }

@@ -31,6 +31,7 @@ add_executable(phosphor_unit_tests
   unit/stokes_emission_test.cpp
   unit/sampler_test.cpp
   unit/sensor_lane_weights_test.cpp
+  unit/spectrum_table_lanes_test.cpp
   unit/shadow_ray_test.cpp
   unit/shape_builder_test.cpp
   unit/smooth_bsdf_test.cpp

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "spectral/spectrum_table_lanes.h"
+
 namespace phosphor {
 
 float SpotLight::falloff(float cosTheta) const {
@@ -93,7 +95,7 @@ void LightSet::evaluate(const WavelengthSample& lambda, LanePowers& out) const {
   double cdf = 0.0;
   for (std::size_t l = 0; l < lights_.size(); ++l) {
     const SpectrumTable& t = tableOf(lights_[l]);
-    for (int k = 0; k < kLanes; ++k) out.emission[l][k] = t.eval(lambda.lambda[k]);
+    evalLanes(t, lambda.lambda, out.emission[l].v);
     out.perLight[l] = factor_[l] * out.emission[l];
     out.total += out.perLight[l];
     cdf += out.perLight[l][0];

@@ -30,6 +30,7 @@
 #include "core/render/scene.h"
 #include "integrators/path/path_observer.h"
 #include "integrators/path/path_settings.h"
+#include "spectral/spectrum_table_lanes.h"
 #include "spectral/wavelength_distribution.h"
 
 namespace phosphor {
@@ -44,7 +45,7 @@ class TupleReflectances {
   void newTuple() { ++current_; }
   const LaneSpectrum* at(std::size_t material, const SpectrumTable& table, const WavelengthSample& lambda) {
     if (tuple_[material] != current_) {
-      for (int j = 0; j < kLanes; ++j) value_[material][j] = table.eval(lambda.lambda[j]);
+      evalLanes(table, lambda.lambda, value_[material].v);
       tuple_[material] = current_;
     }
     return &value_[material];
