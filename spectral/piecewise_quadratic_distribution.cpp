@@ -46,9 +46,10 @@ PiecewiseQuadraticDistribution::PiecewiseQuadraticDistribution(
 }
 
 void PiecewiseQuadraticDistribution::buildGuide() {
-  // A power of two cells, so that k / size and u · size are exact.
+  // A power of two cells, so that k / size and u · size are exact; four
+  // per segment, so that most cells hold one or two breakpoints.
   std::size_t cells = 1;
-  while (cells < segment_.size() && cells < 4096) cells *= 2;
+  while (cells < 4 * segment_.size() && cells < 16384) cells *= 2;
   guide_.resize(cells + 1);
   for (std::size_t k = 0; k <= cells; ++k) {
     double target = (double(k) / double(cells)) * integral_;
@@ -120,7 +121,14 @@ std::size_t PiecewiseQuadraticDistribution::sampledSegment(double u) const {
   // u in [k/n, (k+1)/n), whose targets round to within its entries' targets.
   const std::size_t cells = guide_.size() - 1;
   std::size_t k = u < 1.0 ? static_cast<std::size_t>(u * double(cells)) : cells - 1;  // u = 1, NaN: the last cell
-  std::size_t end = upperBoundIndex(target, guide_[k], std::min(guide_[k + 1] + 1, cdf_.size()));
+  // A cell's entries are usually one or two breakpoints apart, where a
+  // forward scan takes fewer steps than bisection; many zero-mass
+  // breakpoints in one cell (the gaps between a lamp's lines) are bisected.
+  const std::size_t lo = guide_[k], hi = std::min(guide_[k + 1] + 1, cdf_.size());
+  std::size_t end = lo;
+  if (hi - lo > 8) end = upperBoundIndex(target, lo, hi);
+  else
+    while (end < hi && !(target < cdf_[end])) ++end;
   std::size_t i = std::clamp<std::size_t>(end, 1, segment_.size()) - 1;
   while (i > 0 && cdf_[i + 1] <= cdf_[i]) --i;  // only reachable for u == 1
   return i;

@@ -107,6 +107,37 @@ TEST(PiecewiseQuadraticDistribution, NeverReturnsAPointOfZeroDensity) {
   }
 }
 
+// The segment search (a guide table, then a forward scan or, across many
+// breakpoints without mass, bisection) lands in the segment whose CDF
+// brackets u: the same as a search over every breakpoint. Two lines on a
+// 1 nm grid leave runs of about 150 zero-mass breakpoints at one CDF value.
+TEST(PiecewiseQuadraticDistribution, FindsTheSegmentWhoseCdfBracketsU) {
+  std::vector<double> lambda, value;
+  for (int l = 400; l <= 700; ++l) {
+    lambda.push_back(l);
+    value.push_back(l == 450 ? 3.0 : l >= 600 && l <= 602 ? 1.0 : l > 640 && l < 660 ? 0.01 * (l - 640) : 0.0);
+  }
+  const SpectrumTable t(lambda, value, "lines");
+  const auto d = PiecewiseQuadraticDistribution::fromTable(t);
+  std::vector<double> cdf;
+  for (double l : lambda) cdf.push_back(d.cdf(l));
+  test::TestRng rng(3);
+  std::vector<double> us;
+  for (int i = 0; i < 20000; ++i) us.push_back(rng.uniform());
+  // Just above each plateau's CDF value: the search must cross the run.
+  for (double c : cdf)
+    if (c > 0.0 && c < 1.0) us.push_back(std::nextafter(c + 1e-12, 1.0));
+  for (double u : us) {
+    const auto s = d.sampleWithPdf(u);
+    const std::size_t i = std::upper_bound(cdf.begin(), cdf.end(), u) - cdf.begin() - 1;
+    ASSERT_LT(i + 1, lambda.size()) << "u = " << u;
+    EXPECT_GE(s.x, lambda[i]) << "u = " << u;
+    EXPECT_LE(s.x, lambda[i + 1]) << "u = " << u;
+    EXPECT_GT(s.pdf, 0.0) << "u = " << u;
+    EXPECT_NEAR(d.cdf(s.x), u, 1e-12);
+  }
+}
+
 // A path's lanes are inverted in lockstep (WavelengthDistribution::
 // sampleTuple): a lane that converges first must stay where it stopped
 // while the others go on, so that each equals its own single inversion bit
