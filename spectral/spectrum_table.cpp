@@ -20,9 +20,12 @@ SpectrumTable::SpectrumTable(std::vector<double> lambda, std::vector<double> val
     if (i > 0 && !(lambda_[i] > lambda_[i - 1])) fail("wavelengths not strictly increasing");
   }
   double step = (lambda_.back() - lambda_.front()) / double(lambda_.size() - 1);
+  // Uniform if every row is within 1e-9 of its wavelength of the uniform
+  // grid, and within a quarter step: locate() corrects its O(1) estimate
+  // by at most one row, which a finer grid (0.1 pm) could exceed.
   uniform_ = true;
   for (std::size_t i = 0; i < lambda_.size() && uniform_; ++i)
-    uniform_ = std::abs(lambda_[i] - (lambda_.front() + double(i) * step)) <= 1e-9 * lambda_[i];
+    uniform_ = std::abs(lambda_[i] - (lambda_.front() + double(i) * step)) <= std::min(1e-9 * lambda_[i], 0.25 * step);
   inverseStep_ = 1.0 / step;
   minLambdaOrNaN_ = lambda_.front();
   maxLambdaOrNaN_ = lambda_.back();

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -45,6 +46,28 @@ TEST(SpectrumTable, ReportsRangeAndScales) {
   EXPECT_EQ(t.maxValue(), 6.0);
   EXPECT_EQ(t.minValue(), 0.0);
   EXPECT_DOUBLE_EQ(t.eval(450), 4.0);
+}
+
+// A grid so fine (0.1 pm) that the uniform test's tolerance, 1e-9 of the
+// wavelength, spans several rows: rows that drift by up to four steps from
+// a uniform grid while still increasing. The O(1) lookup steps at most one
+// row from its estimate, so such a table must be searched, and each
+// evaluation interpolate its own two rows.
+TEST(SpectrumTable, GridsFinerThanTheUniformToleranceAreSearched) {
+  std::vector<double> l, v;
+  const double step = 1e-7;
+  for (int i = 0; i < 200; ++i) {
+    l.push_back(500.0 + i * step + 4.0 * step * std::sin(M_PI * i / 199.0));
+    v.push_back(i % 2);
+  }
+  const SpectrumTable t(l, v, "fine");
+  EXPECT_FALSE(t.uniformGrid());
+  for (int k = 0; k <= 10000; ++k) {
+    const double x = l.front() + (l.back() - l.front()) * (k / 10000.0);
+    const std::size_t i = std::min<std::size_t>(std::upper_bound(l.begin(), l.end(), x) - l.begin(), l.size() - 1);
+    const double expected = v[i - 1] + (x - l[i - 1]) / (l[i] - l[i - 1]) * (v[i] - v[i - 1]);
+    ASSERT_EQ(t.eval(x), expected) << "at " << x;
+  }
 }
 
 }  // namespace
