@@ -1,8 +1,8 @@
 # Sourced by the render tests of this folder (resume, crop): the checks they
 # share. They expect $phosphor to name the executable.
 
-# spp N: N samples, or a fifth of N (at least 2) where PHOSPHOR_TEST_SPP_DIVISOR=5
-# (the sanitizer build, set by tests/CMakeLists.txt). ASan renders about
+# spp N: N samples divided by PHOSPHOR_TEST_SPP_DIVISOR (at least 2; the
+# sanitizer build sets 5 in tests/CMakeLists.txt). ASan renders about
 # eight times slower; these tests check that renders resume and merge
 # exactly, which does not depend on how many samples a pixel has.
 spp() {
