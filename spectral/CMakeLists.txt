@@ -17,6 +17,7 @@ add_library(phosphor_spectral STATIC
   photometry/photometric_file.cpp
   photometry/photometric_table.cpp
   piecewise_quadratic_distribution.cpp
+  piecewise_quadratic_four_lanes.cpp
   rgb_color_space.cpp
   rgb_upsampling.cpp
   sensor.cpp
@@ -41,5 +42,5 @@ target_link_libraries(phosphor_spectral PUBLIC phosphor_warnings)
 # helpers; GCC's note on their ABI (which changes nothing here) is not an
 # error. Its lanes must equal a lone double bit for bit, so no multiply and
 # add may fuse, whatever instruction set a function is compiled for.
-set_source_files_properties(piecewise_quadratic_distribution.cpp spectrum_table_lanes.cpp PROPERTIES
+set_source_files_properties(piecewise_quadratic_distribution.cpp piecewise_quadratic_four_lanes.cpp spectrum_table_lanes.cpp PROPERTIES
   COMPILE_OPTIONS "-Wno-psabi;-ffp-contract=off")

@@ -164,28 +164,12 @@ template <std::size_t W, std::size_t N>
   }
 }
 
-// Four lanes in one 256-bit vector where the processor has AVX2; two
-// 128-bit ones (SSE2, the baseline) otherwise. Without AVX2 a four-wide
-// vector's selects compile to scalar branches. The vectors stay inside
-// solveInGroups, which has no target of its own: clang rejects a call
-// that returns a 256-bit vector from a function of another target.
-// Unused where a path has other than four lanes (PHOSPHOR_LANES).
-[[gnu::target("avx2"), maybe_unused]] void solveFourAvx2(const CubicColumns<4>& in, double* t) {
-  solveInGroups<4>(in, t);
-}
-[[maybe_unused]] void solveFourBaseline(const CubicColumns<4>& in, double* t) { solveInGroups<2>(in, t); }
-
+// Lanes solved in pairs (SSE2, the baseline x86-64 build): where there is
+// AVX2, four lanes take sampleFourAvx2 instead, search and all.
 template <std::size_t N>
-void solveLanes(const CubicColumns<N>& in, double* t, bool baseline) {
-  if constexpr (N == 4) {
-    static const bool avx2 = __builtin_cpu_supports("avx2");
-    if (avx2 && !baseline) solveFourAvx2(in, t);
-    else solveFourBaseline(in, t);
-  } else if constexpr (N % 2 == 0) {
-    solveInGroups<2>(in, t);
-  } else {
-    solveInGroups<1>(in, t);
-  }
+void solveLanes(const CubicColumns<N>& in, double* t) {
+  if constexpr (N % 2 == 0) solveInGroups<2>(in, t);
+  else solveInGroups<1>(in, t);
 }
 
 }  // namespace
@@ -193,8 +177,11 @@ void solveLanes(const CubicColumns<N>& in, double* t, bool baseline) {
 // The inversions of N values at once: each lane's segment is found on its
 // own, then the cubics of all N are solved side by side in vector lanes
 // (segment_cdf_inverse.h), each lane bit for bit as it would be alone.
+// Four lanes with AVX2 do the search and the end point in vectors too.
 template <std::size_t N>
 void PiecewiseQuadraticDistribution::sampleIn(const double* u, Sample* out, bool baseline) const {
+  if constexpr (N == 4)
+    if (fourLanesAvx2_ && !baseline) return sampleFourAvx2(u, out);
   std::size_t seg[N];
   CubicColumns<N> cubic;
   for (std::size_t j = 0; j < N; ++j) {
@@ -206,7 +193,7 @@ void PiecewiseQuadraticDistribution::sampleIn(const double* u, Sample* out, bool
     cubic.mass[j] = cdf_[i + 1] - cdf_[i];
   }
   alignas(32) double t[N];
-  solveLanes(cubic, t, baseline);
+  solveLanes(cubic, t);
   for (std::size_t j = 0; j < N; ++j) out[j] = pointIn(seg[j], std::clamp(t[j], 0.0, 1.0));
 }
 

@@ -44,8 +44,9 @@ class PiecewiseQuadraticDistribution {
   Sample sampleWithPdf(double u) const;
   // The same for N values at once (N = 1 or the path's lanes, PHOSPHOR_LANES),
   // each out[j] bit for bit sampleWithPdf(u[j]).
-  // With baseline, the lanes' cubics are solved by the code for processors
-  // without AVX2 even where there is AVX2, so that tests see both.
+  // Four lanes take AVX2 vectors where the processor has it; with baseline
+  // they take the code for processors without it (each lane's search, the
+  // cubics solved in SSE2 pairs) even there, so that tests see both.
   template <std::size_t N>
   void sampleWithPdf(const std::array<double, N>& u, std::array<Sample, N>& out, bool baseline = false) const {
     sampleIn<N>(u.data(), out.data(), baseline);
@@ -75,6 +76,11 @@ class PiecewiseQuadraticDistribution {
   double targetMass(double u) const;  // the unnormalised CDF value u asks for
   template <std::size_t N>
   void sampleIn(const double* u, Sample* out, bool baseline) const;  // N values' segments, inverted in lockstep
+  // Four values in AVX2 vectors, from the segment search to the pdf
+  // (piecewise_quadratic_four_lanes.cpp); a lane the vector code does not
+  // cover is handed to sampleIn<1>. Taken where fourLanesAvx2_.
+  void sampleFourAvx2(const double* u, Sample* out) const;
+  static const bool fourLanesAvx2_;
   Sample pointIn(std::size_t i, double t) const;      // the point at t in segment i, with its pdf
 
   // guide_[k] is the segment search's answer for u = k / guide size (and the

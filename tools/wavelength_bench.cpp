@@ -84,11 +84,17 @@ int main(int argc, char** argv) {
     double lockstep = timePerTuple(tuples, repeat, [&](const std::array<double, kLanes>& uj, Tuple& t) {
       d.sampleWithPdf(uj, t);
     });
+    // The lockstep code for processors without AVX2: each lane's search,
+    // then the cubics solved in SSE2 pairs.
+    double baseline = timePerTuple(tuples, repeat, [&](const std::array<double, kLanes>& uj, Tuple& t) {
+      d.sampleWithPdf(uj, t, true);
+    });
     fmt::print("{}: cmis pdf over {} nm, {} lanes, {} tuples, best of {}, one thread\n", file,
                d.maxValue() - d.minValue(), kLanes, tuples, repeat);
     fmt::print("| method | ns per tuple | over one lane at a time |\n| --- | --- | --- |\n");
     fmt::print("| one lane at a time | {:.1f} | 1.00 |\n", oneAtATime);
     fmt::print("| lanes in lockstep | {:.1f} | {:.2f} |\n", lockstep, lockstep / oneAtATime);
+    fmt::print("| lanes in lockstep, without AVX2 | {:.1f} | {:.2f} |\n", baseline, baseline / oneAtATime);
     fmt::print("lanes that differ: {} of {}\n", differ, tuples * kLanes);
     return differ == 0 ? 0 : 2;
   } catch (const std::exception& e) {

@@ -10,6 +10,7 @@
 #include <bit>
 #include <cstdint>
 #include <cmath>
+#include <initializer_list>
 #include <type_traits>
 #include <stdexcept>
 #include <vector>
@@ -138,42 +139,93 @@ TEST(PiecewiseQuadraticDistribution, FindsTheSegmentWhoseCdfBracketsU) {
   }
 }
 
+// Four lanes at once (AVX2 where present, else the baseline's per-lane
+// search and paired solves) against each lane alone, bit for bit; every
+// window of four in `us`, so that each u sits in every lane. Returns the
+// number of lanes compared.
+int expectFourLanesEqualEachAlone(const PiecewiseQuadraticDistribution& d, const std::vector<double>& us) {
+  int checked = 0;
+  for (std::size_t i = 0; i + 4 <= us.size(); ++i) {
+    const std::array<double, 4> u{us[i], us[i + 1], us[i + 2], us[i + 3]};
+    for (bool baseline : {false, true}) {
+      std::array<PiecewiseQuadraticDistribution::Sample, 4> lanes;
+      d.sampleWithPdf(u, lanes, baseline);
+      for (int j = 0; j < 4; ++j) {
+        const auto alone = d.sampleWithPdf(u[j]);
+        const bool same = bits(lanes[j].x) == bits(alone.x) && bits(lanes[j].pdf) == bits(alone.pdf);
+        EXPECT_TRUE(same) << "u = " << u[j] << " in lane " << j << ", baseline " << baseline << ": " << lanes[j].x
+                          << ", pdf " << lanes[j].pdf << " against " << alone.x << ", pdf " << alone.pdf;
+        if (!same) return checked;
+        ++checked;
+      }
+    }
+  }
+  return checked;
+}
+
+// Two lines and a ramp on a 1 nm grid: runs of about 150 zero-mass
+// breakpoints at one CDF value, which the segment search bisects.
+SpectrumTable lines() {
+  std::vector<double> lambda, value;
+  for (int l = 400; l <= 700; ++l) {
+    lambda.push_back(l);
+    value.push_back(l == 450 ? 3.0 : l >= 600 && l <= 602 ? 1.0 : l > 640 && l < 660 ? 0.01 * (l - 640) : 0.0);
+  }
+  return SpectrumTable(lambda, value, "lines");
+}
+
 // A path's lanes are inverted in lockstep (WavelengthDistribution::
 // sampleTuple): a lane that converges first must stay where it stopped
 // while the others go on, so that each equals its own single inversion bit
 // for bit. The u values mix easy points with the feet of lines, where
-// bisection takes many more steps than Newton does elsewhere.
+// bisection takes many more steps than Newton does elsewhere, and u just
+// past each breakpoint's CDF, where the search must cross a run of
+// zero-mass breakpoints.
 TEST(PiecewiseQuadraticDistribution, LanesInvertedTogetherEqualEachAlone) {
   SpectrumTable t = bumpy();
   SpectrumTable extreme({588.0, 588.05, 588.1, 589.6, 590.6}, {0, 6.7e-20, 0, 1.2, 8e296}, "extreme");
   SpectrumTable b({390, 500, 650}, {1, 0.2, 3}, "b");
+  const SpectrumTable l = lines();
   test::TestRng rng(8);
   int checked = 0;
   for (const auto& d : {PiecewiseQuadraticDistribution::fromProduct(t, b),
                         PiecewiseQuadraticDistribution::fromTable(extreme),
-                        PiecewiseQuadraticDistribution::fromProduct(t, t)}) {
+                        PiecewiseQuadraticDistribution::fromProduct(t, t), PiecewiseQuadraticDistribution::fromTable(l),
+                        PiecewiseQuadraticDistribution::fromProduct(l, b)}) {
     std::vector<double> us;
-    for (double x : t.wavelengths()) us.push_back(d.cdf(x));
-    for (double x : extreme.wavelengths()) us.push_back(d.cdf(x));
+    for (const SpectrumTable* table : std::initializer_list<const SpectrumTable*>{&t, &extreme, &l})
+      for (double x : table->wavelengths()) {
+        const double c = d.cdf(x);
+        us.push_back(std::nextafter(c, 0.0));  // inverts to the segment's end, or beside it
+        us.push_back(c);
+        us.push_back(std::nextafter(c, 1.0));
+      }
     for (int i = 0; i < 400; ++i) us.push_back(rng.uniform());
     us.push_back(0.0);
-    for (std::size_t i = 0; i + 4 <= us.size(); ++i) {  // every window of four, so each u sits in every lane
-      std::array<double, 4> u{us[i], us[i + 1], us[i + 2], us[i + 3]};
-      for (double& x : u) x = std::min(x, 1.0 - 0x1p-32);
-      // Dispatched (AVX2 where present) and the baseline SSE2 pairs.
-      for (bool baseline : {false, true}) {
-        std::array<PiecewiseQuadraticDistribution::Sample, 4> lanes;
-        d.sampleWithPdf(u, lanes, baseline);
-        for (int j = 0; j < 4; ++j) {
-          auto alone = d.sampleWithPdf(u[j]);
-          ASSERT_EQ(bits(lanes[j].x), bits(alone.x)) << "u = " << u[j] << " in lane " << j << ", baseline " << baseline;
-          ASSERT_EQ(bits(lanes[j].pdf), bits(alone.pdf)) << "u = " << u[j] << " in lane " << j << ", baseline " << baseline;
-          ++checked;
-        }
-      }
-    }
+    for (double& x : us) x = std::min(x, 1.0 - 0x1p-32);
+    checked += expectFourLanesEqualEachAlone(d, us);
   }
-  EXPECT_GT(checked, 8000);
+  EXPECT_GT(checked, 20000);
+}
+
+// The vector code covers u in [0, 1) and points strictly inside their
+// segment; other lanes are redone alone, and must still match, beside
+// ordinary ones: u = 1, past it, negative, NaN, and the u of each
+// breakpoint, which inverts onto a segment's end or a line's foot.
+TEST(PiecewiseQuadraticDistribution, LanesTheVectorCodeLeavesAreInvertedAlone) {
+  const SpectrumTable l = lines();
+  SpectrumTable extreme({588.0, 588.05, 588.1, 589.6, 590.6}, {0, 6.7e-20, 0, 1.2, 8e296}, "extreme");
+  int checked = 0;
+  for (const auto& d :
+       {PiecewiseQuadraticDistribution::fromTable(l), PiecewiseQuadraticDistribution::fromTable(extreme)}) {
+    std::vector<double> us{0.3, 1.0, 0.7, std::nan(""), 0.1, -0.0, 0.9, -0.25, 0.5, 1.5, 0.2, 1.0 - 0x1p-53, 0.6};
+    for (double x : l.wavelengths()) {
+      us.push_back(d.cdf(x));
+      us.push_back(0.37);
+    }
+    checked += expectFourLanesEqualEachAlone(d, us);
+  }
+  EXPECT_GT(checked, 2000);
 }
 
 // The lanes' cubics are solved in vectors of four where the processor has
