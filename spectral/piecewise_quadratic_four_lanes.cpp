@@ -119,7 +119,9 @@ const bool PiecewiseQuadraticDistribution::fourLanesAvx2_ = cpuHasAvx2();
   const __m256i i = _mm256_sub_epi64(min64(max64(lo, one), last), one);  // the segment the search ends
   const __m256i next = _mm256_add_epi64(i, one);
   const __m256d cdf0 = _mm256_i64gather_pd(cdf, i, 8), cdf1 = _mm256_i64gather_pd(cdf, next, 8);
-  // A zero-mass segment is stepped back from by the scalar code (u = 1).
+  // The scalar code steps back from a zero-mass segment, which the search
+  // ends on only where u · integral_ rounds to the whole mass. Such a lane
+  // would solve 0 / 0 to NaN and fail the tests below; this one says why.
   const __m256d massless = _mm256_and_pd(_mm256_castsi256_pd(_mm256_cmpgt_epi64(i, _mm256_setzero_si256())),
                                          _mm256_cmp_pd(cdf1, cdf0, _CMP_LE_OQ));
 
