@@ -21,6 +21,7 @@
 #if defined(__x86_64__) || defined(__i386__)
 #include <immintrin.h>
 
+#include "cpu_features.h"
 #include "segment_cdf_inverse.h"
 #define PHOSPHOR_QUADRATIC_FOUR_LANES_AVX2 1
 #else
@@ -32,11 +33,6 @@ namespace phosphor {
 #if PHOSPHOR_QUADRATIC_FOUR_LANES_AVX2
 
 namespace {
-
-bool cpuHasAvx2() {
-  __builtin_cpu_init();  // this runs in a static initialiser (GCC's manual)
-  return __builtin_cpu_supports("avx2");
-}
 
 using Vec = segment_inverse::Lanes<4>;
 

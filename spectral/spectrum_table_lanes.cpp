@@ -1,5 +1,7 @@
 #include "spectrum_table_lanes.h"
 
+#include "cpu_features.h"
+
 #if PHOSPHOR_LANES == 4 && (defined(__x86_64__) || defined(__i386__))
 #include <immintrin.h>
 #define PHOSPHOR_LANE_LOOKUPS_AVX2 1
@@ -102,11 +104,6 @@ void valueEach(const SpectrumTable& table, const LanePositions& at, std::array<d
 [[gnu::target("avx2")]] void valueFourAvx2(const SpectrumTable& table, const LanePositions& at, double* out) {
   const __m256i index = _mm256_load_si256(reinterpret_cast<const __m256i*>(at.i.data()));
   _mm256_storeu_pd(out, valueFourAvx2(table, index, _mm256_load_pd(at.t.data())));
-}
-
-bool cpuHasAvx2() {
-  __builtin_cpu_init();  // this runs in a static initialiser (GCC's manual)
-  return __builtin_cpu_supports("avx2");
 }
 
 // Namespace scope, not a function's static: a lookup then tests a plain

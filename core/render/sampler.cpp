@@ -3,6 +3,7 @@
 #include <cstring>
 
 #include "owen_scramble.h"
+#include "spectral/cpu_features.h"
 
 namespace phosphor {
 
@@ -56,7 +57,7 @@ void scrambleBlockBaseline(std::uint32_t pixelKey, std::uint32_t reversedIndex, 
 
 void PixelSampler::scramblePairs(std::uint32_t pixelKey, std::uint32_t reversedIndex, std::uint32_t first,
                                  PairBlock& out, bool baseline) {
-  static const bool avx2 = __builtin_cpu_supports("avx2");
+  static const bool avx2 = cpuHasAvx2();
   if (avx2 && !baseline)
     scrambleBlockAvx2(pixelKey, reversedIndex, first, out);
   else

@@ -12,6 +12,7 @@
 #include <random>
 #include <vector>
 
+#include "spectral/cpu_features.h"
 #include "spectral/spectrum_table_lanes.h"
 
 namespace phosphor {
@@ -119,7 +120,7 @@ INSTANTIATE_TEST_SUITE_P(Code, SpectrumTableLanes, ::testing::Values(false, true
 // tests above compare it with the scalar lookups.
 TEST(SpectrumTableLanes, FourLanesOnAvx2AreVectorised) {
 #if defined(__x86_64__)
-  if (kLanes == 4 && __builtin_cpu_supports("avx2")) EXPECT_TRUE(laneLookupsVectorised());
+  if (kLanes == 4 && cpuHasAvx2()) EXPECT_TRUE(laneLookupsVectorised());
   else EXPECT_FALSE(laneLookupsVectorised());
 #else
   EXPECT_FALSE(laneLookupsVectorised());
