@@ -5,6 +5,7 @@ add_library(phosphor_integrators STATIC
   path/path_integrator.cpp
   path/path_tracer.cpp
   path/path_walk.cpp
+  path/roulette_boost.cpp
   irradiance/irradiance_measurement.cpp
   irradiance/irradiance_merge.cpp
   irradiance/irradiance_report.cpp

@@ -107,6 +107,7 @@ add_executable(phosphor_render_tests
   render/light_groups_test.cpp
   render/render_passes_test.cpp
   render/reuse_test.cpp
+  render/roulette_boost_test.cpp
   render/spectral_exr_test.cpp
 )
 target_include_directories(phosphor_render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

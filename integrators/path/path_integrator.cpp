@@ -2,40 +2,91 @@
 
 #include <oneapi/tbb/enumerable_thread_specific.h>
 
+#include <optional>
+#include <vector>
+
 #include "integrators/light_group_channels.h"
 #include "integrators/path/path_thread.h"
 #include "integrators/path/path_tracer.h"
+#include "integrators/path/roulette_boost.h"
 #include "integrators/render_passes.h"
 #include "integrators/tile_loop.h"
 
 namespace phosphor {
+
+namespace {
+
+// Traces the pilot the roulette boosts are made of (roulette_boost.h): one
+// sample per pixel in its own randomisation, with no boost, not added to
+// the film, and outside the render's path counts.
+template <class Threads, class TraceSample>
+void tracePilot(RouletteBoost& boost, Threads& threads, std::size_t sensorChannels,
+                TraceSample&& traceSample) {
+  auto brightness = [&](int x, int y, PathThread& ts) {
+    ts.sampler.start(x, y, 0, kPilotBatch);
+    ts.scratch.rouletteBoost = 1.0;
+    PathStats uncounted;
+    traceSample(x, y, ts, uncounted);
+    double sum = 0.0;
+    for (std::size_t c = 0; c < sensorChannels; ++c) sum += ts.values[c];
+    return sum;
+  };
+  forEachTile(boost.pilotWindow(), kTileSize, threads, [&](const PixelWindow& tile, PathThread& ts) {
+    for (int y = tile.y0; y < tile.y1; ++y)
+      for (int x = tile.x0; x < tile.x1; ++x) boost.setPilot(x, y, brightness(x, y, ts));
+  });
+  const std::vector<PixelCoord>& grid = boost.gridPixels();
+  forEachItem(int(grid.size()), threads, [&](int i, PathThread& ts) {
+    boost.setGridPilot(std::size_t(i), brightness(grid[std::size_t(i)].x, grid[std::size_t(i)].y, ts));
+  });
+  boost.finish();
+}
+
+}  // namespace
 
 RenderOutcome renderPathTraced(const Scene& scene, const WavelengthDistribution& wavelengths,
                                const PathRenderOptions& options) {
   const PixelWindow window = pixelWindow(scene.cameraDesc());
   RenderOutcome outcome = startingOutcome(scene, options.resume);
   Film& film = outcome.film;
-  PathTracer tracer(scene, options.path);
+  // Roulette from the third vertex on, weighted by each pixel's brightness
+  // (roulette_boost.h), unless rouletteByPixel is off.
+  const bool byPixel = options.path.rouletteByPixel;
+  PathSettings settings = options.path;
+  if (byPixel) settings.russianRouletteDepth = kBoostedRouletteDepth;
+  PathTracer tracer(scene, settings);
   tbb::enumerable_thread_specific<PathThread> threads([&] { return PathThread(tracer, options.seed); });
   const std::size_t sensorChannels = scene.sensor().size(), perGroup = groupedChannelCount(scene.sensor());
 
+  // One sample of pixel (x, y) from the sampler's current start, its
+  // channels in ts.values.
+  auto traceSample = [&](int x, int y, PathThread& ts, PathStats& stats) {
+    PixelSampler& sampler = ts.sampler;
+    Vec2 pixel = sampler.next2D();
+    Vec2 lens = sampler.next2D();
+    WavelengthSample lambda = wavelengths.sampleTuple(sampler.next1D());
+    CameraRay ray = scene.camera().generateRay(x + pixel.x, y + pixel.y, lens);
+    LaneSpectrum r = tracer.trace(ray, lambda, sampler, ts.scratch, stats);
+    ts.weights->set(scene.sensor(), lambda, options.exposure);
+    ts.weights->apply(r, ts.values.data());
+    if (!ts.scratch.groupRadiance.empty())
+      ts.weights->applyGroups(ts.scratch.groupRadiance, perGroup, ts.values.data() + sensorChannels);
+  };
+
+  std::optional<RouletteBoost> boost;
   runPasses(options.budget, options.showProgress, window.pixels(), outcome, [&](int pass) {
+    if (byPixel && !boost) {  // in the first pass, so that the render's time includes it
+      boost.emplace(window, scene.cameraDesc().width, scene.cameraDesc().height);
+      tracePilot(*boost, threads, sensorChannels, traceSample);
+    }
     const auto sample = static_cast<std::uint32_t>(options.budget.firstSample + std::uint32_t(pass));
     return forEachTile(window, kTileSize, threads, [&](const PixelWindow& tile, PathThread& ts) {
-      PixelSampler& sampler = ts.sampler;
       for (int y = tile.y0; y < tile.y1; ++y)
         for (int x = tile.x0; x < tile.x1; ++x) {
           if (alreadySampled(film, options.resume, options.resumeBase, x, y, sample)) continue;
-          sampler.start(x, y, sample);
-          Vec2 pixel = sampler.next2D();
-          Vec2 lens = sampler.next2D();
-          WavelengthSample lambda = wavelengths.sampleTuple(sampler.next1D());
-          CameraRay ray = scene.camera().generateRay(x + pixel.x, y + pixel.y, lens);
-          LaneSpectrum r = tracer.trace(ray, lambda, sampler, ts.scratch, ts.stats);
-          ts.weights->set(scene.sensor(), lambda, options.exposure);
-          ts.weights->apply(r, ts.values.data());
-          if (!ts.scratch.groupRadiance.empty())
-            ts.weights->applyGroups(ts.scratch.groupRadiance, perGroup, ts.values.data() + sensorChannels);
+          ts.sampler.start(x, y, sample);
+          ts.scratch.rouletteBoost = byPixel ? boost->at(x, y) : 1.0;
+          traceSample(x, y, ts, ts.stats);
           film.add(x, y, ts.values.data());
         }
     });

@@ -68,6 +68,9 @@ struct PathScratch {
   // Each vertex's light sample, overwritten in place (LightSet::sample):
   // kept here so that a path does not zero its 150 bytes first.
   LightSample lightSample;
+  // The current pixel's roulette boost (roulette_boost.h), set by the
+  // caller before each path; 1 leaves roulette on the throughput alone.
+  double rouletteBoost = 1.0;
 };
 
 struct PathStats {

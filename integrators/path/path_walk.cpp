@@ -82,14 +82,16 @@ bool PathWalk::advance(const std::optional<BsdfSample>& bs, const Frame& frame, 
   // Russian roulette on the largest per-lane estimator weight,
   // m·beta_j / Σ pi with m the lanes still alive: the throughput a
   // single-wavelength tracer would carry. A branch's share stays out of
-  // it: each branch is rouletted as the unsplit path would be.
+  // it: each branch is rouletted as the unsplit path would be. The
+  // pixel's boost (roulette_boost.h) raises the weight where the pixel is
+  // dark.
   if (depth + 1 >= rouletteDepth) {
     int alive = 0;
     for (int k = 0; k < kLanes; ++k) alive += pi_[k] > 0.0;
     // Shifted, the camera lanes' throughput is toCamera · beta.
     double weight = shifted_ ? kLanes * (prefixBeta_ * applied(toCamera_, beta_)).max() / (prefixPi_.max() * pi_.sum())
                              : alive * (prefixBeta_ * beta_).max() / (prefixPi_ * pi_).sum();
-    double survive = std::min(0.95, weight);
+    double survive = std::min(0.95, weight * scratch_.rouletteBoost);
     if (!(uRoulette < survive)) return false;
     beta_ *= 1.0 / survive;
   }

@@ -38,11 +38,17 @@ RenderOutcome renderReuse(const Scene& scene, const WavelengthDistribution& w, i
   return renderWithReuse(scene, w, o, ReuseSettings{block});
 }
 
-Film renderPath(const Scene& scene, const WavelengthDistribution& w, int spp, std::uint32_t seed, int maxDepth) {
+// Unsplit. With `sameRoulette`, roulette as path reuse has it, on the
+// throughput alone, so that a block of one is this tracer; without, the
+// path integrator's own, weighted by the pixel's brightness (an
+// independent check of its expectation).
+Film renderPath(const Scene& scene, const WavelengthDistribution& w, int spp, std::uint32_t seed, int maxDepth,
+                bool sameRoulette = false) {
   PathRenderOptions o;
   o.budget.samplesPerPixel = spp;
   o.path.maxDepth = maxDepth;
-  o.path.firstVertexBranches = 1;  // path reuse does not split: a block of one is this tracer
+  o.path.firstVertexBranches = 1;  // path reuse does not split
+  o.path.rouletteByPixel = !sameRoulette;
   o.seed = seed;
   return renderPathTraced(scene, w, o).film;
 }
@@ -217,7 +223,7 @@ TEST(ReuseBlockOfOne, IsThePathTracer) {
   Scene scene(shippedScene("cornell-fl11.json", 32), catalog());
   WavelengthDistribution w = makeWavelengthSampler(WavelengthSampling::kCmis, scene.sensor(), scene.lights());
   Film reuse = renderReuse(scene, w, 1, 8, 3, 8).film;
-  Film path = renderPath(scene, w, 8, 3, 8);
+  Film path = renderPath(scene, w, 8, 3, 8, true);
   int close = 0, total = 0;
   for (int y = 0; y < 32; ++y)
     for (int x = 0; x < 32; ++x, ++total) {

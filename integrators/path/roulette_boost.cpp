@@ -1,0 +1,54 @@
+#include "roulette_boost.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace phosphor {
+
+RouletteBoost::RouletteBoost(const PixelWindow& window, int imageWidth, int imageHeight)
+    : window_(window),
+      pilotWindow_{std::max(window.x0 - 1, 0), std::max(window.y0 - 1, 0), std::min(window.x1 + 1, imageWidth),
+                   std::min(window.y1 + 1, imageHeight)},
+      pilot_(pilotWindow_.pixels(), 0.0),
+      boost_(window.pixels(), 1.0) {
+  // Pixel centres of a kRouletteGridSide² grid over the whole image (fewer
+  // where the image is smaller), the same for every crop.
+  const int nx = std::min(kRouletteGridSide, imageWidth), ny = std::min(kRouletteGridSide, imageHeight);
+  grid_.reserve(std::size_t(std::max(nx, 0)) * std::size_t(std::max(ny, 0)));
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i)
+      grid_.push_back({int((std::int64_t(2 * i + 1) * imageWidth) / (2 * nx)),
+                       int((std::int64_t(2 * j + 1) * imageHeight) / (2 * ny))});
+  gridValue_.assign(grid_.size(), 0.0);
+}
+
+void RouletteBoost::finish() {
+  // The median of the positive grid values, which neither a visible lamp
+  // nor a black background moves far, times kTypicalOverMedian.
+  std::vector<double> positive;
+  positive.reserve(gridValue_.size());
+  for (double v : gridValue_)
+    if (v > 0.0 && std::isfinite(v)) positive.push_back(v);
+  typical_ = 0.0;
+  if (!positive.empty()) {
+    auto middle = positive.begin() + std::ptrdiff_t(positive.size() / 2);
+    std::nth_element(positive.begin(), middle, positive.end());
+    typical_ = kTypicalOverMedian * *middle;
+  }
+  for (int y = window_.y0; y < window_.y1; ++y)
+    for (int x = window_.x0; x < window_.x1; ++x) {
+      double sum = 0.0;
+      int n = 0;
+      for (int v = std::max(y - 1, pilotWindow_.y0); v <= std::min(y + 1, pilotWindow_.y1 - 1); ++v)
+        for (int u = std::max(x - 1, pilotWindow_.x0); u <= std::min(x + 1, pilotWindow_.x1 - 1); ++u) {
+          double p = pilot_[pilotIndex(u, v)];
+          if (std::isfinite(p)) sum += p, ++n;
+        }
+      const double brightness = n > 0 ? sum / n : 0.0;
+      double b = 1.0;
+      if (typical_ > 0.0) b = brightness > 0.0 ? std::clamp(typical_ / brightness, 1.0, kMaxRouletteBoost) : kMaxRouletteBoost;
+      boost_[std::size_t(y - window_.y0) * std::size_t(window_.width()) + std::size_t(x - window_.x0)] = b;
+    }
+}
+
+}  // namespace phosphor

@@ -1,0 +1,87 @@
+#pragma once
+// Russian roulette weighted by the pixel's brightness. A path survives a
+// roulette step with probability min(0.95, b · w), w its throughput (the
+// weight a one-wavelength tracer would carry, path_walk.cpp) and b the
+// boost of its pixel:
+//
+//   b(x, y) = clamp(L_typical / I(x, y), 1, 4)
+//
+// with I the pixel's brightness and L_typical three times the frame's
+// median pixel. This is the weight window of Vorba and Křivánek
+// (adjoint-driven Russian roulette and splitting, SIGGRAPH 2016) with a
+// frame-wide constant standing in for their cached adjoint, and without
+// the splitting. The boost keeps long paths alive where relative error is
+// worst, in dark, indirectly lit pixels, where deep bounces carry a larger
+// share of the value. Bright pixels keep b = 1 and may lose their paths
+// from the third vertex on (kBoostedRouletteDepth), which pays for it.
+// The factor 3, the clamp at 4 and the third vertex are measured choices
+// (docs/performance.md, "Roulette weighted by the pixel's brightness").
+//
+// Both estimates come from a pilot: one sample per pixel, traced before the
+// render in its own randomisation of the pixel's sequence
+// (PixelSampler::start with kPilotBatch) and not added to the image. Why it
+// stays unbiased: a roulette step is unbiased for any survival probability
+// in (0, 1] that does not depend on the random number it is decided by,
+// and the boost depends on the pilot alone, which is independent of every
+// sample of the render. Taken from the render's own earlier samples
+// instead, b would depend on points of the same stratified sequence as the
+// roulette numbers it scales.
+//
+// A pixel's boost depends only on its coordinates, the seed and the scene:
+// I is its pilot value averaged over its 3×3 neighbourhood, and the median
+// is that of the positive pilot values on a fixed 32×32 grid over the
+// whole image. So a crop renders bit for bit the pixels of the uncropped
+// image, and a resumed or merged render those of the uninterrupted one.
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "core/render/pixel_window.h"
+
+namespace phosphor {
+
+inline constexpr int kBoostedRouletteDepth = 3;  // the vertex roulette starts at, with the boost
+inline constexpr double kMaxRouletteBoost = 4.0;
+inline constexpr int kRouletteGridSide = 32;  // the grid L_typical is taken from
+inline constexpr double kTypicalOverMedian = 3.0;  // L_typical over the grid's median
+inline constexpr std::uint32_t kPilotBatch = 0x9110u;  // the pilot's randomisation (PixelSampler::start)
+
+struct PixelCoord {
+  int x = 0, y = 0;
+};
+
+class RouletteBoost {
+ public:
+  // The boosts of `window`'s pixels in an image of imageWidth × imageHeight.
+  RouletteBoost(const PixelWindow& window, int imageWidth, int imageHeight);
+
+  // Where the pilot samples go: every pixel of pilotWindow() (the window and
+  // its one-pixel border within the image) and the grid's pixels.
+  const PixelWindow& pilotWindow() const { return pilotWindow_; }
+  const std::vector<PixelCoord>& gridPixels() const { return grid_; }
+  // The pilot's values (any non-negative brightness: the sum of a sample's
+  // sensor channels), then finish() turns them into boosts.
+  void setPilot(int x, int y, double value) { pilot_[pilotIndex(x, y)] = value; }
+  void setGridPilot(std::size_t i, double value) { gridValue_[i] = value; }
+  void finish();
+
+  double at(int x, int y) const {
+    return boost_[std::size_t(y - window_.y0) * std::size_t(window_.width()) + std::size_t(x - window_.x0)];
+  }
+  double typicalPixel() const { return typical_; }
+
+ private:
+  std::size_t pilotIndex(int x, int y) const {
+    return std::size_t(y - pilotWindow_.y0) * std::size_t(pilotWindow_.width()) + std::size_t(x - pilotWindow_.x0);
+  }
+
+  PixelWindow window_, pilotWindow_;
+  std::vector<double> pilot_;
+  std::vector<PixelCoord> grid_;
+  std::vector<double> gridValue_;
+  std::vector<double> boost_;
+  double typical_ = 0.0;
+};
+
+}  // namespace phosphor
