@@ -17,28 +17,27 @@ namespace phosphor {
 namespace {
 
 // Traces the pilot the roulette boosts are made of (roulette_boost.h): one
-// sample per pixel in its own randomisation, with no boost, not added to
+// sample per block in its own randomisation, with no boost, not added to
 // the film, and outside the render's path counts.
 template <class Threads, class TraceSample>
-void tracePilot(RouletteBoost& boost, Threads& threads, std::size_t sensorChannels,
-                TraceSample&& traceSample) {
-  auto brightness = [&](int x, int y, PathThread& ts) {
-    ts.sampler.start(x, y, 0, kPilotBatch);
+void tracePilot(RouletteBoost& boost, Threads& threads, std::size_t sensorChannels, TraceSample&& traceSample) {
+  auto brightness = [&](PixelCoord block, PathThread& ts) {
+    const PixelCoord p = RouletteBoost::pilotPixel(block);
+    ts.sampler.start(p.x, p.y, 0, kPilotBatch);
     ts.scratch.rouletteBoost = 1.0;
     PathStats uncounted;
-    traceSample(x, y, ts, uncounted);
+    traceSample(p.x, p.y, ts, uncounted);
     double sum = 0.0;
     for (std::size_t c = 0; c < sensorChannels; ++c) sum += ts.values[c];
     return sum;
   };
-  forEachTile(boost.pilotWindow(), kTileSize, threads, [&](const PixelWindow& tile, PathThread& ts) {
-    for (int y = tile.y0; y < tile.y1; ++y)
-      for (int x = tile.x0; x < tile.x1; ++x) boost.setPilot(x, y, brightness(x, y, ts));
+  forEachTile(boost.pilotBlocks(), kTileSize, threads, [&](const PixelWindow& tile, PathThread& ts) {
+    for (int by = tile.y0; by < tile.y1; ++by)
+      for (int bx = tile.x0; bx < tile.x1; ++bx) boost.setPilot({bx, by}, brightness({bx, by}, ts));
   });
-  const std::vector<PixelCoord>& grid = boost.gridPixels();
-  forEachItem(int(grid.size()), threads, [&](int i, PathThread& ts) {
-    boost.setGridPilot(std::size_t(i), brightness(grid[std::size_t(i)].x, grid[std::size_t(i)].y, ts));
-  });
+  const std::vector<PixelCoord>& grid = boost.gridBlocks();
+  forEachItem(int(grid.size()), threads,
+              [&](int i, PathThread& ts) { boost.setGridPilot(std::size_t(i), brightness(grid[std::size_t(i)], ts)); });
   boost.finish();
 }
 

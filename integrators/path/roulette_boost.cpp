@@ -5,20 +5,20 @@
 
 namespace phosphor {
 
-RouletteBoost::RouletteBoost(const PixelWindow& window, int imageWidth, int imageHeight)
-    : window_(window),
-      pilotWindow_{std::max(window.x0 - 1, 0), std::max(window.y0 - 1, 0), std::min(window.x1 + 1, imageWidth),
-                   std::min(window.y1 + 1, imageHeight)},
-      pilot_(pilotWindow_.pixels(), 0.0),
-      boost_(window.pixels(), 1.0) {
-  // Pixel centres of a kRouletteGridSide² grid over the whole image (fewer
-  // where the image is smaller), the same for every crop.
-  const int nx = std::min(kRouletteGridSide, imageWidth), ny = std::min(kRouletteGridSide, imageHeight);
+RouletteBoost::RouletteBoost(const PixelWindow& window, int imageWidth, int imageHeight) : window_(window) {
+  const int blocksX = (imageWidth + kPilotBlock - 1) / kPilotBlock, blocksY = (imageHeight + kPilotBlock - 1) / kPilotBlock;
+  blocks_ = {std::max(window.x0 / kPilotBlock - 1, 0), std::max(window.y0 / kPilotBlock - 1, 0),
+             std::min((window.x1 + kPilotBlock - 1) / kPilotBlock + 1, blocksX),
+             std::min((window.y1 + kPilotBlock - 1) / kPilotBlock + 1, blocksY)};
+  pilot_.assign(blocks_.pixels(), 0.0);
+  boost_.assign(window.pixels(), 1.0);
+  // Block centres of a kRouletteGridSide² grid over the whole image (fewer
+  // where the image has fewer blocks), the same for every crop.
+  const int nx = std::min(kRouletteGridSide, blocksX), ny = std::min(kRouletteGridSide, blocksY);
   grid_.reserve(std::size_t(std::max(nx, 0)) * std::size_t(std::max(ny, 0)));
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i)
-      grid_.push_back({int((std::int64_t(2 * i + 1) * imageWidth) / (2 * nx)),
-                       int((std::int64_t(2 * j + 1) * imageHeight) / (2 * ny))});
+      grid_.push_back({int((std::int64_t(2 * i + 1) * blocksX) / (2 * nx)), int((std::int64_t(2 * j + 1) * blocksY) / (2 * ny))});
   gridValue_.assign(grid_.size(), 0.0);
 }
 
@@ -37,11 +37,12 @@ void RouletteBoost::finish() {
   }
   for (int y = window_.y0; y < window_.y1; ++y)
     for (int x = window_.x0; x < window_.x1; ++x) {
+      const int bx = x / kPilotBlock, by = y / kPilotBlock;
       double sum = 0.0;
       int n = 0;
-      for (int v = std::max(y - 1, pilotWindow_.y0); v <= std::min(y + 1, pilotWindow_.y1 - 1); ++v)
-        for (int u = std::max(x - 1, pilotWindow_.x0); u <= std::min(x + 1, pilotWindow_.x1 - 1); ++u) {
-          double p = pilot_[pilotIndex(u, v)];
+      for (int v = std::max(by - 1, blocks_.y0); v <= std::min(by + 1, blocks_.y1 - 1); ++v)
+        for (int u = std::max(bx - 1, blocks_.x0); u <= std::min(bx + 1, blocks_.x1 - 1); ++u) {
+          double p = pilot_[blockIndex(u, v)];
           if (std::isfinite(p)) sum += p, ++n;
         }
       const double brightness = n > 0 ? sum / n : 0.0;

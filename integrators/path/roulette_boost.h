@@ -17,9 +17,10 @@
 // The factor 3, the clamp at 4 and the third vertex are measured choices
 // (docs/performance.md, "Roulette weighted by the pixel's brightness").
 //
-// Both estimates come from a pilot: one sample per pixel, traced before the
-// render in its own randomisation of the pixel's sequence
-// (PixelSampler::start with kPilotBatch) and not added to the image. Why it
+// Both estimates come from a pilot: one sample per 2×2 block of pixels (at
+// the block's top-left pixel), traced before the render in its own
+// randomisation of the pixel's sequence (PixelSampler::start with
+// kPilotBatch) and not added to the image: a quarter of a pass. Why it
 // stays unbiased: a roulette step is unbiased for any survival probability
 // in (0, 1] that does not depend on the random number it is decided by,
 // and the boost depends on the pilot alone, which is independent of every
@@ -28,10 +29,11 @@
 // roulette numbers it scales.
 //
 // A pixel's boost depends only on its coordinates, the seed and the scene:
-// I is its pilot value averaged over its 3×3 neighbourhood, and the median
-// is that of the positive pilot values on a fixed 32×32 grid over the
-// whole image. So a crop renders bit for bit the pixels of the uncropped
-// image, and a resumed or merged render those of the uninterrupted one.
+// I is the mean pilot value of its block and the eight around it, and the
+// median is that of the positive pilot values on a fixed 32×32 grid of
+// blocks over the whole image. So a crop renders bit for bit the pixels of
+// the uncropped image, and a resumed or merged render those of the
+// uninterrupted one.
 
 #include <cstddef>
 #include <cstdint>
@@ -46,6 +48,7 @@ inline constexpr double kMaxRouletteBoost = 4.0;
 inline constexpr int kRouletteGridSide = 32;  // the grid L_typical is taken from
 inline constexpr double kTypicalOverMedian = 3.0;  // L_typical over the grid's median
 inline constexpr std::uint32_t kPilotBatch = 0x9110u;  // the pilot's randomisation (PixelSampler::start)
+inline constexpr int kPilotBlock = 2;  // pixels per side of a pilot sample's block
 
 struct PixelCoord {
   int x = 0, y = 0;
@@ -56,13 +59,15 @@ class RouletteBoost {
   // The boosts of `window`'s pixels in an image of imageWidth × imageHeight.
   RouletteBoost(const PixelWindow& window, int imageWidth, int imageHeight);
 
-  // Where the pilot samples go: every pixel of pilotWindow() (the window and
-  // its one-pixel border within the image) and the grid's pixels.
-  const PixelWindow& pilotWindow() const { return pilotWindow_; }
-  const std::vector<PixelCoord>& gridPixels() const { return grid_; }
+  // Where the pilot samples go: one at pilotPixel(b) for every block b of
+  // pilotBlocks() (in block coordinates: the window's blocks and one more
+  // around them, within the image) and of the grid.
+  const PixelWindow& pilotBlocks() const { return blocks_; }
+  const std::vector<PixelCoord>& gridBlocks() const { return grid_; }
+  static PixelCoord pilotPixel(PixelCoord block) { return {block.x * kPilotBlock, block.y * kPilotBlock}; }
   // The pilot's values (any non-negative brightness: the sum of a sample's
   // sensor channels), then finish() turns them into boosts.
-  void setPilot(int x, int y, double value) { pilot_[pilotIndex(x, y)] = value; }
+  void setPilot(PixelCoord block, double value) { pilot_[blockIndex(block.x, block.y)] = value; }
   void setGridPilot(std::size_t i, double value) { gridValue_[i] = value; }
   void finish();
 
@@ -72,11 +77,11 @@ class RouletteBoost {
   double typicalPixel() const { return typical_; }
 
  private:
-  std::size_t pilotIndex(int x, int y) const {
-    return std::size_t(y - pilotWindow_.y0) * std::size_t(pilotWindow_.width()) + std::size_t(x - pilotWindow_.x0);
+  std::size_t blockIndex(int bx, int by) const {
+    return std::size_t(by - blocks_.y0) * std::size_t(blocks_.width()) + std::size_t(bx - blocks_.x0);
   }
 
-  PixelWindow window_, pilotWindow_;
+  PixelWindow window_, blocks_;
   std::vector<double> pilot_;
   std::vector<PixelCoord> grid_;
   std::vector<double> gridValue_;

@@ -20,30 +20,32 @@
 namespace phosphor::test {
 namespace {
 
-// A pilot with bright and dark regions, zeros and a NaN.
-double pilotValue(int x, int y) {
-  if (x == 40 && y == 30) return std::numeric_limits<double>::quiet_NaN();
-  if (x > 60) return 0.0;
-  return 1.0 + 0.1 * ((x * 7 + y * 13) % 11) + (y > 40 ? 20.0 : 0.0);
+// A pilot with bright and dark regions, zeros and a NaN, by block.
+double pilotValue(PixelCoord b) {
+  if (b.x == 20 && b.y == 15) return std::numeric_limits<double>::quiet_NaN();
+  if (b.x > 30) return 0.0;
+  return 1.0 + 0.1 * ((b.x * 7 + b.y * 13) % 11) + (b.y > 20 ? 20.0 : 0.0);
 }
 
-void fill(RouletteBoost& b) {
-  const PixelWindow& p = b.pilotWindow();
-  for (int y = p.y0; y < p.y1; ++y)
-    for (int x = p.x0; x < p.x1; ++x) b.setPilot(x, y, pilotValue(x, y));
-  for (std::size_t i = 0; i < b.gridPixels().size(); ++i)
-    b.setGridPilot(i, pilotValue(b.gridPixels()[i].x, b.gridPixels()[i].y));
-  b.finish();
+void fill(RouletteBoost& r) {
+  const PixelWindow& b = r.pilotBlocks();
+  for (int y = b.y0; y < b.y1; ++y)
+    for (int x = b.x0; x < b.x1; ++x) r.setPilot({x, y}, pilotValue({x, y}));
+  for (std::size_t i = 0; i < r.gridBlocks().size(); ++i) r.setGridPilot(i, pilotValue(r.gridBlocks()[i]));
+  r.finish();
 }
 
 TEST(RouletteBoost, ACropHasTheWholeImagesBoosts) {
+  // 100×60 pixels: 50×30 blocks of 2×2. The crop [37, 71) × [21, 49)
+  // covers blocks [18, 36) × [10, 25); one more around them.
   RouletteBoost whole({0, 0, 100, 60}, 100, 60), crop({37, 21, 71, 49}, 100, 60);
-  EXPECT_EQ(crop.pilotWindow(), (PixelWindow{36, 20, 72, 50}));  // a pixel's border, within the image
-  EXPECT_EQ(whole.pilotWindow(), (PixelWindow{0, 0, 100, 60}));
-  ASSERT_EQ(whole.gridPixels().size(), std::size_t(kRouletteGridSide * kRouletteGridSide));
-  for (std::size_t i = 0; i < whole.gridPixels().size(); ++i) {
-    EXPECT_EQ(whole.gridPixels()[i].x, crop.gridPixels()[i].x);
-    EXPECT_EQ(whole.gridPixels()[i].y, crop.gridPixels()[i].y);
+  EXPECT_EQ(crop.pilotBlocks(), (PixelWindow{17, 9, 37, 26}));
+  EXPECT_EQ(whole.pilotBlocks(), (PixelWindow{0, 0, 50, 30}));
+  ASSERT_EQ(whole.gridBlocks().size(), std::size_t(kRouletteGridSide * 30));  // 32 × 30: fewer rows than 32
+  ASSERT_EQ(crop.gridBlocks().size(), whole.gridBlocks().size());
+  for (std::size_t i = 0; i < whole.gridBlocks().size(); ++i) {
+    EXPECT_EQ(whole.gridBlocks()[i].x, crop.gridBlocks()[i].x);
+    EXPECT_EQ(whole.gridBlocks()[i].y, crop.gridBlocks()[i].y);
   }
   fill(whole);
   fill(crop);
@@ -59,28 +61,31 @@ TEST(RouletteBoost, ACropHasTheWholeImagesBoosts) {
 }
 
 TEST(RouletteBoost, IsTheTypicalPixelOverTheNeighbourhoodsMeanClamped) {
-  // 4×4 pixels, every one on the grid. Pilot: 1 everywhere, 2 in the
-  // bottom row, 0 in the right column.
-  RouletteBoost b({0, 0, 4, 4}, 4, 4);
-  ASSERT_EQ(b.gridPixels().size(), 16u);
-  auto value = [](int x, int y) { return x == 3 ? 0.0 : y == 3 ? 2.0 : 1.0; };
+  // 8×8 pixels, 4×4 blocks, every block on the grid. Pilot: 1 everywhere,
+  // 2 in the bottom row of blocks, 0 in the right column.
+  RouletteBoost r({0, 0, 8, 8}, 8, 8);
+  ASSERT_EQ(r.gridBlocks().size(), 16u);
+  EXPECT_EQ(RouletteBoost::pilotPixel({3, 1}).x, 6);
+  EXPECT_EQ(RouletteBoost::pilotPixel({3, 1}).y, 2);
+  auto value = [](PixelCoord b) { return b.x == 3 ? 0.0 : b.y == 3 ? 2.0 : 1.0; };
   for (int y = 0; y < 4; ++y)
-    for (int x = 0; x < 4; ++x) b.setPilot(x, y, value(x, y));
-  for (std::size_t i = 0; i < 16; ++i) b.setGridPilot(i, value(b.gridPixels()[i].x, b.gridPixels()[i].y));
-  b.finish();
+    for (int x = 0; x < 4; ++x) r.setPilot({x, y}, value({x, y}));
+  for (std::size_t i = 0; i < 16; ++i) r.setGridPilot(i, value(r.gridBlocks()[i]));
+  r.finish();
   // Positive grid values: nine 1s and three 2s; the median (the 7th of 12) is 1.
-  EXPECT_EQ(b.typicalPixel(), kTypicalOverMedian * 1.0);
-  EXPECT_DOUBLE_EQ(b.at(0, 0), std::clamp(kTypicalOverMedian / 1.0, 1.0, kMaxRouletteBoost));
-  // (1, 2): its neighbourhood holds six 1s and three 2s.
-  EXPECT_DOUBLE_EQ(b.at(1, 2), std::clamp(kTypicalOverMedian / (12.0 / 9.0), 1.0, kMaxRouletteBoost));
-  // (3, 0): four of its six neighbours are dark, mean 2/6.
-  EXPECT_DOUBLE_EQ(b.at(3, 0), kMaxRouletteBoost);
+  EXPECT_EQ(r.typicalPixel(), kTypicalOverMedian * 1.0);
+  // Pixel (1, 1) is in block (0, 0), whose neighbourhood is four 1s.
+  EXPECT_DOUBLE_EQ(r.at(1, 1), std::clamp(kTypicalOverMedian / 1.0, 1.0, kMaxRouletteBoost));
+  // Pixel (3, 4), block (1, 2): six 1s and three 2s around it.
+  EXPECT_DOUBLE_EQ(r.at(3, 4), std::clamp(kTypicalOverMedian / (12.0 / 9.0), 1.0, kMaxRouletteBoost));
+  // Pixel (7, 0), block (3, 0): two 1s and two dark blocks, mean 1/2.
+  EXPECT_DOUBLE_EQ(r.at(7, 0), std::clamp(kTypicalOverMedian / 0.5, 1.0, kMaxRouletteBoost));
 
-  RouletteBoost dark({0, 0, 4, 4}, 4, 4);
+  RouletteBoost dark({0, 0, 8, 8}, 8, 8);
   dark.finish();  // an all-black pilot: no boost anywhere
   EXPECT_EQ(dark.typicalPixel(), 0.0);
-  for (int y = 0; y < 4; ++y)
-    for (int x = 0; x < 4; ++x) EXPECT_EQ(dark.at(x, y), 1.0);
+  for (int y = 0; y < 8; ++y)
+    for (int x = 0; x < 8; ++x) EXPECT_EQ(dark.at(x, y), 1.0);
 }
 
 // The pilot's randomisation is not the render's: its points are none of a
