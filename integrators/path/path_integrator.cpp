@@ -25,6 +25,7 @@ void tracePilot(RouletteBoost& boost, Threads& threads, std::size_t sensorChanne
     const PixelCoord p = RouletteBoost::pilotPixel(block);
     ts.sampler.start(p.x, p.y, 0, kPilotBatch);
     ts.scratch.rouletteBoost = 1.0;
+    ts.scratch.firstVertexBranches = 0;
     PathStats uncounted;
     traceSample(p.x, p.y, ts, uncounted);
     double sum = 0.0;
@@ -48,8 +49,9 @@ RenderOutcome renderPathTraced(const Scene& scene, const WavelengthDistribution&
   const PixelWindow window = pixelWindow(scene.cameraDesc());
   RenderOutcome outcome = startingOutcome(scene, options.resume);
   Film& film = outcome.film;
-  // Roulette from the third vertex on, weighted by each pixel's brightness
-  // (roulette_boost.h), unless rouletteByPixel is off.
+  // Roulette from the third vertex on, weighted by each pixel's brightness,
+  // and a branch more in the darkest pixels (roulette_boost.h), unless
+  // rouletteByPixel is off.
   const bool byPixel = options.path.rouletteByPixel;
   PathSettings settings = options.path;
   if (byPixel) settings.russianRouletteDepth = kBoostedRouletteDepth;
@@ -85,6 +87,7 @@ RenderOutcome renderPathTraced(const Scene& scene, const WavelengthDistribution&
           if (alreadySampled(film, options.resume, options.resumeBase, x, y, sample)) continue;
           ts.sampler.start(x, y, sample);
           ts.scratch.rouletteBoost = byPixel ? boost->at(x, y) : 1.0;
+          ts.scratch.firstVertexBranches = byPixel ? branchesFor(ts.scratch.rouletteBoost, settings.firstVertexBranches) : 0;
           traceSample(x, y, ts, ts.stats);
           film.add(x, y, ts.values.data());
         }

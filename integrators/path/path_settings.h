@@ -11,9 +11,9 @@ struct PathSettings {
   int maxDepth = 16;  // scattering events: 1 = direct lighting (docs/scene-format.md, max_depth)
   int russianRouletteDepth = 5;  // first bounce at which paths may be terminated (docs/performance.md, "Russian roulette from the fifth vertex")
   // The path integrator's roulette: weighted by each pixel's brightness and
-  // from kBoostedRouletteDepth on (roulette_boost.h), instead of on the
-  // throughput alone from russianRouletteDepth. Path reuse and the sensors
-  // keep the latter.
+  // from kBoostedRouletteDepth on, with a branch more in the darkest pixels
+  // (roulette_boost.h), instead of on the throughput alone from
+  // russianRouletteDepth. Path reuse and the sensors keep the latter.
   bool rouletteByPixel = true;
   // Continuations per first vertex (path_tracer.cpp, "Splitting"): 1 does not split.
   int firstVertexBranches = kDefaultBranches;

@@ -131,7 +131,8 @@ LaneSpectrum PathTracer::trace(const PathStart& start, const WavelengthSample& l
   };
   std::optional<SplitVertex> split;
   LightSample& lightSample = scratch.lightSample;
-  const std::uint32_t branches = std::uint32_t(settings_.firstVertexBranches);
+  const std::uint32_t branches =
+      std::uint32_t(scratch.firstVertexBranches > 0 ? scratch.firstVertexBranches : settings_.firstVertexBranches);
   const int rouletteDepth = settings_.russianRouletteDepth;
 
   for (std::uint32_t branch = 0; branch == 0 || (split && branch < branches); ++branch) {

@@ -28,6 +28,12 @@
 // instead, b would depend on points of the same stratified sequence as the
 // roulette numbers it scales.
 //
+// The darkest pixels, those at the largest boost, also split their paths'
+// first vertex into one branch more than the render's (branchesFor): the
+// same weight window's splitting, where it pays most. Any branch count
+// fixed per pixel keeps the estimator unbiased and each pixel's branches
+// stratified together (PixelSampler::branch).
+//
 // A pixel's boost depends only on its coordinates, the seed and the scene:
 // I is the mean pilot value of its block and the eight around it, and the
 // median is that of the positive pilot values on a fixed 32×32 grid of
@@ -49,6 +55,12 @@ inline constexpr int kRouletteGridSide = 32;  // the grid L_typical is taken fro
 inline constexpr double kTypicalOverMedian = 3.0;  // L_typical over the grid's median
 inline constexpr std::uint32_t kPilotBatch = 0x9110u;  // the pilot's randomisation (PixelSampler::start)
 inline constexpr int kPilotBlock = 2;  // pixels per side of a pilot sample's block
+
+// The first-vertex branches of a pixel at `boost` when the render splits
+// into `branches` (1: no splitting, and none added).
+inline int branchesFor(double boost, int branches) {
+  return branches > 1 && boost >= kMaxRouletteBoost ? branches + 1 : branches;
+}
 
 struct PixelCoord {
   int x = 0, y = 0;

@@ -38,17 +38,20 @@ RenderOutcome renderReuse(const Scene& scene, const WavelengthDistribution& w, i
   return renderWithReuse(scene, w, o, ReuseSettings{block});
 }
 
-// Unsplit. With `sameRoulette`, roulette as path reuse has it, on the
-// throughput alone, so that a block of one is this tracer; without, the
-// path integrator's own, weighted by the pixel's brightness (an
-// independent check of its expectation).
+// With `sameAsReuse`, unsplit and with roulette as path reuse has it, on
+// the throughput alone, so that a block of one is this tracer; without,
+// the path integrator's defaults: roulette weighted by the pixel's
+// brightness and two branches, three in the darkest pixels (an
+// independent check of their expectation).
 Film renderPath(const Scene& scene, const WavelengthDistribution& w, int spp, std::uint32_t seed, int maxDepth,
-                bool sameRoulette = false) {
+                bool sameAsReuse = false) {
   PathRenderOptions o;
   o.budget.samplesPerPixel = spp;
   o.path.maxDepth = maxDepth;
-  o.path.firstVertexBranches = 1;  // path reuse does not split
-  o.path.rouletteByPixel = !sameRoulette;
+  if (sameAsReuse) {
+    o.path.firstVertexBranches = 1;
+    o.path.rouletteByPixel = false;
+  }
   o.seed = seed;
   return renderPathTraced(scene, w, o).film;
 }

@@ -88,6 +88,14 @@ TEST(RouletteBoost, IsTheTypicalPixelOverTheNeighbourhoodsMeanClamped) {
     for (int x = 0; x < 8; ++x) EXPECT_EQ(dark.at(x, y), 1.0);
 }
 
+TEST(RouletteBoost, TheDarkestPixelsSplitOnceMore) {
+  EXPECT_EQ(branchesFor(kMaxRouletteBoost, 2), 3);
+  EXPECT_EQ(branchesFor(kMaxRouletteBoost, 5), 6);
+  EXPECT_EQ(branchesFor(0.999 * kMaxRouletteBoost, 2), 2);
+  EXPECT_EQ(branchesFor(1.0, 2), 2);
+  EXPECT_EQ(branchesFor(kMaxRouletteBoost, 1), 1);  // --branches 1 does not split
+}
+
 // The pilot's randomisation is not the render's: its points are none of a
 // pixel's first samples' (were it sample 0, the boost would depend on the
 // roulette numbers it scales).
@@ -107,7 +115,8 @@ TEST(RouletteBoost, ThePilotIsNotOneOfTheRendersSamples) {
 // Roulette stays unbiased for any boost: in the furnace every bounce
 // carries light, so a wrong survival weight moves the mean at once. Boosts
 // from one that ends nearly every path at the third vertex to one that
-// keeps the survival at its 0.95 cap.
+// keeps the survival at its 0.95 cap; the two largest split into three
+// branches instead of two.
 class BoostedRouletteFurnace : public ::testing::TestWithParam<double> {};
 
 TEST_P(BoostedRouletteFurnace, KeepsTheFurnaceRadiance) {
@@ -121,6 +130,9 @@ TEST_P(BoostedRouletteFurnace, KeepsTheFurnaceRadiance) {
   PathTracer tracer(scene, settings);
   PathScratch scratch = tracer.makeScratch();
   scratch.rouletteBoost = GetParam();
+  // The darkest pixels' extra branch, as the path integrator sets it: the
+  // light sample's MIS weight at the split vertex must count it.
+  scratch.firstVertexBranches = branchesFor(GetParam(), settings.firstVertexBranches);
   PathStats stats;
   PixelSampler sampler(17);
   auto weights = std::make_unique<SensorLaneWeights>();
