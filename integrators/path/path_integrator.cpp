@@ -25,7 +25,6 @@ void tracePilot(RouletteBoost& boost, Threads& threads, std::size_t sensorChanne
     const PixelCoord p = RouletteBoost::pilotPixel(block);
     ts.sampler.start(p.x, p.y, 0, kPilotBatch);
     ts.scratch.rouletteBoost = 1.0;
-    ts.scratch.firstVertexBranches = 0;
     PathStats uncounted;
     traceSample(p.x, p.y, ts, uncounted);
     double sum = 0.0;
@@ -87,7 +86,6 @@ RenderOutcome renderPathTraced(const Scene& scene, const WavelengthDistribution&
           if (alreadySampled(film, options.resume, options.resumeBase, x, y, sample)) continue;
           ts.sampler.start(x, y, sample);
           ts.scratch.rouletteBoost = byPixel ? boost->at(x, y) : 1.0;
-          ts.scratch.firstVertexBranches = byPixel ? branchesFor(ts.scratch.rouletteBoost, settings.firstVertexBranches) : 0;
           traceSample(x, y, ts, ts.stats);
           film.add(x, y, ts.values.data());
         }

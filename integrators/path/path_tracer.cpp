@@ -8,6 +8,7 @@
 
 #include "core/render/frame.h"
 #include "integrators/path/path_walk.h"
+#include "integrators/path/roulette_boost.h"
 #include "integrators/wavelength_samplers.h"
 
 namespace phosphor {
@@ -131,8 +132,7 @@ LaneSpectrum PathTracer::trace(const PathStart& start, const WavelengthSample& l
   };
   std::optional<SplitVertex> split;
   LightSample& lightSample = scratch.lightSample;
-  const std::uint32_t branches =
-      std::uint32_t(scratch.firstVertexBranches > 0 ? scratch.firstVertexBranches : settings_.firstVertexBranches);
+  const auto branches = std::uint32_t(branchesFor(scratch.rouletteBoost, settings_.firstVertexBranches));
   const int rouletteDepth = settings_.russianRouletteDepth;
 
   for (std::uint32_t branch = 0; branch == 0 || (split && branch < branches); ++branch) {

@@ -70,10 +70,8 @@ struct PathScratch {
   LightSample lightSample;
   // The current pixel's roulette boost (roulette_boost.h), set by the
   // caller before each path; 1 leaves roulette on the throughput alone.
+  // At the largest boost the first vertex takes a branch more (branchesFor).
   double rouletteBoost = 1.0;
-  // The current path's branches at its first vertex (roulette_boost.h,
-  // branchesFor), set with the boost; 0 takes the settings'.
-  int firstVertexBranches = 0;
 };
 
 struct PathStats {

@@ -129,10 +129,7 @@ TEST_P(BoostedRouletteFurnace, KeepsTheFurnaceRadiance) {
   settings.russianRouletteDepth = kBoostedRouletteDepth;
   PathTracer tracer(scene, settings);
   PathScratch scratch = tracer.makeScratch();
-  scratch.rouletteBoost = GetParam();
-  // The darkest pixels' extra branch, as the path integrator sets it: the
-  // light sample's MIS weight at the split vertex must count it.
-  scratch.firstVertexBranches = branchesFor(GetParam(), settings.firstVertexBranches);
+  scratch.rouletteBoost = GetParam();  // at the largest, three branches (branchesFor)
   PathStats stats;
   PixelSampler sampler(17);
   auto weights = std::make_unique<SensorLaneWeights>();
