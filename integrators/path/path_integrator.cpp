@@ -53,7 +53,7 @@ RenderOutcome renderPathTraced(const Scene& scene, const WavelengthDistribution&
   // rouletteByPixel is off.
   const bool byPixel = options.path.rouletteByPixel;
   PathSettings settings = options.path;
-  if (byPixel) settings.russianRouletteDepth = kBoostedRouletteDepth;
+  if (byPixel) settings.russianRouletteDepth = kBoostedRouletteDepth, settings.rouletteWeight = RouletteWeight::kLaneMean;
   PathTracer tracer(scene, settings);
   tbb::enumerable_thread_specific<PathThread> threads([&] { return PathThread(tracer, options.seed); });
   const std::size_t sensorChannels = scene.sensor().size(), perGroup = groupedChannelCount(scene.sensor());

@@ -7,6 +7,18 @@
 
 namespace phosphor {
 
+// What Russian roulette weighs a path's survival on (path_walk.cpp): the
+// largest of its lanes' throughputs, or their mean, which the pixel's boost
+// scales (roulette_boost.h).
+enum class RouletteWeight { kLargestLane, kLaneMean };
+
+// Roulette from vertex `depth` (depth + 1 ≥ it, counting the camera's
+// bounce as 0), on `weight`.
+struct RouletteRule {
+  int depth;
+  RouletteWeight weight;
+};
+
 struct PathSettings {
   int maxDepth = 16;  // scattering events: 1 = direct lighting (docs/scene-format.md, max_depth)
   int russianRouletteDepth = 5;  // first bounce at which paths may be terminated (docs/performance.md, "Russian roulette from the fifth vertex")
@@ -15,6 +27,7 @@ struct PathSettings {
   // (roulette_boost.h), instead of on the throughput alone from
   // russianRouletteDepth. Path reuse and the sensors keep the latter.
   bool rouletteByPixel = true;
+  RouletteWeight rouletteWeight = RouletteWeight::kLargestLane;  // the boosted roulette sets kLaneMean
   // Continuations per first vertex (path_tracer.cpp, "Splitting"): 1 does not split.
   int firstVertexBranches = kDefaultBranches;
   DispersionMode dispersion = DispersionMode::kMis;

@@ -133,7 +133,7 @@ LaneSpectrum PathTracer::trace(const PathStart& start, const WavelengthSample& l
   std::optional<SplitVertex> split;
   LightSample& lightSample = scratch.lightSample;
   const auto branches = std::uint32_t(branchesFor(scratch.rouletteBoost, settings_.firstVertexBranches));
-  const int rouletteDepth = settings_.russianRouletteDepth;
+  const RouletteRule roulette{settings_.russianRouletteDepth, settings_.rouletteWeight};
 
   for (std::uint32_t branch = 0; branch == 0 || (split && branch < branches); ++branch) {
     int firstDepth = 0;
@@ -146,7 +146,7 @@ LaneSpectrum PathTracer::trace(const PathStart& start, const WavelengthSample& l
       VertexNumbers u;
       drawContinuation(sampler, u);
       VertexScattering scattering = v.material->scatter(sp, v.wo, nullptr, u.bsdf, u.lobe, walk.tuple());
-      if (!walk.advance(scattering.sampled, v.frame, v.ng, v.here, u.roulette, 0, rouletteDepth)) continue;
+      if (!walk.advance(scattering.sampled, v.frame, v.ng, v.here, u.roulette, 0, roulette)) continue;
       firstDepth = 1;
     }
     for (int depth = firstDepth;; ++depth) {
@@ -257,7 +257,7 @@ LaneSpectrum PathTracer::trace(const PathStart& start, const WavelengthSample& l
         split = SplitVertex{&material, materialIndex, sp, frame, wo, ng, here, walk.beta(), walk.pi(), branchPair};
         walk.setShare(1.0 / branches);
       }
-      if (!walk.advance(scattering.sampled, frame, ng, here, u.roulette, depth, rouletteDepth)) break;
+      if (!walk.advance(scattering.sampled, frame, ng, here, u.roulette, depth, roulette)) break;
     }
   }
   return walk.finish(stats);

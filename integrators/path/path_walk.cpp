@@ -65,7 +65,7 @@ void PathWalk::addLightSample(const LightSample& ls, const LaneSpectrum& f,
 }
 
 bool PathWalk::advance(const std::optional<BsdfSample>& bs, const Frame& frame, const Vec3& ng,
-                       const SurfacePoint& here, double uRoulette, int depth, int rouletteDepth) {
+                       const SurfacePoint& here, double uRoulette, int depth, const RouletteRule& roulette) {
   if (!bs) return false;
   Vec3 wiWorld = frame.toWorld(bs->wi);
   if (!sameSide(wiWorld, ng, bs->wi.z)) return false;
@@ -79,18 +79,30 @@ bool PathWalk::advance(const std::optional<BsdfSample>& bs, const Frame& frame, 
   piBefore_ *= 1.0 / scale;
   lastDelta_ = bs->delta;
 
-  // Russian roulette on the largest per-lane estimator weight,
-  // m·beta_j / Σ pi with m the lanes still alive: the throughput a
-  // single-wavelength tracer would carry. A branch's share stays out of
-  // it: each branch is rouletted as the unsplit path would be. The
-  // pixel's boost (roulette_boost.h) raises the weight where the pixel is
-  // dark.
-  if (depth + 1 >= rouletteDepth) {
-    int alive = 0;
-    for (int k = 0; k < kLanes; ++k) alive += pi_[k] > 0.0;
+  // Russian roulette on a per-lane estimator weight m·beta_j / Σ pi, the
+  // throughput a single-wavelength tracer would carry (m the lanes still
+  // alive): the largest lane's, or the lanes' mean, Σ beta_j / Σ pi. The
+  // mean gives four lanes the path lengths of one, and with the pixel's
+  // boost (roulette_boost.h), which raises the weight where the pixel is
+  // dark, it has less error at equal cost than the largest
+  // (docs/performance.md, "Roulette on the lanes' mean, boosted twice as
+  // much"). A branch's share stays out of it: each branch is rouletted as
+  // the unsplit path would be.
+  if (depth + 1 >= roulette.depth) {
     // Shifted, the camera lanes' throughput is toCamera · beta.
-    double weight = shifted_ ? kLanes * (prefixBeta_ * applied(toCamera_, beta_)).max() / (prefixPi_.max() * pi_.sum())
-                             : alive * (prefixBeta_ * beta_).max() / (prefixPi_ * pi_).sum();
+    const LaneSpectrum throughput = shifted_ ? prefixBeta_ * applied(toCamera_, beta_) : prefixBeta_ * beta_;
+    const double pdfs = shifted_ ? prefixPi_.max() * pi_.sum() : (prefixPi_ * pi_).sum();
+    double weight;
+    if (roulette.weight == RouletteWeight::kLaneMean) {
+      weight = throughput.sum() / pdfs;
+    } else {
+      int alive = kLanes;
+      if (!shifted_) {
+        alive = 0;
+        for (int k = 0; k < kLanes; ++k) alive += pi_[k] > 0.0;
+      }
+      weight = alive * throughput.max() / pdfs;
+    }
     double survive = std::min(0.95, weight * scratch_.rouletteBoost);
     if (!(uRoulette < survive)) return false;
     beta_ *= 1.0 / survive;

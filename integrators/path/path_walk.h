@@ -90,10 +90,10 @@ class PathWalk {
   void addLightSample(const LightSample& ls, const LaneSpectrum& f, const std::optional<LaneSpectrum>& bsdfPdf);
 
   // Continues from `here` along the sampled direction: the MIS bookkeeping,
-  // Russian roulette from depth + 1 ≥ rouletteDepth, and the next ray.
+  // Russian roulette from depth + 1 ≥ roulette.depth, and the next ray.
   // False when the path ends.
   bool advance(const std::optional<BsdfSample>& bs, const Frame& frame, const Vec3& ng, const SurfacePoint& here,
-               double uRoulette, int depth, int rouletteDepth);
+               double uRoulette, int depth, const RouletteRule& roulette);
 
   // The fluorescent shift (above): closes the prefix with 1 / ((1 − P_e) Σ
   // pi) and goes on in `excitation`'s lanes through `kernel` (κ(ν_n → λ_m)

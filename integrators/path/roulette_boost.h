@@ -1,12 +1,12 @@
 #pragma once
 // Russian roulette weighted by the pixel's brightness. A path survives a
-// roulette step with probability min(0.95, b · w), w its throughput (the
-// weight a one-wavelength tracer would carry, path_walk.cpp) and b the
-// boost of its pixel:
+// roulette step with probability min(0.95, b · w), w the mean of its lanes'
+// throughputs (each the weight a one-wavelength tracer would carry,
+// path_walk.cpp) and b the boost of its pixel:
 //
-//   b(x, y) = clamp(L_typical / I(x, y), 1, 4)
+//   b(x, y) = clamp(L_typical / I(x, y), 1, 8)
 //
-// with I the pixel's brightness and L_typical three times the frame's
+// with I the pixel's brightness and L_typical six times the frame's
 // median pixel. This is the weight window of Vorba and Křivánek
 // (adjoint-driven Russian roulette and splitting, SIGGRAPH 2016) with a
 // frame-wide constant standing in for their cached adjoint, and without
@@ -14,8 +14,9 @@
 // worst, in dark, indirectly lit pixels, where deep bounces carry a larger
 // share of the value. Bright pixels keep b = 1 and may lose their paths
 // from the third vertex on (kBoostedRouletteDepth), which pays for it.
-// The factor 3, the clamp at 4 and the third vertex are measured choices
-// (docs/performance.md, "Roulette weighted by the pixel's brightness").
+// The factor 6, the clamp at 8, the lanes' mean and the third vertex are
+// measured choices (docs/performance.md, "Roulette weighted by the pixel's
+// brightness" and "Roulette on the lanes' mean, boosted twice as much").
 //
 // Both estimates come from a pilot: one sample per 2×2 block of pixels (at
 // the block's top-left pixel), traced before the render in its own
@@ -50,9 +51,9 @@
 namespace phosphor {
 
 inline constexpr int kBoostedRouletteDepth = 3;  // the vertex roulette starts at, with the boost
-inline constexpr double kMaxRouletteBoost = 4.0;
+inline constexpr double kMaxRouletteBoost = 8.0;
 inline constexpr int kRouletteGridSide = 32;  // the grid L_typical is taken from
-inline constexpr double kTypicalOverMedian = 3.0;  // L_typical over the grid's median
+inline constexpr double kTypicalOverMedian = 6.0;  // L_typical over the grid's median
 inline constexpr std::uint32_t kPilotBatch = 0x9110u;  // the pilot's randomisation (PixelSampler::start)
 inline constexpr int kPilotBlock = 2;  // pixels per side of a pilot sample's block
 

@@ -127,6 +127,7 @@ TEST_P(BoostedRouletteFurnace, KeepsTheFurnaceRadiance) {
   PathSettings settings;
   settings.maxDepth = 200;
   settings.russianRouletteDepth = kBoostedRouletteDepth;
+  settings.rouletteWeight = RouletteWeight::kLaneMean;
   PathTracer tracer(scene, settings);
   PathScratch scratch = tracer.makeScratch();
   scratch.rouletteBoost = GetParam();  // at the largest, three branches (branchesFor)
@@ -153,7 +154,7 @@ TEST_P(BoostedRouletteFurnace, KeepsTheFurnaceRadiance) {
   EXPECT_LT(std::abs(zScore(y, expected)), kZTestSigmas) << "boost " << GetParam() << ": " << describe(y, expected);
 }
 
-INSTANTIATE_TEST_SUITE_P(Boosts, BoostedRouletteFurnace, ::testing::Values(0.05, 1.0, 4.0, 1e6));
+INSTANTIATE_TEST_SUITE_P(Boosts, BoostedRouletteFurnace, ::testing::Values(0.05, 1.0, kMaxRouletteBoost, 1e6));
 
 }  // namespace
 }  // namespace phosphor::test
