@@ -4,7 +4,7 @@ of time budgets and of sample counts, measure each image against a converged
 reference with `phosphor compare`, and write a CSV, log-log plots of error
 against wall time, and a table of equal-time error ratios against hero.
 
-    tools/bench.py [--quick] [--out DIR] [--scenes NAME ...] [--techniques T ...] [--mitsuba [PYTHON]]
+    tools/bench.py [--quick] [--out DIR] [--scenes NAME ...] [--techniques T ...] [--repeat N] [--mitsuba [PYTHON]]
 
 The reference is a cmis render with its own seed at many samples, rendered
 once and cached under a hash of the scene's files, the phosphor binary and
@@ -12,6 +12,12 @@ the settings (--cache, default ~/.cache/phosphor/bench). Equal-time ratios
 are of relMSE·seconds (the inverse efficiency, which is constant for a
 1/N-converging estimator), so a render that overshoots its budget by part of
 a pass is not penalised.
+
+--repeat N times every render of the spp ladder N times, in N rounds over
+the scene's renderers (Phosphor's techniques, then Mitsuba), and keeps the
+fastest: each repeat renders the same image (the same seed), and on a
+shared machine the fastest run is the one least slowed by other load. The
+time-budget renders run once.
 
 --mitsuba also renders every scene with Mitsuba 3 (tools/mitsuba_render.py
 in the venv of tools/setup_mitsuba.sh) at the spp ladder, against the same
@@ -167,8 +173,9 @@ def reference(phosphor, scene, config, cache, threads, log):
     return path
 
 
-def mitsuba_rows(python, scene, ref, config, work, log):
-    """Mitsuba renders at the spp ladder, compared with the reference's XYZ layers."""
+def mitsuba_rows(python, scene, ref, config, work, log, measure=True):
+    """Mitsuba renders at the spp ladder, compared with the reference's XYZ layers
+    (unless not `measure`: a repeat, timed only)."""
     xyz_ref = Path(work) / f"{scene.stem}-reference-xyz.exr"
     run = subprocess.run(["oiiotool", str(ref), "--ch", "XYZ.X,XYZ.Y,XYZ.Z", "-o", str(xyz_ref)],
                          capture_output=True, text=True)
@@ -187,12 +194,12 @@ def mitsuba_rows(python, scene, ref, config, work, log):
     rows = []
     for line in run.stdout.splitlines():
         r = json.loads(line)
-        m = compare(config["phosphor"], r["image"], xyz_ref)
+        m = compare(config["phosphor"], r["image"], xyz_ref) if measure else {}
         rows.append(dict(scene=scene.stem, technique="mitsuba", budget="spp", budget_value=r["spp"], spp=r["spp"],
                          seconds=r["seconds"], msamples_per_s=config["resolution"][0] * config["resolution"][1] *
                          r["spp"] / r["seconds"] / 1e6, **m))
-        log(f"{scene.stem} mitsuba ({r['variant']}) spp {r['spp']:>6}: {r['seconds']:7.2f} s relMSE {m['relMSE']:.4g} "
-            f"ΔE00 {m['CIEDE2000']:.3g}")
+        log(f"{scene.stem} mitsuba ({r['variant']}) spp {r['spp']:>6}: {r['seconds']:7.2f} s" +
+            (f" relMSE {m['relMSE']:.4g} ΔE00 {m['CIEDE2000']:.3g}" if measure else ""))
     return rows
 
 
@@ -332,6 +339,8 @@ def main():
     ap.add_argument("--resolution", nargs=2, type=int, help="width and height (default: the mode's)")
     ap.add_argument("--reference-spp", type=int, help="samples per pixel of the reference")
     ap.add_argument("--threads", type=int, help="worker threads (default: all cores)")
+    ap.add_argument("--repeat", type=int, default=1,
+                    help="time each spp render this many times, in rounds, and keep the fastest (default 1)")
     ap.add_argument("--mitsuba", nargs="?", const=str(ROOT / "build" / "mitsuba-venv" / "bin" / "python"),
                     help="also render with Mitsuba 3 at the spp ladder: the python of its venv "
                          "(default build/mitsuba-venv/bin/python, from tools/setup_mitsuba.sh)")
@@ -346,6 +355,8 @@ def main():
     if args.mitsuba and not Path(args.mitsuba).exists():
         fail(f"--mitsuba: no python at {args.mitsuba} (run tools/setup_mitsuba.sh)")
     config["phosphor"] = args.phosphor
+    if args.repeat < 1:
+        fail(f"--repeat {args.repeat}: at least 1")
     for t in args.techniques:
         if t not in TECHNIQUES:
             fail(f"unknown technique '{t}' (available: {', '.join(TECHNIQUES)})")
@@ -359,19 +370,38 @@ def main():
     with tempfile.TemporaryDirectory() as work:
         for scene in scenes:
             ref = reference(args.phosphor, scene, config, args.cache, args.threads, log)
-            for t in args.techniques:
-                ladders = [("time", s) for s in config["seconds"]] + [("spp", n) for n in config["spp"]]
-                for i, (kind, value) in enumerate(ladders):
-                    image = Path(work) / f"{t}.exr"
-                    r = render(args.phosphor, scene, image, config["resolution"], t, seed=1 + i,
-                               spp=value if kind == "spp" else None, seconds=value if kind == "time" else None,
-                               threads=args.threads)
-                    m = compare(args.phosphor, image, ref)
-                    rows.append(dict(scene=scene.stem, technique=t, budget=kind, budget_value=value, **r, **m))
-                    log(f"{scene.stem} {t:7} {kind} {value:>6g}: {r['spp']:5d} spp {r['seconds']:7.2f} s "
-                        f"relMSE {m['relMSE']:.4g} ΔE00 {m['CIEDE2000']:.3g}")
-            if args.mitsuba:
-                rows += mitsuba_rows(args.mitsuba, scene, ref, config, work, log)
+            best = {}  # (technique, budget, value) -> its row, with the fastest time of the rounds
+
+            def keep(key, row):
+                if key not in best:
+                    best[key] = row
+                elif row["seconds"] < best[key]["seconds"]:
+                    best[key]["seconds"], best[key]["msamples_per_s"] = row["seconds"], row["msamples_per_s"]
+
+            for round_ in range(args.repeat):
+                for t in args.techniques:
+                    ladders = [("time", s) for s in config["seconds"]] + [("spp", n) for n in config["spp"]]
+                    for i, (kind, value) in enumerate(ladders):
+                        if kind == "time" and round_ > 0:
+                            continue
+                        image = Path(work) / f"{t}.exr"
+                        r = render(args.phosphor, scene, image, config["resolution"], t, seed=1 + i,
+                                   spp=value if kind == "spp" else None, seconds=value if kind == "time" else None,
+                                   threads=args.threads)
+                        if round_ > 0:
+                            keep((t, kind, value), dict(r))
+                            log(f"{scene.stem} {t:7} {kind} {value:>6g}: {r['spp']:5d} spp {r['seconds']:7.2f} s "
+                                f"(round {round_ + 1})")
+                            continue
+                        m = compare(args.phosphor, image, ref)
+                        keep((t, kind, value), dict(scene=scene.stem, technique=t, budget=kind, budget_value=value,
+                                                    **r, **m))
+                        log(f"{scene.stem} {t:7} {kind} {value:>6g}: {r['spp']:5d} spp {r['seconds']:7.2f} s "
+                            f"relMSE {m['relMSE']:.4g} ΔE00 {m['CIEDE2000']:.3g}")
+                if args.mitsuba:
+                    for r in mitsuba_rows(args.mitsuba, scene, ref, config, work, log, measure=round_ == 0):
+                        keep(("mitsuba", "spp", r["spp"]), r)
+            rows += best.values()
             write_csv(args.out / "bench.csv", rows)  # after every scene: a failure later keeps these
 
     write_csv(args.out / "bench.csv", rows)
@@ -385,7 +415,8 @@ def main():
         table += "\nAgainst Mitsuba 3 at equal spp (relMSE·t over Mitsuba's; below 1 is better):\n\n" + \
             mitsuba_table(rows, names, args.techniques)
     machine = f"{os.cpu_count()} cores of {processor()}, resolution {config['resolution'][0]}x" \
-              f"{config['resolution'][1]}, reference {config['reference_spp']} spp cmis"
+              f"{config['resolution'][1]}, reference {config['reference_spp']} spp cmis" + \
+              (f", spp renders the fastest of {args.repeat} rounds" if args.repeat > 1 else "")
     (args.out / "equal_time.md").write_text(f"Equal-time relMSE·t ratios against hero ({machine}).\n\n" + table)
     print(table)
     bad = [r for r in rows if not all(math.isfinite(r[k]) for k in METRICS) or r["nonFinite"] > 0]
