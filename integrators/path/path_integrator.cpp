@@ -48,12 +48,15 @@ RenderOutcome renderPathTraced(const Scene& scene, const WavelengthDistribution&
   const PixelWindow window = pixelWindow(scene.cameraDesc());
   RenderOutcome outcome = startingOutcome(scene, options.resume);
   Film& film = outcome.film;
-  // Roulette from the third vertex on, weighted by each pixel's brightness,
-  // and a branch more in the darkest pixels (roulette_boost.h), unless
-  // rouletteByPixel is off.
+  // Roulette from the third vertex on, on the lanes' mean weight scaled by
+  // each pixel's brightness, and a branch more in the darkest pixels
+  // (roulette_boost.h), unless rouletteByPixel is off.
   const bool byPixel = options.path.rouletteByPixel;
   PathSettings settings = options.path;
-  if (byPixel) settings.russianRouletteDepth = kBoostedRouletteDepth, settings.rouletteWeight = RouletteWeight::kLaneMean;
+  if (byPixel) {
+    settings.russianRouletteDepth = kBoostedRouletteDepth;
+    settings.rouletteWeight = RouletteWeight::kLaneMean;
+  }
   PathTracer tracer(scene, settings);
   tbb::enumerable_thread_specific<PathThread> threads([&] { return PathThread(tracer, options.seed); });
   const std::size_t sensorChannels = scene.sensor().size(), perGroup = groupedChannelCount(scene.sensor());

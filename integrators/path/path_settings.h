@@ -12,8 +12,8 @@ namespace phosphor {
 // scales (roulette_boost.h).
 enum class RouletteWeight { kLargestLane, kLaneMean };
 
-// Roulette from vertex `depth` (depth + 1 ≥ it, counting the camera's
-// bounce as 0), on `weight`.
+// Roulette once a path's bounces reach `depth` (PathWalk::advance), on
+// `weight`.
 struct RouletteRule {
   int depth;
   RouletteWeight weight;
@@ -22,10 +22,11 @@ struct RouletteRule {
 struct PathSettings {
   int maxDepth = 16;  // scattering events: 1 = direct lighting (docs/scene-format.md, max_depth)
   int russianRouletteDepth = 5;  // first bounce at which paths may be terminated (docs/performance.md, "Russian roulette from the fifth vertex")
-  // The path integrator's roulette: weighted by each pixel's brightness and
-  // from kBoostedRouletteDepth on, with a branch more in the darkest pixels
-  // (roulette_boost.h), instead of on the throughput alone from
-  // russianRouletteDepth. Path reuse and the sensors keep the latter.
+  // The path integrator's roulette: on the lanes' mean weight, scaled by
+  // each pixel's brightness and from kBoostedRouletteDepth on, with a
+  // branch more in the darkest pixels (roulette_boost.h), instead of on the
+  // largest lane's throughput alone from russianRouletteDepth. Path reuse
+  // and the sensors keep the latter.
   bool rouletteByPixel = true;
   RouletteWeight rouletteWeight = RouletteWeight::kLargestLane;  // the boosted roulette sets kLaneMean
   // Continuations per first vertex (path_tracer.cpp, "Splitting"): 1 does not split.
