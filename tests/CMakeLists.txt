@@ -303,7 +303,7 @@ if(NOT PHOSPHOR_SANITIZE)
   add_test(NAME validation.mitsuba
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/validation/mitsuba_compare.sh ${PHOSPHOR_MITSUBA_PYTHON}
             ${CMAKE_SOURCE_DIR}/data/scenes/cornell-d65.json ${CMAKE_SOURCE_DIR}/data/scenes/cornell-fl11.json
-            ${CMAKE_SOURCE_DIR}/data/scenes/cornell-led.json
+            ${CMAKE_SOURCE_DIR}/data/scenes/cornell-led.json ${CMAKE_SOURCE_DIR}/data/scenes/cornell-two-lamps.json
             --phosphor $<TARGET_FILE:phosphor> --work ${CMAKE_CURRENT_BINARY_DIR}/validation-mitsuba)
   add_test(NAME validation.mitsuba_closed_box_direct
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/validation/mitsuba_compare.sh ${PHOSPHOR_MITSUBA_PYTHON}
@@ -325,6 +325,7 @@ add_executable(phosphor_validation_tests
   validation/integrating_sphere_test.cpp
   validation/lambert_polygon.cpp
   validation/lambert_polygon_test.cpp
+  validation/light_selection_test.cpp
   validation/rough_dielectric_reference.cpp
   validation/rough_dielectric_test.cpp
   validation/seed_statistics.cpp

@@ -1,7 +1,9 @@
 #include "lights.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "spectral/spectrum_table_lanes.h"
@@ -62,6 +64,43 @@ LightSet::LightSet(std::vector<Light> lights, const std::vector<TriangleMesh>& m
     }
     factor_.push_back(powerFactor(lights_[i]));
   }
+  byReach_ = lights_.size() >= 2 && lights_.size() <= kLightsSelectedByReach;
+  reach_.resize(lights_.size());
+  for (std::size_t i = 0; i < lights_.size(); ++i) {
+    Reach& r = reach_[i];
+    const auto* a = std::get_if<AreaLight>(&lights_[i]);
+    if (!a) {
+      r.spot = std::get_if<SpotLight>(&lights_[i]);
+      r.luminaire = std::get_if<LuminaireLight>(&lights_[i]);
+      r.centre = r.spot ? r.spot->position : r.luminaire ? r.luminaire->position : std::get<PointLight>(lights_[i]).position;
+      r.scale = factor_[i] > 0.0 ? float(1.0 / factor_[i]) : 0.0f;
+      directional_ = directional_ || r.spot || r.luminaire;
+      continue;
+    }
+    const TriangleMesh& m = meshes[a->mesh];
+    Vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
+    for (std::uint32_t v : m.indices) lo = glm::min(lo, m.positions[v]), hi = glm::max(hi, m.positions[v]);
+    r.centre = 0.5f * (lo + hi);
+    r.radius2 = std::max(0.25f * glm::dot(hi - lo, hi - lo), std::numeric_limits<float>::min());
+    r.radius = std::sqrt(r.radius2);
+    r.scale = float(1.0 / (3.14159265358979323846 * (a->twoSided && !a->table ? 2.0 : 1.0)));
+    if (a->twoSided || a->triangleFrame.empty()) continue;
+    // One-sided and planar (every triangle's normal within about 0.3° of
+    // the first's): a point clearly behind the plane sees only back faces.
+    const Vec3 n = a->triangleFrame[0].normal;
+    bool planar = true;
+    float slack = 0.0f;
+    for (const TriangleFrame& f : a->triangleFrame) {
+      planar = planar && glm::dot(f.normal, n) > 0.99999f;
+      slack = std::max(slack, f.error);
+    }
+    const float offset = glm::dot(n, r.centre);
+    for (std::uint32_t v : m.indices) slack = std::max(slack, std::abs(glm::dot(n, m.positions[v]) - offset));
+    if (!planar) continue;
+    r.planeNormal = n;
+    r.planeSlack = 2.0f * slack + 1e-6f * r.radius;
+    r.cosine = true;
+  }
 }
 
 namespace {
@@ -113,13 +152,32 @@ std::optional<LightSample> LightSet::sample(const Vec3& p, double uLight, const 
 bool LightSet::sample(const Vec3& p, double uLight, const Vec2& uPoint, const LanePowers& powers,
                       LightSample& s) const {
   if (lights_.empty() || !(powers.total[0] > 0.0)) return false;
-  double target = uLight * powers.heroCdf.back();
-  auto it = std::upper_bound(powers.heroCdf.begin(), powers.heroCdf.end(), target);
-  std::size_t l = std::min<std::size_t>(it - powers.heroCdf.begin(), lights_.size() - 1);
-  while (l > 0 && powers.perLight[l][0] <= 0.0) --l;  // u at the very top
+  std::size_t l = 0;
+  if (byReach_) {
+    std::array<double, kLightsSelectedByReach> reach;
+    reachAt(p, reach.data());
+    LaneSpectrum total(0.0);
+    for (std::size_t m = 0; m < lights_.size(); ++m) total += reach[m] * powers.perLight[m];
+    if (!(total[0] > 0.0)) return false;
+    double target = uLight * total[0], cdf = 0.0;
+    l = lights_.size();
+    for (std::size_t m = 0; m < lights_.size(); ++m) {
+      double w = powers.perLight[m][0] * reach[m];
+      if (!(w > 0.0)) continue;
+      l = m;  // the last light with weight, should u reach the very top
+      cdf += w;
+      if (target < cdf) break;
+    }
+    s.selection = safeDivide(reach[l] * powers.perLight[l], total);
+  } else {
+    double target = uLight * powers.heroCdf.back();
+    auto it = std::upper_bound(powers.heroCdf.begin(), powers.heroCdf.end(), target);
+    l = std::min<std::size_t>(it - powers.heroCdf.begin(), lights_.size() - 1);
+    while (l > 0 && powers.perLight[l][0] <= 0.0) --l;  // u at the very top
+    s.selection = safeDivide(powers.perLight[l], powers.total);
+  }
 
   s.light = static_cast<std::uint32_t>(l);
-  s.selection = safeDivide(powers.perLight[l], powers.total);
   const Light& light = lights_[l];
   if (const auto* a = std::get_if<AreaLight>(&light)) {
     const TriangleMesh& m = (*meshes_)[a->mesh];
@@ -171,12 +229,55 @@ bool LightSet::sample(const Vec3& p, double uLight, const Vec2& uPoint, const La
   return true;
 }
 
-LaneSpectrum LightSet::pdfOfHit(int l, float distance, float cosAtLight, const LanePowers& powers) const {
+LaneSpectrum LightSet::pdfOfHit(int l, const Vec3& from, float distance, float cosAtLight,
+                                const LanePowers& powers) const {
   const auto& a = std::get<AreaLight>(lights_[l]);
   float c = std::abs(cosAtLight);
   if (c < 1e-7f || (cosAtLight <= 0.0f && !a.twoSided)) return LaneSpectrum(0.0);
   double pdf = double(distance) * distance / (double(a.area) * c);
-  return safeDivide(powers.perLight[l], powers.total) * pdf;
+  return selection(std::size_t(l), from, powers) * pdf;
+}
+
+LaneSpectrum LightSet::selection(std::size_t l, const Vec3& p, const LanePowers& powers) const {
+  if (!byReach_) return safeDivide(powers.perLight[l], powers.total);
+  std::array<double, kLightsSelectedByReach> reach;
+  reachAt(p, reach.data());
+  return selectionGiven(l, reach.data(), powers);
+}
+
+LaneSpectrum LightSet::selectionGiven(std::size_t l, const double* reach, const LanePowers& powers) const {
+  LaneSpectrum total(0.0);
+  for (std::size_t m = 0; m < lights_.size(); ++m) total += reach[m] * powers.perLight[m];
+  return safeDivide(reach[l] * powers.perLight[l], total);
+}
+
+void LightSet::reachAt(const Vec3& p, double* reach) const {
+  for (std::size_t l = 0; l < lights_.size(); ++l) {
+    const Reach& r = reach_[l];
+    const Vec3 d = r.centre - p;
+    const float dist2 = glm::dot(d, d), denominator = std::max(dist2, r.radius2);
+    double value = denominator > 0.0f ? r.scale / double(denominator) : 0.0;  // zero for a point light at p itself
+    // In front of a one-sided plane, the emitter's cosine toward p, h / d
+    // with h the height over the plane, no smaller than ρ / d (whose part of
+    // the emitter is nearer); behind it, nothing.
+    const float height = -glm::dot(r.planeNormal, d);
+    if (height < -r.planeSlack) value = 0.0;
+    else if (r.cosine) value *= std::max(height, r.radius) / std::max(std::sqrt(dist2), r.radius);
+    reach[l] = value;
+  }
+  if (!directional_) return;
+  for (std::size_t l = 0; l < lights_.size(); ++l) {
+    const Reach& r = reach_[l];
+    if (!r.spot && !r.luminaire) continue;
+    // A delta light's intensity toward p, computed as LightSet::sample
+    // computes it, so that a light it would reject has no weight.
+    const Vec3 d = r.centre - p;
+    const float dist2 = glm::dot(d, d);
+    if (!(dist2 > 0.0f)) continue;
+    const Vec3 wi = d / std::sqrt(dist2);
+    double toward = r.spot ? double(r.spot->falloff(-glm::dot(r.spot->frame.n, wi))) : r.luminaire->candelaToward(-wi);
+    reach[l] *= std::max(0.0, toward);
+  }
 }
 
 LaneSpectrum LightSet::emittedRadiance(int l, float cosAtLight, const Vec3& direction,

@@ -2,11 +2,19 @@
 // The scene's emitters: area lights (an emitting mesh), point lights and
 // spot lights, each with its exact spectral power Φ_l(λ) in W/nm.
 //
-// Light selection follows DESIGN.md §3: a light is chosen with probability
-// Φ_l(λ_0) / Σ_m Φ_m(λ_0) at the hero wavelength, and the selection
-// probability of the same light at every other lane enters the MIS
-// denominator. Emission tables at the lane wavelengths, and the powers made
-// from them, are evaluated once per camera path (LanePowers), not per vertex.
+// Light selection follows DESIGN.md §3: a light is chosen at the hero
+// wavelength, and the selection probability of the same light at every
+// other lane enters the MIS denominator. With one light, or more than
+// kLightsSelectedByReach, the probability is Φ_l(λ_0) / Σ_m Φ_m(λ_0). With
+// two to kLightsSelectedByReach lights it is Φ_l(λ_0) r_l(p) / Σ_m Φ_m(λ_0)
+// r_m(p), with r_l the light's reach at the shading point p (reachAt): a
+// bound-free estimate of the irradiance it could give there, zero only where
+// it gives none (behind a one-sided planar emitter, outside a spot's cone).
+// Any positive weight keeps the estimator unbiased; this one spends fewer
+// shadow rays on lamps that are far away or facing away (docs/performance.md,
+// "Light selection by reach"). Emission tables at the lane wavelengths, and
+// the powers made from them, are evaluated once per camera path
+// (LanePowers), not per vertex.
 
 #include <cstdint>
 #include <memory>
@@ -113,6 +121,11 @@ class LightSet {
 
   std::size_t size() const { return lights_.size(); }
   const Light& light(std::size_t i) const { return lights_[i]; }
+  // At most this many lights are selected by their reach at the shading
+  // point (above); a scene with more selects by power alone, since the
+  // reach costs a distance per light per vertex.
+  static constexpr std::size_t kLightsSelectedByReach = 8;
+
   // The area light on a mesh, or -1.
   int lightOfMesh(std::uint32_t mesh) const {
     return mesh < meshLight_.size() ? meshLight_[mesh] : -1;
@@ -142,9 +155,19 @@ class LightSet {
   // stall on their own narrow stores).
   bool sample(const Vec3& p, double uLight, const Vec2& uPoint, const LanePowers& powers, LightSample& out) const;
 
-  // For a BSDF-sampled ray that hit area light `l` at distance d with
-  // cos θ_l at the light: P(l | λ_k) · pdf_solid_angle, per lane.
-  LaneSpectrum pdfOfHit(int l, float distance, float cosAtLight, const LanePowers& powers) const;
+  // For a BSDF-sampled ray from `from` (the shading point a light sample
+  // there would have used) that hit area light `l` at distance d with
+  // cos θ_l at the light: P(l | λ_k, from) · pdf_solid_angle, per lane.
+  LaneSpectrum pdfOfHit(int l, const Vec3& from, float distance, float cosAtLight, const LanePowers& powers) const;
+  // P(l | λ_k, p) per lane.
+  LaneSpectrum selection(std::size_t l, const Vec3& p, const LanePowers& powers) const;
+  // r_l(p) for every light (the header comment), scaled so that Φ_l r_l is
+  // the irradiance at p facing the light: 1/(4π d²) for a point light, the
+  // cone's falloff or the table's candela for spots and luminaires, and
+  // 1/(π·faces·max(d², ρ²)) for an area light (d to its bounding box's
+  // centre, ρ the box's half diagonal). Only where reachSelects().
+  void reachAt(const Vec3& p, double* reach) const;
+  bool reachSelects() const { return byReach_; }
   // Emitted radiance of area light l toward a ray of unit `direction`
   // arriving with cos θ_l (positive on the front face), at the wavelengths
   // powers were evaluated at.
@@ -153,6 +176,24 @@ class LightSet {
  private:
   std::vector<Light> lights_;
   std::vector<double> factor_;  // powerFactor per light
+  // What reachAt needs per light: r = scale / max(d², radius2) with d to
+  // `centre`, zero behind `planeNormal`'s plane (a zero normal never culls),
+  // times a spot's falloff or a luminaire's candela toward p.
+  struct Reach {
+    Vec3 centre{0.0f};
+    float radius2 = 0.0f;     // an area light's bounding box half diagonal ρ, squared; 0 for delta lights
+    float radius = 0.0f;      // ρ
+    Vec3 planeNormal{0.0f};   // a one-sided planar emitter's, toward its emitting side
+    float planeSlack = 0.0f;  // how far behind the plane a point must be to see only back faces
+    float scale = 0.0f;       // 1 / (π · faces) for an area light, 1 / Φ_l-factor for a delta light
+    bool cosine = false;      // a one-sided planar emitter: weigh by its cosine toward p
+    const SpotLight* spot = nullptr;
+    const LuminaireLight* luminaire = nullptr;
+  };
+  bool directional_ = false;  // a spot or a luminaire among the lights
+  std::vector<Reach> reach_;
+  LaneSpectrum selectionGiven(std::size_t l, const double* reach, const LanePowers& powers) const;
+  bool byReach_ = false;
   std::vector<int> meshLight_;
   const std::vector<TriangleMesh>* meshes_ = nullptr;
   std::vector<std::uint32_t> group_;  // per light; empty: all in group 0

@@ -51,7 +51,7 @@ void PathWalk::addEmission(const SurfaceHit& hit, bool lightSampling, double lig
   if (le.isZero()) return;
   LaneSpectrum denominator = pi_;
   if (lightSampling)
-    denominator += piBefore_ * lights_.pdfOfHit(hit.light, hit.distance, cosLight, scratch_.powers) * lightShare;
+    denominator += piBefore_ * lights_.pdfOfHit(hit.light, vertex_, hit.distance, cosLight, scratch_.powers) * lightShare;
   double sum = denominator.sum();
   if (sum > 0.0) contribute(std::size_t(hit.light), beta_ * le * (1.0 / sum));
 }
@@ -109,6 +109,7 @@ bool PathWalk::advance(const std::optional<BsdfSample>& bs, const Frame& frame, 
   }
   origin_ = offsetRayOrigin(here, wiWorld);
   direction_ = glm::normalize(wiWorld);
+  vertex_ = here.position;
   return true;
 }
 

@@ -135,6 +135,7 @@ class PathWalk {
   LaneSpectrum* sink_ = &radiance_;  // where contributions go: the pixel, or the reuse suffix
   double share_ = 1.0;               // a branch's weight, 1/k, once the path has split
   Vec3 origin_{0.0f}, direction_{0.0f};
+  Vec3 vertex_{0.0f};  // the surface point the ray left, where its light sample was selected
 };
 
 }  // namespace phosphor

@@ -66,35 +66,61 @@ TEST(LightSampling, AreaLightPointsAreUniformInArea) {
   EXPECT_GT(r.pValue, test::kChiSquareAlpha) << r.describe();
 }
 
-TEST(LightSampling, SelectionFollowsPowerAtTheHero) {
-  // Three point lights whose spectra differ, so the selection depends on λ.
-  std::vector<TriangleMesh> meshes;
+// Three point lights whose spectra differ, so that the selection depends on
+// λ, at distances 1, √2 and √2 from the origin.
+LightSet threePointLights(std::vector<TriangleMesh>& meshes, std::size_t padding = 0) {
   std::vector<Light> ls;
   ls.push_back(PointLight{{0, 0, 1}, SpectrumTable({400, 700}, {1, 0}, "falling")});
   ls.push_back(PointLight{{0, 1, 1}, SpectrumTable({400, 700}, {0, 1}, "rising")});
   ls.push_back(PointLight{{1, 0, 1}, SpectrumTable::constant(0.25, 400, 700, "flat")});
-  LightSet lights(ls, meshes);
+  // Dark lights far away, to go past kLightsSelectedByReach.
+  for (std::size_t i = 0; i < padding; ++i)
+    ls.push_back(PointLight{{0, 0, -100.0f - float(i)}, SpectrumTable::constant(0.0, 400, 700, "dark")});
+  return LightSet(ls, meshes);
+}
+
+// Chi-square of the chosen light against `weight` (Φ_l(λ_0) times the
+// light's reach at the origin), and each lane's selection probability
+// against the same weights at that lane.
+void expectSelection(const LightSet& lights, const std::vector<double>& reach, std::uint64_t seed) {
   LanePowers powers = lights.makeScratch();
-  WavelengthSample lambda = lanes(450, 500, 600, 650);
-  lights.evaluate(lambda, powers);
-  // Powers at 450 nm (×4π): 5/6, 1/6, 1/4.
-  std::vector<double> p = {5.0 / 6, 1.0 / 6, 0.25};
-  double total = p[0] + p[1] + p[2];
+  lights.evaluate(lanes(450, 500, 600, 650), powers);
+  auto weight = [&](std::size_t l, int k) { return powers.perLight[l][k] * reach[l]; };
+  double total = weight(0, 0) + weight(1, 0) + weight(2, 0);
   const int n = 300000;
   std::vector<double> observed(3, 0.0), expected(3);
-  for (int i = 0; i < 3; ++i) expected[i] = n * p[i] / total;
-  test::TestRng rng(12);
+  for (std::size_t i = 0; i < 3; ++i) expected[i] = n * weight(i, 0) / total;
+  test::TestRng rng(seed);
   for (int i = 0; i < n; ++i) {
     auto s = lights.sample(Vec3(0), rng.uniform(), Vec2(0.5f), powers);
     ASSERT_TRUE(s);
-    int which = s->wi.y > 0.5f ? 1 : (s->wi.x > 0.5f ? 2 : 0);
+    std::size_t which = s->wi.y > 0.5f ? 1 : (s->wi.x > 0.5f ? 2 : 0);
+    ASSERT_EQ(s->light, which);
     observed[which] += 1;
-    // The selection probability at every lane is Φ_l(λ_k) / Σ_m Φ_m(λ_k).
-    for (int k = 0; k < kLanes; ++k)
-      ASSERT_NEAR(s->selection[k], powers.perLight[which][k] / powers.total[k], 1e-12);
+    for (int k = 0; k < kLanes; ++k) {
+      double lane = weight(0, k) + weight(1, k) + weight(2, k);
+      ASSERT_NEAR(s->selection[k], weight(which, k) / lane, 1e-12);
+    }
   }
   auto r = test::chiSquareTest(observed, expected);
   EXPECT_GT(r.pValue, test::kChiSquareAlpha) << r.describe();
+}
+
+// A few lights: power at the hero times the point light's 1 / d², so the
+// nearer light (d = 1) counts twice as much as the others (d² = 2).
+TEST(LightSampling, SelectionFollowsPowerTimesReachAtTheHero) {
+  std::vector<TriangleMesh> meshes;
+  LightSet lights = threePointLights(meshes);
+  ASSERT_TRUE(lights.reachSelects());
+  expectSelection(lights, {1.0, 0.5, 0.5}, 12);
+}
+
+// More than kLightsSelectedByReach: power alone.
+TEST(LightSampling, ManyLightsAreSelectedByPowerAlone) {
+  std::vector<TriangleMesh> meshes;
+  LightSet lights = threePointLights(meshes, LightSet::kLightsSelectedByReach);
+  ASSERT_FALSE(lights.reachSelects());
+  expectSelection(lights, {1.0, 1.0, 1.0}, 15);
 }
 
 // The two rectangles as one area light with a rising spectrum, and a point
@@ -125,9 +151,29 @@ TEST(LightSampling, HitPdfMatchesTheSamplingPdf) {
   for (int i = 0; i < 1000; ++i) {
     auto s = lights.sample(p, rng.uniform(), Vec2(float(rng.uniform()), float(rng.uniform())), powers);
     if (!s || s->delta) continue;
-    LaneSpectrum hit = lights.pdfOfHit(0, s->distance, -s->wi.z, powers);  // the light faces +z
+    LaneSpectrum hit = lights.pdfOfHit(0, p, s->distance, -s->wi.z, powers);  // the light faces +z
     for (int k = 0; k < kLanes; ++k)
       EXPECT_NEAR(hit[k], s->selection[k] * s->pdfSolidAngle, 1e-4 * hit[k]);
+  }
+}
+
+// Behind the one-sided area light (it faces +z) its reach is zero: every
+// sample there is the point light's, with probability 1 at every lane.
+TEST(LightSampling, BehindAOneSidedLampOnlyTheOtherLightIsChosen) {
+  AreaAndPointLights scene;
+  const LightSet& lights = scene.lights;
+  test::TestRng rng(16);
+  for (const Vec3& p : {Vec3(0.1f, -0.1f, -0.5f), Vec3(3.0f, 2.0f, -1e-3f), Vec3(-1.0f, 0.3f, -40.0f)}) {
+    double reach[2];
+    lights.reachAt(p, reach);
+    EXPECT_EQ(reach[0], 0.0);
+    EXPECT_GT(reach[1], 0.0);
+    for (int i = 0; i < 200; ++i) {
+      auto s = lights.sample(p, rng.uniform(), Vec2(float(rng.uniform()), float(rng.uniform())), scene.powers);
+      ASSERT_TRUE(s);
+      EXPECT_TRUE(s->delta);
+      for (int k = 0; k < kLanes; ++k) EXPECT_EQ(s->selection[k], 1.0);
+    }
   }
 }
 
