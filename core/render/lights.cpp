@@ -71,9 +71,13 @@ LightSet::LightSet(std::vector<Light> lights, const std::vector<TriangleMesh>& m
     const auto* a = std::get_if<AreaLight>(&lights_[i]);
     if (!a) {
       r.spot = std::get_if<SpotLight>(&lights_[i]);
-      r.luminaire = std::get_if<LuminaireLight>(&lights_[i]);
-      r.centre = r.spot ? r.spot->position : r.luminaire ? r.luminaire->position : std::get<PointLight>(lights_[i]).position;
+      const auto* luminaire = std::get_if<LuminaireLight>(&lights_[i]);
+      r.centre = r.spot ? r.spot->position : luminaire ? luminaire->position : std::get<PointLight>(lights_[i]).position;
       r.scale = factor_[i] > 0.0 ? float(1.0 / factor_[i]) : 0.0f;
+      if (luminaire) {
+        r.luminaire = luminaire;
+        r.bands = candelaBoundByHeight(*luminaire->table);
+      }
       directional_ = directional_ || r.spot || r.luminaire;
       continue;
     }
@@ -101,6 +105,35 @@ LightSet::LightSet(std::vector<Light> lights, const std::vector<TriangleMesh>& m
     r.planeSlack = 2.0f * slack + 1e-6f * r.radius;
     r.cosine = true;
   }
+}
+
+int LightSet::heightBand(float z) {
+  return std::clamp(int((z + 1.0f) * (0.5f * kLuminaireBands)), 0, kLuminaireBands - 1);
+}
+
+// The table's largest candela over each band of local z (the height of a
+// unit direction in the luminaire's frame): the largest corner of every
+// grid cell that reaches into the band, since the bilinear interpolant
+// never exceeds its cell's corners. z depends on the vertical angle alone
+// for types C and A; a type B cell may span any height. Each cell's range
+// is widened by 1e-3 for the float rounding of the query's z.
+std::array<float, LightSet::kLuminaireBands> LightSet::candelaBoundByHeight(const PhotometricTable& t) {
+  std::array<float, kLuminaireBands> bands{};
+  const std::size_t nh = t.horizontalDeg.size(), nv = t.verticalDeg.size();
+  for (std::size_t ih = 0; ih < std::max<std::size_t>(nh, 2) - 1; ++ih)
+    for (std::size_t iv = 0; iv < std::max<std::size_t>(nv, 2) - 1; ++iv) {
+      const std::size_t h1 = std::min(ih + 1, nh - 1), v1 = std::min(iv + 1, nv - 1);
+      const double top = std::max({t.at(ih, iv), t.at(ih, v1), t.at(h1, iv), t.at(h1, v1)});
+      double zLow = -1.0, zHigh = 1.0;
+      if (t.type != PhotometricType::B) {
+        const double z0 = t.direction(t.horizontalDeg[ih], t.verticalDeg[iv]).z;
+        const double z1 = t.direction(t.horizontalDeg[ih], t.verticalDeg[v1]).z;
+        zLow = std::min(z0, z1) - 1e-3, zHigh = std::max(z0, z1) + 1e-3;
+      }
+      for (int b = heightBand(float(zLow)); b <= heightBand(float(zHigh)); ++b)
+        bands[b] = std::max(bands[b], float(top));
+    }
+  return bands;
 }
 
 namespace {
@@ -269,14 +302,19 @@ void LightSet::reachAt(const Vec3& p, double* reach) const {
   for (std::size_t l = 0; l < lights_.size(); ++l) {
     const Reach& r = reach_[l];
     if (!r.spot && !r.luminaire) continue;
-    // A delta light's intensity toward p, computed as LightSet::sample
-    // computes it, so that a light it would reject has no weight.
+    // A spot's falloff toward p, computed as LightSet::sample computes it,
+    // so that a spot it would reject (p outside the cone) has no weight; a
+    // luminaire's bound on its candela at p's height in its frame.
     const Vec3 d = r.centre - p;
     const float dist2 = glm::dot(d, d);
     if (!(dist2 > 0.0f)) continue;
     const Vec3 wi = d / std::sqrt(dist2);
-    double toward = r.spot ? double(r.spot->falloff(-glm::dot(r.spot->frame.n, wi))) : r.luminaire->candelaToward(-wi);
-    reach[l] *= std::max(0.0, toward);
+    if (r.spot) {
+      reach[l] *= double(r.spot->falloff(-glm::dot(r.spot->frame.n, wi)));
+    } else {
+      const float z = -glm::dot(r.luminaire->frame.n, wi);
+      reach[l] *= double(r.bands[heightBand(z)]);
+    }
   }
 }
 

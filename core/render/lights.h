@@ -16,6 +16,7 @@
 // the powers made from them, are evaluated once per camera path
 // (LanePowers), not per vertex.
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -125,6 +126,13 @@ class LightSet {
   // point (above); a scene with more selects by power alone, since the
   // reach costs a distance per light per vertex.
   static constexpr std::size_t kLightsSelectedByReach = 8;
+  // A luminaire's reach takes a bound on its candela over this many bands
+  // of height in its frame (candelaBoundByHeight), not the table lookup
+  // toward p, which would cost more than the whole light sample.
+  static constexpr int kLuminaireBands = 32;
+  static std::array<float, kLuminaireBands> candelaBoundByHeight(const PhotometricTable& table);
+  // The band of a unit direction's local z, −1 ≤ z ≤ 1 (clamped).
+  static int heightBand(float z);
 
   // The area light on a mesh, or -1.
   int lightOfMesh(std::uint32_t mesh) const {
@@ -162,10 +170,14 @@ class LightSet {
   // P(l | λ_k, p) per lane.
   LaneSpectrum selection(std::size_t l, const Vec3& p, const LanePowers& powers) const;
   // r_l(p) for every light (the header comment), scaled so that Φ_l r_l is
-  // the irradiance at p facing the light: 1/(4π d²) for a point light, the
-  // cone's falloff or the table's candela for spots and luminaires, and
-  // 1/(π·faces·max(d², ρ²)) for an area light (d to its bounding box's
-  // centre, ρ the box's half diagonal). Only where reachSelects().
+  // about the irradiance at p facing the light: the exact 1/(4π d²) for a
+  // point light and I(θ)/(Φ-factor · d²) for a spot; for a luminaire the
+  // bound on its candela at p's height in its frame over its flux and d²
+  // (zero only where the table is); for an area light
+  // c/(π·faces·max(d², ρ²)), with d to its bounding box's centre, ρ the
+  // box's half diagonal and, for a one-sided planar emitter, c its cosine
+  // toward p, max(h, ρ)/max(d, ρ) at height h over its plane, and zero
+  // behind the plane. Only where reachSelects().
   void reachAt(const Vec3& p, double* reach) const;
   bool reachSelects() const { return byReach_; }
   // Emitted radiance of area light l toward a ray of unit `direction`
@@ -178,17 +190,18 @@ class LightSet {
   std::vector<double> factor_;  // powerFactor per light
   // What reachAt needs per light: r = scale / max(d², radius2) with d to
   // `centre`, zero behind `planeNormal`'s plane (a zero normal never culls),
-  // times a spot's falloff or a luminaire's candela toward p.
+  // times the emitter's cosine toward p or a spot's falloff.
   struct Reach {
     Vec3 centre{0.0f};
     float radius2 = 0.0f;     // an area light's bounding box half diagonal ρ, squared; 0 for delta lights
     float radius = 0.0f;      // ρ
     Vec3 planeNormal{0.0f};   // a one-sided planar emitter's, toward its emitting side
     float planeSlack = 0.0f;  // how far behind the plane a point must be to see only back faces
-    float scale = 0.0f;       // 1 / (π · faces) for an area light, 1 / Φ_l-factor for a delta light
+    float scale = 0.0f;       // 1 / (π · faces) for an area light, 1 / Φ_l-factor for a delta light (× peak cd for a luminaire)
     bool cosine = false;      // a one-sided planar emitter: weigh by its cosine toward p
     const SpotLight* spot = nullptr;
     const LuminaireLight* luminaire = nullptr;
+    std::array<float, kLuminaireBands> bands{};  // a luminaire's candelaBoundByHeight
   };
   bool directional_ = false;  // a spot or a luminaire among the lights
   std::vector<Reach> reach_;

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <vector>
 
 #include "core/render/lights.h"
@@ -175,6 +176,50 @@ TEST(LightSampling, BehindAOneSidedLampOnlyTheOtherLightIsChosen) {
       for (int k = 0; k < kLanes; ++k) EXPECT_EQ(s->selection[k], 1.0);
     }
   }
+}
+
+// A luminaire's reach bounds its candela by bands of height in its frame:
+// for types C, A and B, with lobes and holes, the table's interpolated
+// candela toward any direction is at most its band's bound, and a band the
+// table is dark over (a downlight's upper half) is exactly zero.
+TEST(LightSampling, LuminaireBandsBoundTheCandela) {
+  auto table = [](PhotometricType type, double vLow, double vHigh, auto f) {
+    std::vector<double> h, v, cd;
+    for (double x = 0; x <= 90 + 1e-9; x += 15) h.push_back(x);
+    for (double x = vLow; x <= vHigh + 1e-9; x += 7.5) v.push_back(x);
+    for (double a : h)
+      for (double b : v) cd.push_back(f(a, b));
+    return expandSymmetry(type, PhotometricSymmetry::Quadrant, h, v, cd);
+  };
+  auto lobes = [](double a, double b) { return 100.0 + 90.0 * std::sin(0.21 * a + 0.13 * b); };
+  const PhotometricTable tables[] = {
+      table(PhotometricType::C, 0, 90, lobes),    // a downlight: nothing above
+      table(PhotometricType::C, 0, 180, lobes),
+      table(PhotometricType::A, -90, 90, lobes),
+      table(PhotometricType::B, -90, 90, lobes),
+      table(PhotometricType::C, 30, 120, [](double, double b) { return b < 60 ? 0.0 : 500.0; }),
+  };
+  test::TestRng rng(17);
+  for (const PhotometricTable& t : tables) {
+    const auto bands = LightSet::candelaBoundByHeight(t);
+    for (int i = 0; i < 200000; ++i) {
+      double z = 2.0 * rng.uniform() - 1.0, phi = 2.0 * 3.14159265358979 * rng.uniform(), s = std::sqrt(1 - z * z);
+      Vec3 d(float(s * std::cos(phi)), float(s * std::sin(phi)), float(z));
+      d = glm::normalize(d);
+      double candela = t.intensity({d.x, d.y, d.z});
+      int band = LightSet::heightBand(d.z);
+      ASSERT_LE(candela, bands[band] * (1.0 + 1e-6)) << "z " << d.z;
+    }
+  }
+  // Dark bands are zero, beyond the 1e-3 widening: the downlight's from
+  // z = 1/16 up; the hole's below γ = 52.5° (z = −0.609), the last zero
+  // row before the 500 cd at 60°.
+  const auto downlight = LightSet::candelaBoundByHeight(tables[0]);
+  for (int b = 17; b < LightSet::kLuminaireBands; ++b) EXPECT_EQ(downlight[b], 0.0f) << "band " << b;
+  EXPECT_GT(downlight[15], 0.0f);
+  const auto hole = LightSet::candelaBoundByHeight(tables[4]);
+  for (int b = 0; b <= 5; ++b) EXPECT_EQ(hole[b], 0.0f) << "band " << b;
+  EXPECT_EQ(hole[6], 500.0f);
 }
 
 // The path tracer's in-place form reuses one LightSample for every vertex:

@@ -1,14 +1,16 @@
-// Direct irradiance from three lamps at once, a one-sided Lambertian
-// rectangle, a point light and a spot light, each with its own spectrum,
-// against the sum of their closed forms: Lambert's polygon formula
-// (validation/lambert_polygon.h) and I(θ) cos θ_r / d². With two to
+// Direct irradiance from four lamps at once, a one-sided Lambertian
+// rectangle, a point light, a spot light and a measured downlight (a type C
+// table of constant candela over the lower half, none above), each with its
+// own spectrum, against the sum of their closed forms: Lambert's polygon
+// formula (validation/lambert_polygon.h) and I(θ) cos θ_r / d². With two to
 // LightSet::kLightsSelectedByReach lights, the light sampled at a vertex is
 // chosen by its power times its reach at the shading point (core/render/
-// lights.h), and the reach is zero behind the rectangle and outside the
-// spot's cone: these receivers sit where a wrong reach would show, behind
-// the rectangle (lit by the other two only), beside its rim, far from every
-// lamp, at grazing angles to the walls, outside the cone, and in the
-// rectangle's shadow of the point light. At 1 mm, 1 m and 1 km (the
+// lights.h), and the reach is zero behind the rectangle, outside the
+// spot's cone and above the downlight: these receivers sit where a wrong
+// reach would show, behind the rectangle (lit by the others only), above
+// the downlight, beside the rectangle's rim, far from every lamp, at
+// grazing angles to the walls, outside the cone, and in the rectangle's
+// shadow of the point light. At 1 mm, 1 m and 1 km (the
 // intensities scaled by the square of the scale, so every reading keeps its
 // value). max_depth 1 is direct lighting, so the grey box only occludes.
 //
@@ -22,6 +24,7 @@
 #include <vector>
 
 #include "render/render_test_scenes.h"
+#include "spectral/photometry/photometric_table.h"
 #include "validation/lambert_polygon.h"
 #include "validation/seed_statistics.h"
 
@@ -34,7 +37,18 @@ constexpr double kPiD = 3.14159265358979323846;
 // facing −y. The box: x, z ∈ [−6, 6], y ∈ [−3, 1.5].
 const DVec3 kPointLight(2.0, -0.5, 1.5), kSpotLight(-2.5, 0.8, -2.0);
 const DVec3 kSpotAxis = glm::normalize(DVec3(0.3, -1.0, -0.2));
+const DVec3 kDownlight(-3.0, 1.4, 3.0);  // in the default mounting: nadir −y
 constexpr double kLuminance = 10000.0, kPointCd = 400.0, kSpotCd = 900.0, kCone = 35.0, kFalloffStart = 25.0;
+constexpr double kDownlightCd = 700.0;
+
+// γ from 0 to 90° in 10° steps, kDownlightCd at each, one C-plane: the
+// same in every plane, and zero above the horizontal (outside the table).
+std::shared_ptr<const PhotometricTable> downlightTable() {
+  std::vector<double> v, cd;
+  for (int g = 0; g <= 90; g += 10) v.push_back(g), cd.push_back(kDownlightCd);
+  return std::make_shared<const PhotometricTable>(
+      expandSymmetry(PhotometricType::C, PhotometricSymmetry::Axial, {0.0}, v, cd));
+}
 
 double spotFalloff(double cosTheta) {
   double cosCone = std::cos(kCone * kPiD / 180), cosStart = std::cos(kFalloffStart * kPiD / 180);
@@ -62,10 +76,11 @@ std::vector<Receiver> receivers() {
   const DVec3 up(0, 1, 0);
   std::vector<Receiver> r = {
       {"behind the rectangle, facing up", {0.1, 1.2, 0.05}, up},
+      {"above the downlight, facing down", {-2.5, 1.45, 2.5}, -up},
       {"behind the rectangle, facing down", {-0.2, 1.3, 0.1}, -up},
       {"just behind the rectangle's plane, beside it", {0.6, 1.001, 0.0}, glm::normalize(DVec3(1, -1, 0))},
       {"under the rectangle, near", {0.0, 0.9, 0.0}, up},
-      {"beside the rim, just below the plane", {0.35, 0.99, 0.1}, up},
+      {"beside the rim, just below the plane", {0.1, 0.99, 0.35}, up},
       // On the line from the point light through the rectangle's centre.
       {"in the rectangle's shadow of the point light", {-0.4, 1.3, -0.3}, -up},
       {"floor under the rectangle", {0.2, -2.999, -0.3}, up},
@@ -86,7 +101,7 @@ struct Lit {
   std::vector<double> reference;  // lx
 };
 
-Lit threeLamps(double scale) {
+Lit fourLamps(double scale) {
   Lit lit;
   SceneDescription& d = lit.scene;
   d = test::emptyScene(8, Vec3(0, 0, 3), Vec3(0, 0, 0), 30.0f);
@@ -119,6 +134,11 @@ Lit threeLamps(double scale) {
   spot.emission = test::emission(SpectrumTable::constant(1.0, 380, 780, "flat"), EmissionUnit::kLuminousIntensity,
                                  kSpotCd * s2);
   d.spotLights.push_back(spot);
+  PointLightDesc downlight;
+  downlight.position = Vec3(kDownlight * scale);
+  downlight.emission = test::emission(SpectrumTable({380, 580, 780}, {1, 2, 1}, "peaked"), EmissionUnit::kMultiplier, s2);
+  downlight.emission.photometry = PhotometryDesc{"downlight.ies", downlightTable()};
+  d.pointLights.push_back(downlight);
 
   const Polygon rectangle = {{-0.25, 1, -0.25}, {0.25, 1, -0.25}, {0.25, 1, 0.25}, {-0.25, 1, 0.25}};
   for (const Receiver& r : receivers()) {
@@ -143,22 +163,25 @@ Lit threeLamps(double scale) {
     e += delta(kPointLight, kPointCd);
     const DVec3 fromSpot = glm::normalize(r.position - kSpotLight);
     e += delta(kSpotLight, kSpotCd * spotFalloff(glm::dot(kSpotAxis, fromSpot)));
+    e += delta(kDownlight, r.position.y <= kDownlight.y ? kDownlightCd : 0.0);  // γ ≤ 90°
     lit.reference.push_back(e);
   }
   return lit;
 }
 
-TEST(LightSelectionByReach, ThreeLampsMatchTheSumOfTheirClosedForms) {
+TEST(LightSelectionByReach, FourLampsMatchTheSumOfTheirClosedForms) {
   std::vector<Comparison> comparisons;
-  bool shadowed = false, culled = false, outsideCone = false;
+  bool shadowed = false, culled = false, outsideCone = false, aboveDownlight = false;
   for (const Receiver& r : receivers()) {
     shadowed = shadowed || crossesTheRectangle(r.position, kPointLight, 0.0);
     culled = culled || r.position.y > 1.0;
+    aboveDownlight = aboveDownlight || r.position.y > kDownlight.y;
     outsideCone = outsideCone || glm::dot(kSpotAxis, glm::normalize(r.position - kSpotLight)) < std::cos(kCone * kPiD / 180);
   }
-  ASSERT_TRUE(shadowed && culled && outsideCone) << "the receivers no longer cover the cases the test is for";
+  ASSERT_TRUE(shadowed && culled && outsideCone && aboveDownlight)
+      << "the receivers no longer cover the cases the test is for";
   for (double scale : {1e-3, 1.0, 1e3}) {
-    Lit lit = threeLamps(scale);
+    Lit lit = fourLamps(scale);
     Scene scene(lit.scene, test::catalog());
     ASSERT_TRUE(scene.lights().reachSelects());
     IrradianceOptions o;
@@ -167,13 +190,16 @@ TEST(LightSelectionByReach, ThreeLampsMatchTheSumOfTheirClosedForms) {
     o.seed = 9100;
     std::vector<test::MeanEstimate> m = measureOverSeeds(scene, lit.scene, o, 16);
     for (std::size_t i = 0; i < m.size(); ++i) {
-      // Beside the rim, just below its plane, the rectangle is seen at
-      // grazing angles from close by and both techniques are noisy (as in
-      // area_light_validation_test.cpp): this one resolves 2 %.
+      // Two readings resolve 2 %. Beside the rim, just below its plane, the
+      // rectangle is seen at grazing angles from close by and both
+      // techniques are noisy (as in area_light_validation_test.cpp). Behind
+      // the rectangle facing up, only the downlight's grazing light arrives,
+      // and the reach (which does not know the receiver's normal) picks the
+      // downlight for a few percent of the light samples.
       const std::string& kind = lit.scene.sensors.points[i].name;
-      bool rim = kind == "beside the rim, just below the plane";
+      bool coarse = kind == "beside the rim, just below the plane" || kind == "behind the rectangle, facing up";
       comparisons.push_back({"scale " + std::to_string(scale) + ", " + kind, m[i], lit.reference[i], 0.0,
-                             rim ? 0.02 : kResolvedRelativeError});
+                             coarse ? 0.02 : kResolvedRelativeError});
     }
   }
   expectAgreement(comparisons, true);
