@@ -25,6 +25,7 @@
 
 #include "core/render/shape_builder.h"
 #include "render/render_test_scenes.h"
+#include "validation/grey_box.h"
 #include "validation/lambert_polygon.h"
 #include "validation/seed_statistics.h"
 
@@ -139,15 +140,8 @@ struct LampCase {
 // sensor points; also returns the reference for each.
 SceneDescription lampInABox(const LampCase& c, double scale, double luminance,
                             const std::vector<Receiver>& receivers, std::vector<double>& reference) {
-  SceneDescription d = test::emptyScene(8, Vec3(0, 0, 3), Vec3(0, 0, 0), 30.0f);
-  d.materials.push_back(test::diffuse("grey", SpectrumTable::constant(0.5, 300, 900, "grey")));
+  SceneDescription d = greyBoxScene(scale);
   const Mat4 s = glm::scale(Mat4(1.0f), Vec3(float(scale)));
-  ShapeDesc box;
-  box.geometry = BoxShape{Vec3(12, 4.5, 12)};
-  box.toWorld = s * glm::translate(Mat4(1.0f), Vec3(0, -0.75f, 0));
-  box.flipNormals = true;
-  box.material = 0;
-  d.shapes.push_back(box);
   ShapeDesc lamp = c.lamp;
   lamp.toWorld = s * lamp.toWorld;
   lamp.emission = test::emission(SpectrumTable::constant(1.0, 300, 900, "flat"), EmissionUnit::kLuminance, luminance);

@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "render/render_test_scenes.h"
+#include "validation/grey_box.h"
 #include "spectral/photometry/photometric_table.h"
 #include "validation/lambert_polygon.h"
 #include "validation/seed_statistics.h"
@@ -104,15 +105,8 @@ struct Lit {
 Lit fourLamps(double scale) {
   Lit lit;
   SceneDescription& d = lit.scene;
-  d = test::emptyScene(8, Vec3(0, 0, 3), Vec3(0, 0, 0), 30.0f);
-  d.materials.push_back(test::diffuse("grey", SpectrumTable::constant(0.5, 300, 900, "grey")));
+  d = greyBoxScene(scale);
   const Mat4 s = glm::scale(Mat4(1.0f), Vec3(float(scale)));
-  ShapeDesc box;
-  box.geometry = BoxShape{Vec3(12, 4.5, 12)};
-  box.toWorld = s * glm::translate(Mat4(1.0f), Vec3(0, -0.75f, 0));
-  box.flipNormals = true;
-  box.material = 0;
-  d.shapes.push_back(box);
   ShapeDesc lamp;
   lamp.geometry = RectangleShape{0.5f, 0.5f};
   // +z to −y (facing down), then up to y = 1.
