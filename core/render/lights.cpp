@@ -70,15 +70,13 @@ LightSet::LightSet(std::vector<Light> lights, const std::vector<TriangleMesh>& m
     Reach& r = reach_[i];
     const auto* a = std::get_if<AreaLight>(&lights_[i]);
     if (!a) {
-      r.spot = std::get_if<SpotLight>(&lights_[i]);
+      const auto* spot = std::get_if<SpotLight>(&lights_[i]);
       const auto* luminaire = std::get_if<LuminaireLight>(&lights_[i]);
-      r.centre = r.spot ? r.spot->position : luminaire ? luminaire->position : std::get<PointLight>(lights_[i]).position;
-      r.scale = factor_[i] > 0.0 ? float(1.0 / factor_[i]) : 0.0f;
-      if (luminaire) {
-        r.luminaire = luminaire;
-        r.bands = candelaBoundByHeight(*luminaire->table);
-      }
-      directional_ = directional_ || r.spot || r.luminaire;
+      r.centre = spot ? spot->position : luminaire ? luminaire->position : std::get<PointLight>(lights_[i]).position;
+      r.scale = factor_[i] > 0.0 && std::isfinite(1.0 / factor_[i]) ? 1.0 / factor_[i] : 0.0;
+      r.kind = spot ? Reach::kSpot : luminaire ? Reach::kLuminaire : Reach::kPlain;
+      if (luminaire) r.bands = candelaBoundByHeight(*luminaire->table);
+      directional_ = directional_ || r.kind != Reach::kPlain;
       continue;
     }
     const TriangleMesh& m = meshes[a->mesh];
@@ -87,16 +85,20 @@ LightSet::LightSet(std::vector<Light> lights, const std::vector<TriangleMesh>& m
     r.centre = 0.5f * (lo + hi);
     r.radius2 = std::max(0.25f * glm::dot(hi - lo, hi - lo), std::numeric_limits<float>::min());
     r.radius = std::sqrt(r.radius2);
-    r.scale = float(1.0 / (3.14159265358979323846 * (a->twoSided && !a->table ? 2.0 : 1.0)));
+    r.scale = 1.0 / (3.14159265358979323846 * (a->twoSided && !a->table ? 2.0 : 1.0));
     if (a->twoSided || a->triangleFrame.empty()) continue;
     // One-sided and planar (every triangle's normal within about 0.3° of
     // the first's): a point clearly behind the plane sees only back faces.
+    // "Clearly" allows for the triangles' tilt: a triangle whose normal
+    // differs from n by t puts its own plane up to t·(d + ρ) above n's at
+    // distance d.
     const Vec3 n = a->triangleFrame[0].normal;
     bool planar = true;
     float slack = 0.0f;
     for (const TriangleFrame& f : a->triangleFrame) {
       planar = planar && glm::dot(f.normal, n) > 0.99999f;
       slack = std::max(slack, f.error);
+      r.planeTilt = std::max(r.planeTilt, glm::length(f.normal - n));
     }
     const float offset = glm::dot(n, r.centre);
     for (std::uint32_t v : m.indices) slack = std::max(slack, std::abs(glm::dot(n, m.positions[v]) - offset));
@@ -290,18 +292,20 @@ void LightSet::reachAt(const Vec3& p, double* reach) const {
     const Vec3 d = r.centre - p;
     const float dist2 = glm::dot(d, d), denominator = std::max(dist2, r.radius2);
     double value = denominator > 0.0f ? r.scale / double(denominator) : 0.0;  // zero for a point light at p itself
-    // In front of a one-sided plane, the emitter's cosine toward p, h / d
-    // with h the height over the plane, no smaller than ρ / d (whose part of
-    // the emitter is nearer); behind it, nothing.
-    const float height = -glm::dot(r.planeNormal, d);
-    if (height < -r.planeSlack) value = 0.0;
-    else if (r.cosine) value *= std::max(height, r.radius) / std::max(std::sqrt(dist2), r.radius);
+    if (r.cosine) {
+      // In front of a one-sided plane, the emitter's cosine toward p, h / d
+      // with h the height over the plane, no smaller than ρ / d (whose part
+      // of the emitter is nearer); clearly behind it, nothing.
+      const float height = -glm::dot(r.planeNormal, d), dist = std::sqrt(dist2);
+      if (height < -(r.planeSlack + r.planeTilt * (dist + r.radius))) value = 0.0;
+      else value *= std::max(height, r.radius) / std::max(dist, r.radius);
+    }
     reach[l] = value;
   }
   if (!directional_) return;
   for (std::size_t l = 0; l < lights_.size(); ++l) {
     const Reach& r = reach_[l];
-    if (!r.spot && !r.luminaire) continue;
+    if (r.kind == Reach::kPlain) continue;
     // A spot's falloff toward p, computed as LightSet::sample computes it,
     // so that a spot it would reject (p outside the cone) has no weight; a
     // luminaire's bound on its candela at p's height in its frame.
@@ -309,10 +313,11 @@ void LightSet::reachAt(const Vec3& p, double* reach) const {
     const float dist2 = glm::dot(d, d);
     if (!(dist2 > 0.0f)) continue;
     const Vec3 wi = d / std::sqrt(dist2);
-    if (r.spot) {
-      reach[l] *= double(r.spot->falloff(-glm::dot(r.spot->frame.n, wi)));
+    if (r.kind == Reach::kSpot) {
+      const auto& spot = std::get<SpotLight>(lights_[l]);
+      reach[l] *= double(spot.falloff(-glm::dot(spot.frame.n, wi)));
     } else {
-      const float z = -glm::dot(r.luminaire->frame.n, wi);
+      const float z = -glm::dot(std::get<LuminaireLight>(lights_[l]).frame.n, wi);
       reach[l] *= double(r.bands[heightBand(z)]);
     }
   }

@@ -7,10 +7,13 @@
 // other lane enters the MIS denominator. With one light, or more than
 // kLightsSelectedByReach, the probability is Φ_l(λ_0) / Σ_m Φ_m(λ_0). With
 // two to kLightsSelectedByReach lights it is Φ_l(λ_0) r_l(p) / Σ_m Φ_m(λ_0)
-// r_m(p), with r_l the light's reach at the shading point p (reachAt): a
-// bound-free estimate of the irradiance it could give there, zero only where
-// it gives none (behind a one-sided planar emitter, outside a spot's cone).
-// Any positive weight keeps the estimator unbiased; this one spends fewer
+// r_m(p), with r_l the light's reach at the shading point p (reachAt): an
+// estimate of the irradiance it could give there. A delta light's reach is
+// zero only where its light sample would be rejected (outside a spot's cone,
+// a luminaire's dark bands, p at the light itself); an area light's is zero
+// behind its plane if it is one-sided and planar, where BSDF sampling alone
+// finds whatever it emits (MIS gives that technique all the weight there).
+// Positive weights elsewhere keep the estimator unbiased; these spend fewer
 // shadow rays on lamps that are far away or facing away (docs/performance.md,
 // "Light selection by reach"). Emission tables at the lane wavelengths, and
 // the powers made from them, are evaluated once per camera path
@@ -189,18 +192,19 @@ class LightSet {
   std::vector<Light> lights_;
   std::vector<double> factor_;  // powerFactor per light
   // What reachAt needs per light: r = scale / max(d², radius2) with d to
-  // `centre`, zero behind `planeNormal`'s plane (a zero normal never culls),
-  // times the emitter's cosine toward p or a spot's falloff.
+  // `centre`; for a one-sided planar emitter times its cosine toward p, and
+  // zero clearly behind its plane; for a spot times its falloff, for a
+  // luminaire times its band's candela bound.
   struct Reach {
     Vec3 centre{0.0f};
     float radius2 = 0.0f;     // an area light's bounding box half diagonal ρ, squared; 0 for delta lights
     float radius = 0.0f;      // ρ
-    Vec3 planeNormal{0.0f};   // a one-sided planar emitter's, toward its emitting side
-    float planeSlack = 0.0f;  // how far behind the plane a point must be to see only back faces
-    float scale = 0.0f;       // 1 / (π · faces) for an area light, 1 / Φ_l-factor for a delta light (× peak cd for a luminaire)
-    bool cosine = false;      // a one-sided planar emitter: weigh by its cosine toward p
-    const SpotLight* spot = nullptr;
-    const LuminaireLight* luminaire = nullptr;
+    Vec3 planeNormal{0.0f};   // a one-sided planar emitter's (its first triangle's), toward its emitting side
+    float planeSlack = 0.0f;  // the plane's rounding: how far behind it a point must be to see only back faces
+    float planeTilt = 0.0f;   // the largest |n_t − n| over its triangles, which adds tilt · (d + ρ) to the slack
+    bool cosine = false;      // a one-sided planar emitter: weigh by its cosine toward p, cull behind it
+    double scale = 0.0;       // 1 / (π · faces) for an area light, 1 / Φ_l-factor for a delta light
+    enum Kind : std::uint8_t { kPlain, kSpot, kLuminaire } kind = kPlain;  // lights_[l] is a spot, a luminaire
     std::array<float, kLuminaireBands> bands{};  // a luminaire's candelaBoundByHeight
   };
   bool directional_ = false;  // a spot or a luminaire among the lights

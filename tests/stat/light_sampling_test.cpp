@@ -1,7 +1,10 @@
 // Light sampling: points are uniform in area over an emitting mesh, lights
-// are selected in proportion to their power at the hero wavelength, and the
-// pdf reported for a BSDF-sampled hit equals the sampling density
-// (chi-square at test::kChiSquareAlpha, fixed seeds).
+// are selected in proportion to their power at the hero wavelength times
+// their reach at the shading point (by power alone past
+// LightSet::kLightsSelectedByReach lights), and the pdf reported for a
+// BSDF-sampled hit equals the sampling density (chi-square at
+// test::kChiSquareAlpha, fixed seeds). A luminaire's reach bounds its
+// candela.
 
 #include <gtest/gtest.h>
 
@@ -155,6 +158,39 @@ TEST(LightSampling, HitPdfMatchesTheSamplingPdf) {
     LaneSpectrum hit = lights.pdfOfHit(0, p, s->distance, -s->wi.z, powers);  // the light faces +z
     for (int k = 0; k < kLanes; ++k)
       EXPECT_NEAR(hit[k], s->selection[k] * s->pdfSolidAngle, 1e-4 * hit[k]);
+  }
+}
+
+// In front of the area light, the choice between it and the point light
+// follows Φ_l(λ_0) r_l(p) with r_l the reach LightSet::reachAt reports
+// (its cosine and distance terms included), and the hit pdf of the area
+// light's samples agrees with the selection they were drawn with.
+TEST(LightSampling, AreaAndPointLightAreChosenByPowerTimesReach) {
+  AreaAndPointLights scene;
+  const LightSet& lights = scene.lights;
+  ASSERT_TRUE(lights.reachSelects());
+  test::TestRng rng(18);
+  for (const Vec3& p : {Vec3(0.1f, -0.1f, 1.5f), Vec3(2.5f, 0.4f, 0.3f), Vec3(-1.0f, 0.2f, 4.0f)}) {
+    double reach[2];
+    lights.reachAt(p, reach);
+    double w0 = scene.powers.perLight[0][0] * reach[0], w1 = scene.powers.perLight[1][0] * reach[1];
+    ASSERT_GT(w0, 0.0);
+    ASSERT_GT(w1, 0.0);
+    const int n = 100000;
+    std::vector<double> observed(2, 0.0), expected = {n * w0 / (w0 + w1), n * w1 / (w0 + w1)};
+    int areaSamples = 0;
+    for (int i = 0; i < n; ++i) {
+      auto s = lights.sample(p, rng.uniform(), Vec2(float(rng.uniform()), float(rng.uniform())), scene.powers);
+      ASSERT_TRUE(s);
+      observed[s->light] += 1;
+      if (s->delta) continue;
+      ++areaSamples;
+      LaneSpectrum hit = lights.pdfOfHit(0, p, s->distance, -s->wi.z, scene.powers);
+      for (int k = 0; k < kLanes; ++k) ASSERT_NEAR(hit[k], s->selection[k] * s->pdfSolidAngle, 1e-4 * hit[k]);
+    }
+    EXPECT_GT(areaSamples, n / 20);
+    auto r = test::chiSquareTest(observed, expected);
+    EXPECT_GT(r.pValue, test::kChiSquareAlpha) << r.describe();
   }
 }
 

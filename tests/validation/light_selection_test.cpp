@@ -6,11 +6,15 @@
 // LightSet::kLightsSelectedByReach lights, the light sampled at a vertex is
 // chosen by its power times its reach at the shading point (core/render/
 // lights.h), and the reach is zero behind the rectangle, outside the
-// spot's cone and above the downlight: these receivers sit where a wrong
-// reach would show, behind the rectangle (lit by the others only), above
-// the downlight, beside the rectangle's rim, far from every lamp, at
-// grazing angles to the walls, outside the cone, and in the rectangle's
-// shadow of the point light. At 1 mm, 1 m and 1 km (the
+// spot's cone and above the downlight. A delta light's reach that is zero
+// where it gives light, or a selection at an emitter hit that differs from
+// the light sample's, is a bias under MIS; a wrong area-light reach is one
+// only with light sampling alone (Technique::kNee), so the test runs both.
+// The receivers sit where such errors would show: behind the rectangle
+// (lit by the others only), above the downlight, in the spot's falloff
+// ramp and outside its cone, beside the rectangle's rim, far from every
+// lamp, at grazing angles to the walls, and in the rectangle's shadow of
+// the point light. At 1 mm, 1 m and 1 km (the
 // intensities scaled by the square of the scale, so every reading keeps its
 // value). max_depth 1 is direct lighting, so the grey box only occludes.
 //
@@ -73,6 +77,15 @@ struct Receiver {
   DVec3 position, normal;  // at scale 1
 };
 
+// Where the ray from the spot at `degrees` off its axis meets the floor
+// (1 mm above y = −3).
+DVec3 onTheFloorOffTheSpotAxis(double degrees) {
+  const DVec3 side = glm::normalize(glm::cross(kSpotAxis, DVec3(0, 0, 1)));
+  const double a = degrees * kPiD / 180;
+  const DVec3 dir = std::cos(a) * kSpotAxis + std::sin(a) * side;
+  return kSpotLight + ((-2.999 - kSpotLight.y) / dir.y) * dir;
+}
+
 std::vector<Receiver> receivers() {
   const DVec3 up(0, 1, 0);
   std::vector<Receiver> r = {
@@ -87,6 +100,7 @@ std::vector<Receiver> receivers() {
       {"floor under the rectangle", {0.2, -2.999, -0.3}, up},
       {"floor near the point light", {2.3, -2.999, 1.2}, up},
       {"floor in the cone", {-1.5, -2.999, -3.0}, up},
+      {"floor in the spot's falloff ramp, 30° off its axis", onTheFloorOffTheSpotAxis(30.0), up},
       {"floor far from every lamp", {5.5, -2.999, -5.5}, up},
       {"wall, grazing", {5.999, -2.5, 0.0}, DVec3(-1, 0, 0)},
       {"wall, near the point light", {5.999, -0.5, 1.5}, DVec3(-1, 0, 0)},
@@ -165,22 +179,26 @@ Lit fourLamps(double scale) {
 
 TEST(LightSelectionByReach, FourLampsMatchTheSumOfTheirClosedForms) {
   std::vector<Comparison> comparisons;
-  bool shadowed = false, culled = false, outsideCone = false, aboveDownlight = false;
+  bool shadowed = false, culled = false, outsideCone = false, aboveDownlight = false, inTheRamp = false;
   for (const Receiver& r : receivers()) {
+    const double cosSpot = glm::dot(kSpotAxis, glm::normalize(r.position - kSpotLight));
+    inTheRamp = inTheRamp || (spotFalloff(cosSpot) > 0.05 && spotFalloff(cosSpot) < 0.95);
     shadowed = shadowed || crossesTheRectangle(r.position, kPointLight, 0.0);
     culled = culled || r.position.y > 1.0;
     aboveDownlight = aboveDownlight || r.position.y > kDownlight.y;
     outsideCone = outsideCone || glm::dot(kSpotAxis, glm::normalize(r.position - kSpotLight)) < std::cos(kCone * kPiD / 180);
   }
-  ASSERT_TRUE(shadowed && culled && outsideCone && aboveDownlight)
+  ASSERT_TRUE(shadowed && culled && outsideCone && aboveDownlight && inTheRamp)
       << "the receivers no longer cover the cases the test is for";
+  for (Technique technique : {Technique::kMis, Technique::kNee})
   for (double scale : {1e-3, 1.0, 1e3}) {
     Lit lit = fourLamps(scale);
     Scene scene(lit.scene, test::catalog());
     ASSERT_TRUE(scene.lights().reachSelects());
     IrradianceOptions o;
     o.path.maxDepth = 1;
-    o.sppOverride = 4096;
+    o.path.technique = technique;
+    o.sppOverride = 8192;
     o.seed = 9100;
     std::vector<test::MeanEstimate> m = measureOverSeeds(scene, lit.scene, o, 16);
     for (std::size_t i = 0; i < m.size(); ++i) {
@@ -192,7 +210,9 @@ TEST(LightSelectionByReach, FourLampsMatchTheSumOfTheirClosedForms) {
       // downlight for a few percent of the light samples.
       const std::string& kind = lit.scene.sensors.points[i].name;
       bool coarse = kind == "beside the rim, just below the plane" || kind == "behind the rectangle, facing up";
-      comparisons.push_back({"scale " + std::to_string(scale) + ", " + kind, m[i], lit.reference[i], 0.0,
+      comparisons.push_back({std::string(technique == Technique::kNee ? "light sampling alone" : "MIS") +
+                                 ", scale " + std::to_string(scale) + ", " + kind,
+                             m[i], lit.reference[i], 0.0,
                              coarse ? 0.02 : kResolvedRelativeError});
     }
   }
