@@ -191,8 +191,7 @@ bool LightSet::sample(const Vec3& p, double uLight, const Vec2& uPoint, const La
   if (byReach_) {
     std::array<double, kLightsSelectedByReach> reach;
     reachAt(p, reach.data());
-    LaneSpectrum total(0.0);
-    for (std::size_t m = 0; m < lights_.size(); ++m) total += reach[m] * powers.perLight[m];
+    const LaneSpectrum total = reachWeightedTotal(reach.data(), powers);
     if (!(total[0] > 0.0)) return false;
     double target = uLight * total[0], cdf = 0.0;
     l = lights_.size();
@@ -280,10 +279,14 @@ LaneSpectrum LightSet::selection(std::size_t l, const Vec3& p, const LanePowers&
   return selectionGiven(l, reach.data(), powers);
 }
 
-LaneSpectrum LightSet::selectionGiven(std::size_t l, const double* reach, const LanePowers& powers) const {
+LaneSpectrum LightSet::reachWeightedTotal(const double* reach, const LanePowers& powers) const {
   LaneSpectrum total(0.0);
   for (std::size_t m = 0; m < lights_.size(); ++m) total += reach[m] * powers.perLight[m];
-  return safeDivide(reach[l] * powers.perLight[l], total);
+  return total;
+}
+
+LaneSpectrum LightSet::selectionGiven(std::size_t l, const double* reach, const LanePowers& powers) const {
+  return safeDivide(reach[l] * powers.perLight[l], reachWeightedTotal(reach, powers));
 }
 
 void LightSet::reachAt(const Vec3& p, double* reach) const {

@@ -209,6 +209,8 @@ class LightSet {
   };
   bool directional_ = false;  // a spot or a luminaire among the lights
   std::vector<Reach> reach_;
+  // Σ_m r_m Φ_m(λ_k) per lane, and P(l | λ_k) from it.
+  LaneSpectrum reachWeightedTotal(const double* reach, const LanePowers& powers) const;
   LaneSpectrum selectionGiven(std::size_t l, const double* reach, const LanePowers& powers) const;
   bool byReach_ = false;
   std::vector<int> meshLight_;

@@ -181,39 +181,39 @@ TEST(LightSelectionByReach, FourLampsMatchTheSumOfTheirClosedForms) {
   std::vector<Comparison> comparisons;
   bool shadowed = false, culled = false, outsideCone = false, aboveDownlight = false, inTheRamp = false;
   for (const Receiver& r : receivers()) {
-    const double cosSpot = glm::dot(kSpotAxis, glm::normalize(r.position - kSpotLight));
-    inTheRamp = inTheRamp || (spotFalloff(cosSpot) > 0.05 && spotFalloff(cosSpot) < 0.95);
+    const double falloff = spotFalloff(glm::dot(kSpotAxis, glm::normalize(r.position - kSpotLight)));
+    inTheRamp = inTheRamp || (falloff > 0.05 && falloff < 0.95);
+    outsideCone = outsideCone || falloff == 0.0;
     shadowed = shadowed || crossesTheRectangle(r.position, kPointLight, 0.0);
     culled = culled || r.position.y > 1.0;
     aboveDownlight = aboveDownlight || r.position.y > kDownlight.y;
-    outsideCone = outsideCone || glm::dot(kSpotAxis, glm::normalize(r.position - kSpotLight)) < std::cos(kCone * kPiD / 180);
   }
   ASSERT_TRUE(shadowed && culled && outsideCone && aboveDownlight && inTheRamp)
       << "the receivers no longer cover the cases the test is for";
-  for (Technique technique : {Technique::kMis, Technique::kNee})
   for (double scale : {1e-3, 1.0, 1e3}) {
     Lit lit = fourLamps(scale);
     Scene scene(lit.scene, test::catalog());
     ASSERT_TRUE(scene.lights().reachSelects());
-    IrradianceOptions o;
-    o.path.maxDepth = 1;
-    o.path.technique = technique;
-    o.sppOverride = 8192;
-    o.seed = 9100;
-    std::vector<test::MeanEstimate> m = measureOverSeeds(scene, lit.scene, o, 16);
-    for (std::size_t i = 0; i < m.size(); ++i) {
-      // Two readings resolve 2 %. Beside the rim, just below its plane, the
-      // rectangle is seen at grazing angles from close by and both
-      // techniques are noisy (as in area_light_validation_test.cpp). Behind
-      // the rectangle facing up, only the downlight's grazing light arrives,
-      // and the reach (which does not know the receiver's normal) picks the
-      // downlight for a few percent of the light samples.
-      const std::string& kind = lit.scene.sensors.points[i].name;
-      bool coarse = kind == "beside the rim, just below the plane" || kind == "behind the rectangle, facing up";
-      comparisons.push_back({std::string(technique == Technique::kNee ? "light sampling alone" : "MIS") +
-                                 ", scale " + std::to_string(scale) + ", " + kind,
-                             m[i], lit.reference[i], 0.0,
-                             coarse ? 0.02 : kResolvedRelativeError});
+    for (Technique technique : {Technique::kMis, Technique::kNee}) {
+      IrradianceOptions o;
+      o.path.maxDepth = 1;
+      o.path.technique = technique;
+      o.sppOverride = 8192;
+      o.seed = 9100;
+      std::vector<test::MeanEstimate> m = measureOverSeeds(scene, lit.scene, o, 16);
+      for (std::size_t i = 0; i < m.size(); ++i) {
+        // Two readings resolve 2 %. Beside the rim, just below its plane,
+        // the rectangle is seen at grazing angles from close by and both
+        // techniques are noisy (as in area_light_validation_test.cpp).
+        // Behind the rectangle facing up, only the downlight's grazing
+        // light arrives, and the reach (which does not know the receiver's
+        // normal) picks the downlight for a few percent of the light samples.
+        const std::string& kind = lit.scene.sensors.points[i].name;
+        bool coarse = kind == "beside the rim, just below the plane" || kind == "behind the rectangle, facing up";
+        comparisons.push_back({std::string(technique == Technique::kNee ? "light sampling alone" : "MIS") +
+                                   ", scale " + std::to_string(scale) + ", " + kind,
+                               m[i], lit.reference[i], 0.0, coarse ? 0.02 : kResolvedRelativeError});
+      }
     }
   }
   expectAgreement(comparisons, true);
