@@ -24,7 +24,7 @@ void tracePilot(RouletteBoost& boost, Threads& threads, std::size_t sensorChanne
   auto brightness = [&](PixelCoord block, PathThread& ts) {
     const PixelCoord p = RouletteBoost::pilotPixel(block);
     ts.sampler.start(p.x, p.y, 0, kPilotBatch);
-    ts.scratch.rouletteBoost = 1.0;
+    ts.scratch.pixelDarkness = 1.0;
     PathStats uncounted;
     traceSample(p.x, p.y, ts, uncounted);
     double sum = 0.0;
@@ -88,7 +88,7 @@ RenderOutcome renderPathTraced(const Scene& scene, const WavelengthDistribution&
         for (int x = tile.x0; x < tile.x1; ++x) {
           if (alreadySampled(film, options.resume, options.resumeBase, x, y, sample)) continue;
           ts.sampler.start(x, y, sample);
-          ts.scratch.rouletteBoost = byPixel ? boost->at(x, y) : 1.0;
+          ts.scratch.pixelDarkness = byPixel ? boost->darkness(x, y) : 1.0;
           traceSample(x, y, ts, ts.stats);
           film.add(x, y, ts.values.data());
         }

@@ -132,7 +132,7 @@ LaneSpectrum PathTracer::trace(const PathStart& start, const WavelengthSample& l
   };
   std::optional<SplitVertex> split;
   LightSample& lightSample = scratch.lightSample;
-  const auto branches = std::uint32_t(branchesFor(scratch.rouletteBoost, settings_.firstVertexBranches));
+  const auto branches = std::uint32_t(branchesFor(scratch.pixelDarkness, settings_.firstVertexBranches));
   const RouletteRule roulette{settings_.russianRouletteDepth, settings_.rouletteWeight};
 
   for (std::uint32_t branch = 0; branch == 0 || (split && branch < branches); ++branch) {

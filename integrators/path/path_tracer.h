@@ -68,10 +68,11 @@ struct PathScratch {
   // Each vertex's light sample, overwritten in place (LightSet::sample):
   // kept here so that a path does not zero its 150 bytes first.
   LightSample lightSample;
-  // The current pixel's roulette boost (roulette_boost.h), set by the
-  // caller before each path; 1 leaves roulette on the throughput alone.
-  // At the largest boost the first vertex takes a branch more (branchesFor).
-  double rouletteBoost = 1.0;
+  // The current pixel's darkness D (roulette_boost.h), set by the caller
+  // before each path: the roulette boost is min(D, 8) (1 leaves roulette
+  // on the throughput alone) and the first vertex splits into K(D)
+  // branches (branchesFor).
+  double pixelDarkness = 1.0;
 };
 
 struct PathStats {

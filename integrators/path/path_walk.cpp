@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "integrators/path/roulette_boost.h"
+
 namespace phosphor {
 namespace {
 
@@ -103,7 +105,7 @@ bool PathWalk::advance(const std::optional<BsdfSample>& bs, const Frame& frame, 
       }
       weight = alive * throughput.max() / pdfs;
     }
-    double survive = std::min(0.95, weight * scratch_.rouletteBoost);
+    double survive = std::min(0.95, weight * rouletteBoostFor(scratch_.pixelDarkness));
     if (!(uRoulette < survive)) return false;
     beta_ *= 1.0 / survive;
   }

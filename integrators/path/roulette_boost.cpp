@@ -11,7 +11,7 @@ RouletteBoost::RouletteBoost(const PixelWindow& window, int imageWidth, int imag
              std::min((window.x1 + kPilotBlock - 1) / kPilotBlock + 1, blocksX),
              std::min((window.y1 + kPilotBlock - 1) / kPilotBlock + 1, blocksY)};
   pilot_.assign(blocks_.pixels(), 0.0);
-  boost_.assign(window.pixels(), 1.0);
+  darkness_.assign(window.pixels(), 1.0);
   // Block centres of a kRouletteGridSide² grid over the whole image (fewer
   // where the image has fewer blocks), the same for every crop.
   const int nx = std::min(kRouletteGridSide, blocksX), ny = std::min(kRouletteGridSide, blocksY);
@@ -46,9 +46,9 @@ void RouletteBoost::finish() {
           if (std::isfinite(p)) sum += p, ++n;
         }
       const double brightness = n > 0 ? sum / n : 0.0;
-      double b = 1.0;
-      if (typical_ > 0.0) b = brightness > 0.0 ? std::clamp(typical_ / brightness, 1.0, kMaxRouletteBoost) : kMaxRouletteBoost;
-      boost_[std::size_t(y - window_.y0) * std::size_t(window_.width()) + std::size_t(x - window_.x0)] = b;
+      double d = 1.0;
+      if (typical_ > 0.0) d = brightness > 0.0 ? std::clamp(typical_ / brightness, 1.0, kMaxDarkness) : kMaxDarkness;
+      darkness_[std::size_t(y - window_.y0) * std::size_t(window_.width()) + std::size_t(x - window_.x0)] = d;
     }
 }
 

@@ -54,13 +54,13 @@ TEST(RouletteBoost, ACropHasTheWholeImagesBoosts) {
   int boosted = 0;
   for (int y = 21; y < 49; ++y)
     for (int x = 37; x < 71; ++x) {
-      EXPECT_EQ(crop.at(x, y), whole.at(x, y)) << x << ", " << y;
-      boosted += whole.at(x, y) > 1.0;
+      EXPECT_EQ(crop.darkness(x, y), whole.darkness(x, y)) << x << ", " << y;
+      boosted += whole.darkness(x, y) > 1.0;
     }
   EXPECT_GT(boosted, 0);  // the comparison covers boosted pixels too
 }
 
-TEST(RouletteBoost, IsTheTypicalPixelOverTheNeighbourhoodsMeanClamped) {
+TEST(RouletteBoost, DarknessIsTheTypicalPixelOverTheNeighbourhoodsMean) {
   // 8×8 pixels, 4×4 blocks, every block on the grid. Pilot: 1 everywhere,
   // 2 in the bottom row of blocks, 0 in the right column.
   RouletteBoost r({0, 0, 8, 8}, 8, 8);
@@ -75,25 +75,47 @@ TEST(RouletteBoost, IsTheTypicalPixelOverTheNeighbourhoodsMeanClamped) {
   // Positive grid values: nine 1s and three 2s; the median (the 7th of 12) is 1.
   EXPECT_EQ(r.typicalPixel(), kTypicalOverMedian * 1.0);
   // Pixel (1, 1) is in block (0, 0), whose neighbourhood is four 1s.
-  EXPECT_DOUBLE_EQ(r.at(1, 1), std::clamp(kTypicalOverMedian / 1.0, 1.0, kMaxRouletteBoost));
+  EXPECT_DOUBLE_EQ(r.darkness(1, 1), kTypicalOverMedian / 1.0);
   // Pixel (3, 4), block (1, 2): six 1s and three 2s around it.
-  EXPECT_DOUBLE_EQ(r.at(3, 4), std::clamp(kTypicalOverMedian / (12.0 / 9.0), 1.0, kMaxRouletteBoost));
+  EXPECT_DOUBLE_EQ(r.darkness(3, 4), kTypicalOverMedian / (12.0 / 9.0));
   // Pixel (7, 0), block (3, 0): two 1s and two dark blocks, mean 1/2.
-  EXPECT_DOUBLE_EQ(r.at(7, 0), std::clamp(kTypicalOverMedian / 0.5, 1.0, kMaxRouletteBoost));
+  EXPECT_DOUBLE_EQ(r.darkness(7, 0), kTypicalOverMedian / 0.5);
+
+  // 12×12 pixels, 6×6 blocks, black from block column 4 on: the blocks of
+  // column 5 see only black around them, the largest darkness.
+  RouletteBoost black({0, 0, 12, 12}, 12, 12);
+  auto half = [](PixelCoord b) { return b.x >= 4 ? 0.0 : 1.0; };
+  for (int y = 0; y < 6; ++y)
+    for (int x = 0; x < 6; ++x) black.setPilot({x, y}, half({x, y}));
+  for (std::size_t i = 0; i < black.gridBlocks().size(); ++i) black.setGridPilot(i, half(black.gridBlocks()[i]));
+  black.finish();
+  EXPECT_EQ(black.darkness(11, 5), kMaxDarkness);
+  EXPECT_DOUBLE_EQ(black.darkness(9, 5), kTypicalOverMedian / (3.0 / 9.0));  // block 4: one column of 1s
 
   RouletteBoost dark({0, 0, 8, 8}, 8, 8);
   dark.finish();  // an all-black pilot: no boost anywhere
   EXPECT_EQ(dark.typicalPixel(), 0.0);
   for (int y = 0; y < 8; ++y)
-    for (int x = 0; x < 8; ++x) EXPECT_EQ(dark.at(x, y), 1.0);
+    for (int x = 0; x < 8; ++x) EXPECT_EQ(dark.darkness(x, y), 1.0);
 }
 
-TEST(RouletteBoost, TheDarkestPixelsSplitOnceMore) {
-  EXPECT_EQ(branchesFor(kMaxRouletteBoost, 2), 3);
-  EXPECT_EQ(branchesFor(kMaxRouletteBoost, 5), 6);
-  EXPECT_EQ(branchesFor(0.999 * kMaxRouletteBoost, 2), 2);
+// K(D) = clamp(round(k · sqrt(D / 6)), k, 4k): the roulette's boost stops
+// at 8, the branches keep growing with the darkness.
+TEST(RouletteBoost, BranchesGrowAsTheSquareRootOfDarkness) {
   EXPECT_EQ(branchesFor(1.0, 2), 2);
-  EXPECT_EQ(branchesFor(kMaxRouletteBoost, 1), 1);  // --branches 1 does not split
+  EXPECT_EQ(branchesFor(kBranchDarknessScale, 2), 2);
+  EXPECT_EQ(branchesFor(9.0, 2), 2);    // 2 · sqrt(1.5) = 2.45
+  EXPECT_EQ(branchesFor(9.5, 2), 3);    // 2.52
+  EXPECT_EQ(branchesFor(24.0, 2), 4);   // 4
+  EXPECT_EQ(branchesFor(54.0, 2), 6);   // 6
+  EXPECT_EQ(branchesFor(96.0, 2), 8);   // 8, the cap
+  EXPECT_EQ(branchesFor(kMaxDarkness, 2), 8);
+  EXPECT_EQ(branchesFor(kMaxDarkness, 5), 20);
+  EXPECT_EQ(branchesFor(0.0, 3), 3);    // never fewer than the render's
+  EXPECT_EQ(branchesFor(kMaxDarkness, 1), 1);  // --branches 1 does not split
+  EXPECT_EQ(rouletteBoostFor(1.0), 1.0);
+  EXPECT_EQ(rouletteBoostFor(5.0), 5.0);
+  EXPECT_EQ(rouletteBoostFor(kMaxDarkness), kMaxRouletteBoost);
 }
 
 // The pilot's randomisation is not the render's: its points are none of a
@@ -115,8 +137,9 @@ TEST(RouletteBoost, ThePilotIsNotOneOfTheRendersSamples) {
 // Roulette stays unbiased for any boost: in the furnace every bounce
 // carries light, so a wrong survival weight moves the mean at once. Boosts
 // from one that ends nearly every path at the third vertex to one that
-// keeps the survival at its 0.95 cap; the two largest split into three
-// branches instead of two.
+// keeps the survival at its 0.95 cap; from darkness 9.5 on the first
+// vertex splits into more than two branches (3 at 12, 5 at 40, 8 at the
+// largest), and the light sample's MIS weight there counts them.
 class BoostedRouletteFurnace : public ::testing::TestWithParam<double> {};
 
 TEST_P(BoostedRouletteFurnace, KeepsTheFurnaceRadiance) {
@@ -130,7 +153,7 @@ TEST_P(BoostedRouletteFurnace, KeepsTheFurnaceRadiance) {
   settings.rouletteWeight = RouletteWeight::kLaneMean;
   PathTracer tracer(scene, settings);
   PathScratch scratch = tracer.makeScratch();
-  scratch.rouletteBoost = GetParam();  // at the largest, three branches (branchesFor)
+  scratch.pixelDarkness = GetParam();  // the boost min(D, 8) and K(D) branches
   PathStats stats;
   PixelSampler sampler(17);
   auto weights = std::make_unique<SensorLaneWeights>();
@@ -151,10 +174,10 @@ TEST_P(BoostedRouletteFurnace, KeepsTheFurnaceRadiance) {
       }
   EXPECT_EQ(stats.nonFinite, 0u);
   double expected = kKm * scale * integrateProduct(d65, scene.sensor().channels()[1].response) / (1.0 - albedo);
-  EXPECT_LT(std::abs(zScore(y, expected)), kZTestSigmas) << "boost " << GetParam() << ": " << describe(y, expected);
+  EXPECT_LT(std::abs(zScore(y, expected)), kZTestSigmas) << "darkness " << GetParam() << ": " << describe(y, expected);
 }
 
-INSTANTIATE_TEST_SUITE_P(Boosts, BoostedRouletteFurnace, ::testing::Values(0.05, 1.0, kMaxRouletteBoost, 1e6));
+INSTANTIATE_TEST_SUITE_P(Boosts, BoostedRouletteFurnace, ::testing::Values(0.05, 1.0, kMaxRouletteBoost, 12.0, 40.0, kMaxDarkness));
 
 }  // namespace
 }  // namespace phosphor::test
