@@ -35,7 +35,7 @@ void addRenderSettingsFlags(CLI::App& command, RenderSettingsFlags& f, SettingsF
   command.add_option("--seed", f.seed, "Seed of the sampler (default: the scene's render.seed)");
   command.add_option("--max-depth", f.maxDepth, "Maximum number of scattering events (default: render.max_depth)");
   command.add_option("--branches", f.branches,
-                     "Continuations per first vertex of a path, 1 to 16; 1 does not split (default: render.branches, 2)");
+                     "Continuations per first vertex of a path, 1 to 16; 1 does not split; dark pixels take up to 4 times as many (default: render.branches, 2)");
   addChoiceFlag(command, "--wavelengths", f.wavelengths, "Wavelength sampler (default: render.wavelengths)");
   command.add_option("--cmis-epsilon", f.cmisEpsilon, "Defensive fraction of the cmis pdf (default: render.cmis_epsilon, 0.05)");
   addChoiceFlag(command, "--dispersion", f.dispersion, "Dispersive lanes (default: render.dispersion)");
